@@ -1,0 +1,418 @@
+//! A case: everything one deployment run needs, as plain data read from a RON file.
+//!
+//! Every field name carries its unit. Every field has a default (the F-111 estimates of
+//! MODEL.md section 9), so a case file need only name what it changes; `linesail case`
+//! prints the resolved case with every default filled in.
+
+mod builtin;
+mod parse;
+mod set;
+mod validate;
+
+pub use builtin::{builtin, builtin_names, BuiltinCase, BUILTIN};
+pub use parse::{from_ron, to_json, to_ron};
+pub use set::{leaf_paths, set_path, with_overrides, SLIDER_PATHS};
+pub use validate::validate;
+
+use serde::{Deserialize, Serialize};
+
+/// One deployment case. Sections follow the physical system.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Case {
+    /// Short name shown in reports and on screen.
+    pub name: String,
+    /// Where the numbers come from (free text).
+    pub notes: String,
+    pub flight: Flight,
+    pub forebody: Forebody,
+    pub lines: Lines,
+    pub canopy: Canopy,
+    pub bag: Bag,
+    pub pilot: Pilot,
+    pub ties: Ties,
+    pub aero: Aero,
+    pub solver: Solver,
+}
+
+impl Default for Case {
+    fn default() -> Self {
+        Self {
+            name: "unnamed".into(),
+            notes: String::new(),
+            flight: Flight::default(),
+            forebody: Forebody::default(),
+            lines: Lines::default(),
+            canopy: Canopy::default(),
+            bag: Bag::default(),
+            pilot: Pilot::default(),
+            ties: Ties::default(),
+            aero: Aero::default(),
+            solver: Solver::default(),
+        }
+    }
+}
+
+/// The flight condition at release.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Flight {
+    /// Forebody speed as a Mach number at the release altitude. Default 1.28.
+    pub mach: f64,
+    /// Angle of attack of the forebody axis, deg; the bag is ejected aft along that axis.
+    /// Default 20.
+    pub aoa_deg: f64,
+    /// Geometric altitude, ft (US 1976 atmosphere). Default 5000.
+    pub altitude_ft: f64,
+    /// Gravity on every body (g0 = 32.174 ft/s^2, down -y). Default true.
+    pub gravity: bool,
+}
+
+impl Default for Flight {
+    fn default() -> Self {
+        Self {
+            mach: 1.28,
+            aoa_deg: 20.0,
+            altitude_ft: 5000.0,
+            gravity: true,
+        }
+    }
+}
+
+/// The store the lines are attached to (node 0).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Forebody {
+    /// Weight, lb. Default 2400.
+    pub weight_lb: f64,
+    /// Drag area, ft^2. Default 0.7.
+    pub cds_ft2: f64,
+    /// Held fixed at the origin (a ground test stand); then its speed is zero. Default false.
+    pub fixed: bool,
+}
+
+impl Default for Forebody {
+    fn default() -> Self {
+        Self {
+            weight_lb: 2400.0,
+            cds_ft2: 0.7,
+            fixed: false,
+        }
+    }
+}
+
+/// The suspension lines, all N of them moving as one bundle.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Lines {
+    /// Number of lines N. Default 48.
+    pub count: u32,
+    /// Length from the attach point to the skirt, ft. Default 50.
+    pub length_ft: f64,
+    /// Number of line segments (and line nodes) n_L. Default 30 (the paper's).
+    pub nodes: u32,
+    /// Rated strength of one line, lb. Default 4000.
+    pub rated_strength_lb: f64,
+    /// Elongation at the rated strength, as a fraction (0.05 = 5 %). Default 0.05.
+    pub break_strain: f64,
+    /// Weight of one line per foot, lb/ft. Default 0.0064.
+    pub weight_lb_per_ft: f64,
+    /// Width of one (flat) line, ft. Default 0.0625.
+    pub width_ft: f64,
+    /// Bag friction while a line segment pays out, lb. Default 0 (the paper's).
+    pub bag_friction_lb: f64,
+}
+
+impl Default for Lines {
+    fn default() -> Self {
+        Self {
+            count: 48,
+            length_ft: 50.0,
+            nodes: 30,
+            rated_strength_lb: 4000.0,
+            break_strain: 0.05,
+            weight_lb_per_ft: 0.0064,
+            width_ft: 0.0625,
+            bag_friction_lb: 0.0,
+        }
+    }
+}
+
+/// The canopy, deployed skirt first, as one strip from skirt to vent.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Canopy {
+    /// Length from skirt to vent along a gore, ft. Default 23.
+    pub length_ft: f64,
+    /// Number of canopy segments n_C. Default 20 (the paper's).
+    pub nodes: u32,
+    /// Weight, lb. Default 200.
+    pub weight_lb: f64,
+    /// Total strength (all gores together), lb. Default 144000.
+    pub total_strength_lb: f64,
+    /// Elongation at the total strength, as a fraction. Default 0.05.
+    pub break_strain: f64,
+    /// Width of the folded canopy bundle seen by the cross flow, ft. Default 0.25.
+    pub bundle_width_ft: f64,
+    /// Bag friction while a canopy segment pays out, lb. Default 1700 (the paper's fit).
+    pub bag_friction_lb: f64,
+    /// Apply the crossflow normal force to canopy nodes. Default true.
+    pub normal_force: bool,
+    /// Apply skin friction to canopy nodes. Default true.
+    pub skin_friction: bool,
+}
+
+impl Default for Canopy {
+    fn default() -> Self {
+        Self {
+            length_ft: 23.0,
+            nodes: 20,
+            weight_lb: 200.0,
+            total_strength_lb: 144_000.0,
+            break_strain: 0.05,
+            bundle_width_ft: 0.25,
+            bag_friction_lb: 1700.0,
+            normal_force: true,
+            skin_friction: true,
+        }
+    }
+}
+
+/// The deployment bag with the pilot parachute on it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Bag {
+    /// Weight of bag and pilot parachute (and any sabot), lb; the packed lines and canopy
+    /// come on top. Default 20.
+    pub weight_lb: f64,
+    /// Bag diameter, ft: the line bunch's diameter for the optional Reynolds factor.
+    /// Default 1.25.
+    pub diameter_ft: f64,
+    /// Ejection speed relative to the forebody, along the deployment direction, ft/s.
+    /// Default 50.
+    pub ejection_speed_ft_s: f64,
+    /// Extraction stroke: the bag slides along the forebody axis for this distance, ft.
+    /// Default 0.
+    pub extraction_stroke_ft: f64,
+}
+
+impl Default for Bag {
+    fn default() -> Self {
+        Self {
+            weight_lb: 20.0,
+            diameter_ft: 1.25,
+            ejection_speed_ft_s: 50.0,
+            extraction_stroke_ft: 0.0,
+        }
+    }
+}
+
+/// The pilot parachute, open from t = 0.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Pilot {
+    /// Drag area against Mach: (Mach, CDS ft^2) points, Mach strictly increasing; linear
+    /// between, constant past the ends. Default: MODEL.md's starting table.
+    pub cds_ft2_vs_mach: Vec<(f64, f64)>,
+    /// Factor on the table (the app's pilot slider). Default 1.
+    pub cds_scale: f64,
+}
+
+impl Default for Pilot {
+    fn default() -> Self {
+        Self {
+            cds_ft2_vs_mach: vec![
+                (0.0, 9.0),
+                (0.8, 8.5),
+                (1.0, 7.0),
+                (1.2, 5.0),
+                (1.4, 4.5),
+                (2.0, 4.0),
+            ],
+            cds_scale: 1.0,
+        }
+    }
+}
+
+/// Line ties: stows that hold a node in the bag until the tension breaks them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Ties {
+    /// Spacing along the lines from the attach point up to and including the skirt, ft.
+    /// Default 3.333.
+    pub spacing_ft: f64,
+    /// Strength of each tie, lb; 0 means no ties. Default 150.
+    pub strength_lb: f64,
+    /// Explicit arc positions, ft, used instead of `spacing_ft` when given. Default none.
+    pub positions_ft: Option<Vec<f64>>,
+}
+
+impl Default for Ties {
+    fn default() -> Self {
+        Self {
+            spacing_ft: 3.333,
+            strength_lb: 150.0,
+            positions_ft: None,
+        }
+    }
+}
+
+/// Which Mach number the crossflow coefficient table is read at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CrossflowMach {
+    /// The crossflow Mach number |v_n|/a, the way cylinder data are tabulated (default).
+    Normal,
+    /// The node's full Mach number |v|/a, as the paper's notation f(M_inf) suggests.
+    Freestream,
+}
+
+/// The skin-friction coefficient's constant c_A0 in C_A = c_A0 / Re^0.2.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SkinFriction {
+    /// 0.37, as the paper prints it (default).
+    Paper,
+    /// 0.074, Prandtl's turbulent flat plate (0.37 may be the paper's slip).
+    Prandtl,
+}
+
+impl SkinFriction {
+    /// The constant c_A0.
+    pub fn c_a0(self) -> f64 {
+        match self {
+            SkinFriction::Paper => 0.37,
+            SkinFriction::Prandtl => 0.074,
+        }
+    }
+}
+
+/// Aerodynamic laws and their switches.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Aero {
+    /// Aerodynamic loads on the lines and canopy. Default true.
+    pub chain: bool,
+    /// Pilot parachute drag on the bag. Default true.
+    pub pilot: bool,
+    /// Forebody drag. Default true.
+    pub forebody: bool,
+    /// 2-D flat plate drag coefficient: the crossflow coefficient at Mach 0. Default 2.0.
+    pub flat_plate_cd: f64,
+    /// Circular cylinder crossflow drag against Mach (Gowen & Perkins, NACA TN 2960), scaled
+    /// so that its first value becomes `flat_plate_cd`.
+    pub cylinder_cd_vs_mach: Vec<(f64, f64)>,
+    /// Which Mach number reads that table. Default `normal`.
+    pub crossflow_mach: CrossflowMach,
+    /// Apply the drag-crisis factor on the crossflow Reynolds number. Default false.
+    pub reynolds_factor: bool,
+    /// Circular cylinder drag against Reynolds number (the drag crisis), interpolated in
+    /// log10(Re); the factor is this over the Mach table's first value.
+    pub cylinder_cd_vs_reynolds: Vec<(f64, f64)>,
+    /// Skin-friction constant. Default `paper` (0.37).
+    pub skin_friction: SkinFriction,
+}
+
+impl Default for Aero {
+    fn default() -> Self {
+        Self {
+            chain: true,
+            pilot: true,
+            forebody: true,
+            flat_plate_cd: 2.0,
+            cylinder_cd_vs_mach: vec![
+                (0.0, 1.20),
+                (0.4, 1.20),
+                (0.5, 1.25),
+                (0.6, 1.32),
+                (0.7, 1.42),
+                (0.8, 1.55),
+                (0.9, 1.75),
+                (1.0, 2.10),
+                (1.1, 2.00),
+                (1.2, 1.80),
+                (1.4, 1.65),
+                (1.6, 1.55),
+                (1.8, 1.52),
+                (2.0, 1.49),
+                (2.4, 1.42),
+                (2.9, 1.34),
+                (4.0, 1.30),
+            ],
+            crossflow_mach: CrossflowMach::Normal,
+            reynolds_factor: false,
+            cylinder_cd_vs_reynolds: vec![
+                (1e4, 1.15),
+                (3e4, 1.2),
+                (1e5, 1.2),
+                (1.5e5, 1.15),
+                (2e5, 0.9),
+                (2.5e5, 0.6),
+                (3.5e5, 0.32),
+                (4.5e5, 0.2),
+                (7e5, 0.3),
+                (1e6, 0.35),
+                (2e6, 0.45),
+                (3e6, 0.5),
+                (5e6, 0.6),
+                (1e7, 0.65),
+            ],
+            skin_friction: SkinFriction::Paper,
+        }
+    }
+}
+
+/// The time integration scheme.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Integrator {
+    /// One-step explicit Euler, the paper's: positions advance with the old velocities.
+    Euler,
+    /// Semi-implicit (symplectic) Euler: velocities first, positions with the new
+    /// velocities (default).
+    Symplectic,
+}
+
+impl Integrator {
+    /// The largest stable Courant number for the chain's highest mode at damping `b0`
+    /// (MODEL.md section 6); `None` when no step is stable.
+    pub fn courant_limit(self, b0: f64) -> Option<f64> {
+        match self {
+            Integrator::Euler if b0 <= 0.0 => None,
+            Integrator::Euler => Some(2.0 * b0),
+            Integrator::Symplectic => Some((4.0 * b0 * b0 + 1.0).sqrt() - 2.0 * b0),
+        }
+    }
+}
+
+/// Time stepping and recording.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Solver {
+    /// Integration scheme. Default `symplectic`.
+    pub integrator: Integrator,
+    /// Tensile damping constant B0 (1/2 is critical). Default 0.425 (85 % of critical, the
+    /// paper's).
+    pub damping_b0: f64,
+    /// Time step as a fraction of the fastest segment's wave transit time. Default 0.25.
+    pub courant: f64,
+    /// A fixed time step, s, instead of the Courant rule. Default none.
+    pub dt_s: Option<f64>,
+    /// End of the run if canopy stretch is not reached first, s. Default 1.
+    pub t_end_s: f64,
+    /// Spacing of the recorded samples, s (events are recorded too). Default 0.001.
+    pub sample_interval_s: f64,
+}
+
+impl Default for Solver {
+    fn default() -> Self {
+        Self {
+            integrator: Integrator::Symplectic,
+            damping_b0: 0.425,
+            courant: 0.25,
+            dt_s: None,
+            t_end_s: 1.0,
+            sample_interval_s: 0.001,
+        }
+    }
+}

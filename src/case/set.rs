@@ -1,0 +1,101 @@
+//! Overrides by field path (`flight.aoa_deg=12`), the way the command line's `--set` and the
+//! app's sliders change a case.
+
+use super::{validate, Case};
+use crate::error::CaseError;
+use serde_json::Value;
+
+/// The paths the app puts on sliders.
+pub const SLIDER_PATHS: [&str; 4] = [
+    "flight.aoa_deg",
+    "flight.mach",
+    "ties.strength_lb",
+    "pilot.cds_scale",
+];
+
+/// Every settable path of a case, in file order: each struct field that is not itself a
+/// struct (tables and optional lists are set whole).
+pub fn leaf_paths() -> Vec<String> {
+    let mut out = Vec::new();
+    collect(&case_value(&Case::default()), "", &mut out);
+    out
+}
+
+fn collect(v: &Value, prefix: &str, out: &mut Vec<String>) {
+    match v {
+        Value::Object(map) => {
+            for (key, child) in map {
+                let path = if prefix.is_empty() {
+                    key.clone()
+                } else {
+                    format!("{prefix}.{key}")
+                };
+                collect(child, &path, out);
+            }
+        }
+        _ => out.push(prefix.to_string()),
+    }
+}
+
+fn case_value(case: &Case) -> Value {
+    serde_json::to_value(case).expect("a case is plain data and always serializes")
+}
+
+/// Parses a value as JSON, else as RON (tuples for tables), else takes it as a bare word
+/// (an option name such as `euler`).
+fn parse_value(text: &str) -> Value {
+    let text = text.trim();
+    if let Ok(v) = serde_json::from_str::<Value>(text) {
+        return v;
+    }
+    if text == "None" {
+        return Value::Null;
+    }
+    if !text.is_empty() && text.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+        return Value::String(text.to_string());
+    }
+    if let Ok(v) = ron::from_str::<Value>(text) {
+        return v;
+    }
+    Value::String(text.to_string())
+}
+
+/// The case with the field at `path` set to `value_text` (not yet validated: see
+/// [`with_overrides`]).
+pub fn set_path(case: &Case, path: &str, value_text: &str) -> Result<Case, CaseError> {
+    let unknown = || CaseError::UnknownPath {
+        path: path.to_string(),
+        valid: leaf_paths(),
+    };
+    let mut root = case_value(case);
+    let mut slot = &mut root;
+    for key in path.split('.') {
+        slot = match slot {
+            Value::Object(map) => map.get_mut(key).ok_or_else(unknown)?,
+            _ => return Err(unknown()),
+        };
+    }
+    if slot.is_object() {
+        return Err(unknown());
+    }
+    *slot = parse_value(value_text);
+    let bad = |message: String| CaseError::BadValue {
+        path: path.to_string(),
+        value: value_text.to_string(),
+        message,
+    };
+    serde_json::from_value(root).map_err(|e| bad(e.to_string()))
+}
+
+/// The case with every `(path, value)` override applied in order, then validated.
+pub fn with_overrides<'a>(
+    case: &Case,
+    overrides: impl IntoIterator<Item = (&'a str, &'a str)>,
+) -> Result<Case, CaseError> {
+    let mut out = case.clone();
+    for (path, value) in overrides {
+        out = set_path(&out, path, value)?;
+    }
+    validate(&out)?;
+    Ok(out)
+}

@@ -1,0 +1,53 @@
+//! The sampled time history as CSV.
+
+use linesail::{Outcome, Timeline};
+use std::io::{self, Write};
+
+fn num(w: &mut impl Write, v: Option<f64>) -> io::Result<()> {
+    match v {
+        Some(x) => write!(w, ",{x}"),
+        None => write!(w, ","),
+    }
+}
+
+/// Writes one row per sample: time, separation, riser tension, sail measures, deployed
+/// count, forebody, bag and every chain node's position (blank until deployed), ft.
+pub fn write_csv(w: &mut impl Write, out: &Outcome, nodes: usize) -> io::Result<()> {
+    write!(
+        w,
+        "t_s,separation_ft,separation_speed_ft_s,riser_tension_lb,bow,overshoot_ft,deployed,forebody_x_ft,forebody_y_ft,bag_x_ft,bag_y_ft"
+    )?;
+    for j in 1..=nodes {
+        write!(w, ",n{j}_x_ft,n{j}_y_ft")?;
+    }
+    writeln!(w)?;
+    write_rows(w, &out.timeline, nodes)
+}
+
+fn write_rows(w: &mut impl Write, tl: &Timeline, nodes: usize) -> io::Result<()> {
+    for s in &tl.samples {
+        write!(
+            w,
+            "{},{},{},{}",
+            s.t_s,
+            s.separation_ft,
+            s.separation_speed_ft_s,
+            s.riser_tension_lb()
+        )?;
+        num(w, s.bow)?;
+        num(w, s.overshoot_ft)?;
+        write!(
+            w,
+            ",{},{},{},{},{}",
+            s.deployed, s.forebody_pos.x, s.forebody_pos.y, s.bag_pos.x, s.bag_pos.y
+        )?;
+        for j in 0..nodes {
+            match s.nodes.get(j) {
+                Some(p) => write!(w, ",{},{}", p.x, p.y)?,
+                None => write!(w, ",,")?,
+            }
+        }
+        writeln!(w)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,202 @@
+//! The `linesail` command line.
+
+mod atomic;
+mod csv;
+mod load;
+mod report;
+mod study;
+
+use anyhow::Result;
+use clap::{Args, Parser, Subcommand};
+use linesail::case;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Lines-first parachute deployment and line-sail simulation (ft, lb, slug, s).
+#[derive(Parser, Debug)]
+#[command(name = "linesail", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// A case and its overrides, shared by every command that runs one.
+#[derive(Args, Debug, Clone)]
+pub struct CaseArgs {
+    /// A built-in case name (see `linesail cases`) or a path to a RON case file.
+    pub case: String,
+    /// Override a field: PATH=VALUE, for example flight.aoa_deg=12 or
+    /// solver.integrator=euler. Repeatable; an unknown PATH lists the valid ones.
+    #[arg(long = "set", value_name = "PATH=VALUE", value_parser = load::parse_set)]
+    pub set: Vec<(String, String)>,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// List the built-in cases.
+    Cases,
+    /// Print the resolved case, every default filled in (JSON, or RON with --ron).
+    Case {
+        #[command(flatten)]
+        case: CaseArgs,
+        /// Print RON instead of JSON.
+        #[arg(long)]
+        ron: bool,
+    },
+    /// Run a case and print its summary.
+    Run {
+        #[command(flatten)]
+        case: CaseArgs,
+        /// Print the summary as one JSON object.
+        #[arg(long)]
+        json: bool,
+        /// Also list every event (readable output only).
+        #[arg(long)]
+        events: bool,
+        /// Write the sampled time history to this CSV file.
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+    },
+    /// Rerun a case with the node counts doubled and quadrupled and the time step halved,
+    /// and show how each summary figure moves.
+    Converge {
+        #[command(flatten)]
+        case: CaseArgs,
+        /// Print the study as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Run a case once per value of one field and tabulate the summary figures.
+    Sweep {
+        #[command(flatten)]
+        case: CaseArgs,
+        /// PATH=START:STOP:COUNT (evenly spaced, ends included) or PATH=A,B,C.
+        #[arg(long = "vary", value_name = "PATH=VALUES", value_parser = load::parse_set)]
+        vary: (String, String),
+        /// Print the sweep as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// A failure, and the exit status it maps to.
+pub enum Failure {
+    /// Bad input or usage: exit 2.
+    Input(anyhow::Error),
+    /// The run itself failed: exit 1.
+    Run(anyhow::Error),
+}
+
+impl Failure {
+    fn input(e: impl Into<anyhow::Error>) -> Self {
+        Failure::Input(e.into())
+    }
+}
+
+/// Maps a library error to its exit class.
+pub fn classify(e: linesail::Error) -> Failure {
+    match e {
+        linesail::Error::Case(c) => Failure::Input(c.into()),
+        linesail::Error::Sim(s) => Failure::Run(s.into()),
+    }
+}
+
+/// Runs the command line; returns the process exit status.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        None => {
+            use clap::CommandFactory;
+            let _ = Cli::command().print_help();
+            Ok(())
+        }
+        Some(cmd) => dispatch(cmd),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Input(e)) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Run(e)) => {
+            eprintln!("run failed: {e:#}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn dispatch(cmd: Command) -> Result<(), Failure> {
+    match cmd {
+        Command::Cases => {
+            for b in case::BUILTIN {
+                println!("{:<14} {}", b.name, b.title);
+            }
+            Ok(())
+        }
+        Command::Case { case, ron } => {
+            let c = load::load_case(&case.case, &case.set).map_err(Failure::input)?;
+            if ron {
+                print!("{}", case::to_ron(&c));
+            } else {
+                println!("{}", case::to_json(&c));
+            }
+            Ok(())
+        }
+        Command::Run {
+            case,
+            json,
+            events,
+            csv,
+        } => run(&case, json, events, csv),
+        Command::Converge { case, json } => study::converge(&case, json),
+        Command::Sweep { case, vary, json } => study::sweep(&case, &vary, json),
+    }
+}
+
+fn run(args: &CaseArgs, json: bool, events: bool, csv: Option<PathBuf>) -> Result<(), Failure> {
+    let c = load::load_case(&args.case, &args.set).map_err(Failure::input)?;
+    // Check the CSV's folder before spending the run.
+    if let Some(path) = &csv {
+        check_writable(path).map_err(Failure::Input)?;
+    }
+    let out = linesail::run(&c).map_err(classify)?;
+    if let Some(path) = &csv {
+        let nodes = out.summary.line_nodes + out.summary.canopy_nodes;
+        atomic::write_atomic_with(path, |w| csv::write_csv(w, &out, nodes))
+            .map_err(Failure::Input)?;
+    }
+    if json {
+        let r = report::RunReport {
+            case: &c.name,
+            summary: &out.summary,
+        };
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&r).expect("a summary always serializes")
+        );
+    } else {
+        print!("{}", report::summary_table(&c, &out.summary));
+        if events {
+            print!("{}", report::events_table(&out.summary));
+        }
+    }
+    Ok(())
+}
+
+fn check_writable(path: &std::path::Path) -> Result<()> {
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => std::path::Path::new("."),
+    };
+    if !dir.is_dir() {
+        anyhow::bail!(
+            "cannot write {}: no folder {}",
+            path.display(),
+            dir.display()
+        );
+    }
+    if path.is_dir() {
+        anyhow::bail!("cannot write {}: it is a folder", path.display());
+    }
+    Ok(())
+}

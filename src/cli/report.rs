@@ -1,0 +1,130 @@
+//! The readable and JSON forms of a run's summary.
+
+use linesail::sim::{End, EventKind, Summary};
+use linesail::Case;
+use serde::Serialize;
+use std::fmt::Write;
+
+/// What `linesail run --json` prints.
+#[derive(Serialize)]
+pub struct RunReport<'a> {
+    pub case: &'a str,
+    #[serde(flatten)]
+    pub summary: &'a Summary,
+}
+
+fn opt(v: Option<f64>, digits: usize, unit: &str) -> String {
+    v.map_or_else(
+        || "not reached".to_string(),
+        |x| format!("{x:.digits$} {unit}"),
+    )
+}
+
+/// The summary as an aligned table.
+pub fn summary_table(case: &Case, s: &Summary) -> String {
+    let mut o = String::new();
+    let _ = writeln!(o, "{}", case.name);
+    let _ = writeln!(
+        o,
+        "  {} line + {} canopy nodes, dt {:.3e} s (courant {:.3}), {} steps, {:?} integration",
+        s.line_nodes, s.canopy_nodes, s.dt_s, s.courant, s.steps, case.solver.integrator
+    );
+    let row = |o: &mut String, k: &str, v: String| {
+        let _ = writeln!(o, "  {k:<24} {v}");
+    };
+    row(
+        &mut o,
+        "line stretch",
+        format!(
+            "{}{}",
+            opt(s.line_stretch_s, 4, "s"),
+            s.bag_speed_at_line_stretch_ft_s
+                .map_or(String::new(), |v| format!(
+                    "   bag {v:.1} ft/s from forebody"
+                ))
+        ),
+    );
+    row(
+        &mut o,
+        "lines taut (canopy out)",
+        opt(s.lines_taut_s, 4, "s"),
+    );
+    row(
+        &mut o,
+        "canopy stretch",
+        format!(
+            "{}{}",
+            opt(s.canopy_stretch_s, 4, "s"),
+            s.bag_speed_at_canopy_stretch_ft_s
+                .map_or(String::new(), |v| format!(
+                    "   bag {v:.1} ft/s from forebody"
+                ))
+        ),
+    );
+    row(&mut o, "canopy phase", opt(s.canopy_phase_s, 4, "s"));
+    row(
+        &mut o,
+        "peak riser tension",
+        format!(
+            "{:.0} lb at {:.4} s",
+            s.peak_riser_tension_lb, s.peak_riser_tension_t_s
+        ),
+    );
+    let at = |t: Option<f64>| t.map_or(String::new(), |t| format!(" at {t:.4} s"));
+    row(
+        &mut o,
+        "max bow (before l.s.)",
+        s.max_bow.map_or("none".into(), |b| {
+            format!("{b:.3} s_L{}", at(s.max_bow_t_s))
+        }),
+    );
+    row(
+        &mut o,
+        "max overshoot",
+        s.max_overshoot_ft.map_or("none".into(), |b| {
+            format!(
+                "{b:.2} ft{}   {}",
+                at(s.max_overshoot_t_s),
+                if s.line_sail {
+                    format!(
+                        "LINE SAIL: past the bag by more than one segment ({:.2} ft)",
+                        s.line_segment_ft
+                    )
+                } else {
+                    format!(
+                        "no line sail (threshold one segment, {:.2} ft)",
+                        s.line_segment_ft
+                    )
+                }
+            )
+        }),
+    );
+    row(&mut o, "tie breaks", s.tie_breaks.to_string());
+    if s.end == End::TEnd {
+        let _ = writeln!(
+            o,
+            "  the run reached t_end = {} s before canopy stretch",
+            case.solver.t_end_s
+        );
+    }
+    o
+}
+
+/// The events as lines, for `--events`.
+pub fn events_table(s: &Summary) -> String {
+    let mut o = String::from("  t_s        event           node   tension_lb\n");
+    for e in &s.events {
+        let kind = match e.kind {
+            EventKind::Deploy => "deploy".to_string(),
+            EventKind::TieBreak { tie_lb } => format!("tie break {tie_lb:.0}"),
+            EventKind::LineStretch => "LINE STRETCH".into(),
+            EventKind::CanopyStretch => "CANOPY STRETCH".into(),
+        };
+        let _ = writeln!(
+            o,
+            "  {:<10.5} {kind:<15} {:>4}   {:.1}",
+            e.t_s, e.node, e.tension_lb
+        );
+    }
+    o
+}

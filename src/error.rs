@@ -1,0 +1,78 @@
+//! The library's two error kinds: a case that cannot be run, and a run that broke down.
+
+use std::fmt;
+
+/// A case that cannot be built or run: bad syntax, a value out of range, a bad override.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CaseError {
+    /// The RON text does not parse, or names a field that does not exist.
+    #[error("{source_name}:{line}:{col}: {message}")]
+    Syntax {
+        source_name: String,
+        line: usize,
+        col: usize,
+        message: String,
+    },
+    /// A value is out of its allowed range.
+    #[error("{field}: {message}")]
+    Invalid { field: String, message: String },
+    /// A `--set` path that names no field.
+    #[error("unknown field path `{path}`; the valid paths are:\n  {}", valid.join("\n  "))]
+    UnknownPath { path: String, valid: Vec<String> },
+    /// A `--set` value of the wrong type for its field.
+    #[error("{path}={value}: {message}")]
+    BadValue {
+        path: String,
+        value: String,
+        message: String,
+    },
+    /// A case name that is neither built in nor a file.
+    #[error("no case `{name}`: not a file, and not a built-in case ({})", known.join(", "))]
+    UnknownCase { name: String, known: Vec<String> },
+}
+
+impl CaseError {
+    pub(crate) fn invalid(field: impl Into<String>, message: impl Into<String>) -> Self {
+        CaseError::Invalid {
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+}
+
+/// Which body of the model an error is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Body {
+    Forebody,
+    /// Chain node j (1..=M).
+    Node(usize),
+    Bag,
+}
+
+impl fmt::Display for Body {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Body::Forebody => write!(f, "the forebody (node 0)"),
+            Body::Node(j) => write!(f, "node {j}"),
+            Body::Bag => write!(f, "the bag"),
+        }
+    }
+}
+
+/// A run that broke down.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimError {
+    /// The state became NaN or infinite: the step is too large for this case, or the
+    /// inputs drive the model out of its range.
+    #[error("the state of {body} became non-finite at t = {time_s:.6} s (time step {dt_s:.3e} s); try a smaller solver.courant or solver.dt_s")]
+    NonFinite { time_s: f64, body: Body, dt_s: f64 },
+}
+
+/// Either kind, for callers that do both.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    #[error(transparent)]
+    Case(#[from] CaseError),
+    #[error(transparent)]
+    Sim(#[from] SimError),
+}

@@ -1,0 +1,284 @@
+//! The model's constants, derived once from a case: node masses, segment stiffness and
+//! damping, aerodynamic factors, the air, tie thresholds and the time step.
+
+pub mod aero;
+pub mod tension;
+pub mod ties;
+
+use crate::atmosphere::{self, Air};
+use crate::case::{validate, Case};
+use crate::error::CaseError;
+use crate::table::{Axis, Table};
+use crate::units::{rad, slug_from_lb, G0_FT_S2};
+use aero::Crossflow;
+use glam::DVec2;
+use tension::Elastic;
+
+/// Tie positions within this distance of a node count as on it, ft.
+pub const ON_NODE_FT: f64 = 1e-9;
+/// A segment shorter than this takes the direction of the one before it, ft.
+pub const SHORT_SEGMENT_FT: f64 = 1e-9;
+/// Most time steps one run may take.
+pub const MAX_STEPS: u64 = 2_000_000_000;
+
+/// Line or canopy: what a segment is made of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SegmentClass {
+    Line,
+    Canopy,
+}
+
+/// Everything that differs between line and canopy segments.
+#[derive(Debug, Clone)]
+pub struct ClassConstants {
+    pub elastic: Elastic,
+    /// Mass per foot of the whole bundle, slug/ft.
+    pub lambda_slug_ft: f64,
+    /// Width of one strip, ft (line width, or the canopy bundle's width).
+    pub width_ft: f64,
+    /// Number of strips: N for lines, 1 for the canopy.
+    pub count: f64,
+    /// N K_T K_LG for lines, 1 for the canopy.
+    pub normal_multiplier: f64,
+    /// Bag friction while a segment of this class pays out, lb.
+    pub bag_friction_lb: f64,
+    /// Crossflow normal force on.
+    pub normal_force: bool,
+    /// Skin friction on.
+    pub skin_friction: bool,
+}
+
+/// The derived constants of one case. Built by [`Model::new`]; read-only during a run.
+#[derive(Debug, Clone)]
+pub struct Model {
+    /// Line segments n_L (the skirt is node n_L).
+    pub n_lines: usize,
+    /// Canopy segments n_C.
+    pub n_canopy: usize,
+    /// Chain nodes M = n_L + n_C (the vent is node M).
+    pub m: usize,
+    pub line: ClassConstants,
+    pub canopy: ClassConstants,
+    /// Line length s_L, ft.
+    pub line_length_ft: f64,
+    /// Mass of chain node j, slug, for j = 1..M-1 (index 0 and M hold 0).
+    pub node_mass_slug: Vec<f64>,
+    /// Forebody mass, slug.
+    pub forebody_mass_slug: f64,
+    pub forebody_fixed: bool,
+    /// Forebody drag area, ft^2 (0 with forebody aero off).
+    pub forebody_cds_ft2: f64,
+    /// Bag and pilot parachute mass without packed material, slug.
+    pub bag_mass_slug: f64,
+    /// Mass of all chain material, slug.
+    pub chain_mass_slug: f64,
+    /// Tension that must be exceeded before chain node j leaves the bag, lb (0..=M).
+    pub tie_threshold_lb: Vec<f64>,
+    pub air: Air,
+    /// Initial forebody velocity, ft/s.
+    pub v0: DVec2,
+    /// Unit deployment direction, aft along the forebody axis.
+    pub deploy_dir: DVec2,
+    /// Gravity, ft/s^2.
+    pub gravity: DVec2,
+    pub chain_aero: bool,
+    pub crossflow: Crossflow,
+    /// Skin-friction coefficient C_A.
+    pub c_a: f64,
+    /// Bag diameter for the crossflow Reynolds number, ft.
+    pub bag_diameter_ft: f64,
+    /// Pilot drag area against Mach, ft^2, times its scale; `None` with pilot aero off.
+    pub pilot_cds: Option<(Table, f64)>,
+    /// Ejection speed, ft/s.
+    pub ejection_speed_ft_s: f64,
+    /// Extraction stroke, ft.
+    pub extraction_stroke_ft: f64,
+    /// Time step, s.
+    pub dt_s: f64,
+    /// The time step over the fastest segment's wave transit time.
+    pub courant: f64,
+    /// Steps to reach t_end.
+    pub max_steps: u64,
+    /// Sample spacing, s.
+    pub sample_interval_s: f64,
+    pub integrator: crate::case::Integrator,
+}
+
+impl Model {
+    /// Derives the model of a case, validating it first.
+    pub fn new(case: &Case) -> Result<Self, CaseError> {
+        validate(case)?;
+        let b0 = case.solver.damping_b0;
+        let n_lines = case.lines.nodes as usize;
+        let n_canopy = case.canopy.nodes as usize;
+        let m = n_lines + n_canopy;
+        let air = atmosphere::at_altitude_ft(case.flight.altitude_ft);
+        let chain_aero = case.aero.chain;
+
+        let l = &case.lines;
+        let count = f64::from(l.count);
+        let lambda_l = slug_from_lb(l.weight_lb_per_ft) * count;
+        let s0_l = l.length_ft / n_lines as f64;
+        let line = ClassConstants {
+            elastic: Elastic::new(
+                count * l.rated_strength_lb / l.break_strain,
+                lambda_l,
+                s0_l,
+                b0,
+            ),
+            lambda_slug_ft: lambda_l,
+            width_ft: l.width_ft,
+            count,
+            normal_multiplier: count * aero::twist_factor(l.count) * aero::group_factor(l.count),
+            bag_friction_lb: l.bag_friction_lb,
+            normal_force: true,
+            skin_friction: true,
+        };
+        let c = &case.canopy;
+        let lambda_c = slug_from_lb(c.weight_lb) / c.length_ft;
+        let s0_c = c.length_ft / n_canopy as f64;
+        let canopy = ClassConstants {
+            elastic: Elastic::new(c.total_strength_lb / c.break_strain, lambda_c, s0_c, b0),
+            lambda_slug_ft: lambda_c,
+            width_ft: c.bundle_width_ft,
+            count: 1.0,
+            normal_multiplier: 1.0,
+            bag_friction_lb: c.bag_friction_lb,
+            normal_force: c.normal_force,
+            skin_friction: c.skin_friction,
+        };
+
+        let seg_mass = |i: usize| {
+            let k = if i < n_lines { &line } else { &canopy };
+            k.lambda_slug_ft * k.elastic.s0_ft
+        };
+        let mut node_mass_slug = vec![0.0; m + 1];
+        for (j, mass) in node_mass_slug.iter_mut().enumerate().take(m).skip(1) {
+            *mass = seg_mass(j);
+        }
+        node_mass_slug[1] += seg_mass(0);
+        let chain_mass_slug = (0..m).map(seg_mass).sum();
+
+        let min_transit = line.elastic.transit_s().min(canopy.elastic.transit_s());
+        let limit = case
+            .solver
+            .integrator
+            .courant_limit(b0)
+            .expect("validated: a stable integrator");
+        let (dt_s, courant) = match case.solver.dt_s {
+            None => (case.solver.courant * min_transit, case.solver.courant),
+            Some(dt) => {
+                let courant = dt / min_transit;
+                if courant > limit {
+                    return Err(CaseError::invalid(
+                        "solver.dt_s",
+                        format!(
+                            "{dt:e} s is courant {courant:.4} for this chain (wave transit {min_transit:.3e} s); {:?} integration at damping_b0 = {b0} is stable up to courant {limit:.4}, so dt_s <= {:.3e}",
+                            case.solver.integrator,
+                            limit * min_transit
+                        ),
+                    ));
+                }
+                (dt, courant)
+            }
+        };
+        let steps = (case.solver.t_end_s / dt_s * (1.0 - 1e-12)).ceil();
+        if steps > MAX_STEPS as f64 {
+            return Err(CaseError::invalid(
+                "solver.t_end_s",
+                format!("needs {steps:e} steps of {dt_s:e} s; at most {MAX_STEPS} are allowed"),
+            ));
+        }
+
+        let alpha = rad(case.flight.aoa_deg);
+        let speed = if case.forebody.fixed {
+            0.0
+        } else {
+            case.flight.mach * air.a_ft_s
+        };
+        let pilot_cds = case.aero.pilot.then(|| {
+            (
+                Table::new(&case.pilot.cds_ft2_vs_mach, Axis::Linear)
+                    .expect("validated: pilot table"),
+                case.pilot.cds_scale,
+            )
+        });
+
+        Ok(Self {
+            n_lines,
+            n_canopy,
+            m,
+            c_a: aero::skin_friction_coefficient(
+                case.aero.skin_friction.c_a0(),
+                air.rho_slug_ft3,
+                air.a_ft_s,
+                l.length_ft,
+                air.mu_slug_ft_s,
+            ),
+            line,
+            canopy,
+            line_length_ft: l.length_ft,
+            node_mass_slug,
+            forebody_mass_slug: slug_from_lb(case.forebody.weight_lb),
+            forebody_fixed: case.forebody.fixed,
+            forebody_cds_ft2: if case.aero.forebody {
+                case.forebody.cds_ft2
+            } else {
+                0.0
+            },
+            bag_mass_slug: slug_from_lb(case.bag.weight_lb),
+            chain_mass_slug,
+            tie_threshold_lb: ties::tie_thresholds(&case.ties, l.length_ft, n_lines, m),
+            air,
+            v0: DVec2::new(speed, 0.0),
+            deploy_dir: DVec2::new(-alpha.cos(), -alpha.sin()),
+            gravity: if case.flight.gravity {
+                DVec2::new(0.0, -G0_FT_S2)
+            } else {
+                DVec2::ZERO
+            },
+            chain_aero,
+            crossflow: Crossflow::new(&case.aero),
+            bag_diameter_ft: case.bag.diameter_ft,
+            pilot_cds,
+            ejection_speed_ft_s: case.bag.ejection_speed_ft_s,
+            extraction_stroke_ft: case.bag.extraction_stroke_ft,
+            dt_s,
+            courant,
+            max_steps: steps as u64,
+            sample_interval_s: case.solver.sample_interval_s,
+            integrator: case.solver.integrator,
+        })
+    }
+
+    /// The class of segment i (0..M-1).
+    #[inline]
+    pub fn class_of(&self, segment: usize) -> SegmentClass {
+        if segment < self.n_lines {
+            SegmentClass::Line
+        } else {
+            SegmentClass::Canopy
+        }
+    }
+
+    /// The constants of segment i's class.
+    #[inline]
+    pub fn constants(&self, segment: usize) -> &ClassConstants {
+        match self.class_of(segment) {
+            SegmentClass::Line => &self.line,
+            SegmentClass::Canopy => &self.canopy,
+        }
+    }
+
+    /// Pilot drag area at Mach `mach`, ft^2.
+    pub fn pilot_cds_ft2(&self, mach: f64) -> f64 {
+        self.pilot_cds
+            .as_ref()
+            .map_or(0.0, |(t, scale)| t.eval(mach) * scale)
+    }
+
+    /// Unstretched line segment length s0_L, ft.
+    pub fn line_segment_ft(&self) -> f64 {
+        self.line.elastic.s0_ft
+    }
+}

@@ -1,0 +1,13 @@
+//! Time integration of the model and the recorded run.
+
+pub mod measures;
+pub mod run;
+pub mod simulation;
+pub mod state;
+pub mod timeline;
+
+pub use measures::Measures;
+pub use run::{run, End, Outcome, Run, Summary};
+pub use simulation::{Deployment, Simulation};
+pub use state::State;
+pub use timeline::{Event, EventKind, Sample, Timeline};

@@ -1,0 +1,345 @@
+//! A recorded run: steps a [`Simulation`] to its end, samples it into a [`Timeline`] and
+//! keeps the figures a report needs.
+
+use super::measures::{measure, Measures};
+use super::simulation::{Deployment, Simulation};
+use super::timeline::{Event, EventKind, Sample, Timeline};
+use crate::case::Case;
+use crate::error::{CaseError, Error, SimError};
+use serde::Serialize;
+
+/// Why a run stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum End {
+    /// The vent left the bag.
+    CanopyStretch,
+    /// `solver.t_end_s` came first.
+    TEnd,
+}
+
+/// The figures of a finished run (MODEL.md section 7).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    /// Time of line stretch, s (`None` if not reached).
+    pub line_stretch_s: Option<f64>,
+    /// Time the first canopy node (n_L + 1) left the bag, s: the lines are taut enough to
+    /// pull on the canopy. With line sail this comes well after `line_stretch_s`, because
+    /// sailing lines pull themselves out of the bag before they are stretched.
+    pub lines_taut_s: Option<f64>,
+    /// Time of canopy stretch, s (`None` if not reached).
+    pub canopy_stretch_s: Option<f64>,
+    /// Canopy stretch minus line stretch, s.
+    pub canopy_phase_s: Option<f64>,
+    /// How the run ended.
+    pub end: End,
+    /// Peak riser (segment 0) tension before canopy stretch, lb, and when, s.
+    pub peak_riser_tension_lb: f64,
+    pub peak_riser_tension_t_s: f64,
+    /// Peak tension of each segment 0..M-1, lb.
+    pub peak_tension_lb: Vec<f64>,
+    /// Largest bow (over s_L) before line stretch, and when, s.
+    pub max_bow: Option<f64>,
+    pub max_bow_t_s: Option<f64>,
+    /// Largest overshoot past the bag before line stretch, ft, and when, s.
+    pub max_overshoot_ft: Option<f64>,
+    pub max_overshoot_t_s: Option<f64>,
+    /// The overshoot exceeded one line segment: the lines looped past the bag.
+    pub line_sail: bool,
+    /// One line segment s0_L, ft: the line-sail threshold.
+    pub line_segment_ft: f64,
+    /// Bag speed relative to the forebody at line stretch and canopy stretch, ft/s.
+    pub bag_speed_at_line_stretch_ft_s: Option<f64>,
+    pub bag_speed_at_canopy_stretch_ft_s: Option<f64>,
+    /// Separation speed along the chord at both events, ft/s.
+    pub separation_speed_at_line_stretch_ft_s: Option<f64>,
+    pub separation_speed_at_canopy_stretch_ft_s: Option<f64>,
+    /// Time step, s, and its Courant number.
+    pub dt_s: f64,
+    pub courant: f64,
+    /// Steps taken.
+    pub steps: u64,
+    /// Line and canopy segment counts.
+    pub line_nodes: usize,
+    pub canopy_nodes: usize,
+    /// Number of tie breaks.
+    pub tie_breaks: usize,
+    /// Every event.
+    pub events: Vec<Event>,
+}
+
+/// What a run keeps between steps besides the timeline.
+#[derive(Debug, Clone)]
+struct Tracker {
+    peak_riser: (f64, f64),
+    peak_tension: Vec<f64>,
+    max_bow: Option<(f64, f64)>,
+    max_overshoot: Option<(f64, f64)>,
+    line_stretch: Option<(f64, f64, f64)>,
+    lines_taut: Option<f64>,
+    canopy_stretch: Option<(f64, f64, f64)>,
+    next_mark: u64,
+}
+
+/// A run in progress. Advance it in chunks with [`Run::advance`] (a thread or a frame budget
+/// decides how many steps), read the timeline as it grows, and take the summary at the end.
+#[derive(Debug, Clone)]
+pub struct Run {
+    case: Case,
+    sim: Simulation,
+    timeline: Timeline,
+    tracker: Tracker,
+}
+
+/// A finished run.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    pub case: Case,
+    pub timeline: Timeline,
+    pub summary: Summary,
+}
+
+/// Runs a case start to end.
+///
+/// ```
+/// let case = linesail::case::builtin("ground").unwrap();
+/// let out = linesail::run(&case).unwrap();
+/// assert!(out.summary.canopy_stretch_s.is_some());
+/// println!("line stretch at {:.3} s", out.summary.line_stretch_s.unwrap());
+/// ```
+pub fn run(case: &Case) -> Result<Outcome, Error> {
+    let mut r = Run::new(case)?;
+    while !r.is_finished() {
+        r.advance(u64::MAX)?;
+    }
+    Ok(r.into_outcome())
+}
+
+impl Run {
+    /// A run of `case` at t = 0 with its first sample recorded.
+    pub fn new(case: &Case) -> Result<Self, CaseError> {
+        let sim = Simulation::new(case)?;
+        let segments = sim.model().m;
+        let mut r = Self {
+            case: case.clone(),
+            sim,
+            timeline: Timeline::default(),
+            tracker: Tracker {
+                peak_riser: (0.0, 0.0),
+                peak_tension: vec![0.0; segments],
+                max_bow: None,
+                max_overshoot: None,
+                line_stretch: None,
+                lines_taut: None,
+                canopy_stretch: None,
+                next_mark: 1,
+            },
+        };
+        let m = r.measures();
+        r.record(&m);
+        Ok(r)
+    }
+
+    /// The case being run.
+    pub fn case(&self) -> &Case {
+        &self.case
+    }
+
+    /// The simulation being stepped.
+    pub fn simulation(&self) -> &Simulation {
+        &self.sim
+    }
+
+    /// The timeline recorded so far.
+    pub fn timeline(&self) -> &Timeline {
+        &self.timeline
+    }
+
+    /// Whether the run has ended.
+    pub fn is_finished(&self) -> bool {
+        self.sim.is_finished()
+    }
+
+    /// Fraction of the way to t_end (a run may end sooner at canopy stretch).
+    pub fn progress(&self) -> f64 {
+        self.sim.state().step as f64 / self.sim.model().max_steps as f64
+    }
+
+    /// Takes up to `max_steps` steps; returns how many were taken.
+    pub fn advance(&mut self, max_steps: u64) -> Result<u64, SimError> {
+        let mut n = 0;
+        while n < max_steps && !self.sim.is_finished() {
+            let dep = self.sim.step()?;
+            n += 1;
+            self.after_step(dep);
+        }
+        Ok(n)
+    }
+
+    fn measures(&self) -> Measures {
+        let st = self.sim.state();
+        let model = self.sim.model();
+        measure(
+            (st.forebody_pos(), st.forebody_vel()),
+            (st.bag_pos, st.bag_vel),
+            st.deployed_nodes(),
+            model.n_lines,
+            model.line_length_ft,
+            model.deploy_dir,
+        )
+    }
+
+    fn after_step(&mut self, dep: Option<Deployment>) {
+        let t = self.sim.state().t_s;
+        let model = self.sim.model();
+        let (n_lines, m, interval) = (model.n_lines, model.m, model.sample_interval_s);
+        let tensions = self.sim.tensions();
+        let tr = &mut self.tracker;
+        if self.sim.state().deployed < m || dep.is_some() {
+            if tensions[0] > tr.peak_riser.0 {
+                tr.peak_riser = (tensions[0], t);
+            }
+            for (peak, &ti) in tr.peak_tension.iter_mut().zip(tensions) {
+                *peak = peak.max(ti);
+            }
+        }
+        let before_line_stretch = tr.line_stretch.is_none();
+        let mut event = false;
+        if let Some(d) = dep {
+            event = true;
+            let ev = |kind| Event {
+                t_s: t,
+                kind,
+                node: d.node,
+                tension_lb: d.tension_lb,
+            };
+            self.timeline.events.push(ev(EventKind::Deploy));
+            if let Some(tie_lb) = d.tie_lb {
+                self.timeline
+                    .events
+                    .push(ev(EventKind::TieBreak { tie_lb }));
+            }
+            if d.node == n_lines {
+                self.timeline.events.push(ev(EventKind::LineStretch));
+            }
+            if d.node == m {
+                self.timeline.events.push(ev(EventKind::CanopyStretch));
+            }
+        }
+        let mark_t = self.tracker.next_mark as f64 * interval;
+        let sample_due = t >= mark_t - 1e-9 * self.sim.model().dt_s;
+        let finished = self.sim.is_finished();
+        // The sail measures are tracked every step until line stretch, and at samples after.
+        if !(before_line_stretch || sample_due || event || finished) {
+            return;
+        }
+        let ms = self.measures();
+        let tr = &mut self.tracker;
+        if before_line_stretch {
+            if let Some(b) = ms.bow {
+                if tr.max_bow.is_none_or(|(mb, _)| b > mb) {
+                    tr.max_bow = Some((b, t));
+                }
+            }
+            if let Some(o) = ms.overshoot_ft {
+                if tr.max_overshoot.is_none_or(|(mo, _)| o > mo) {
+                    tr.max_overshoot = Some((o, t));
+                }
+            }
+        }
+        if let Some(d) = dep {
+            let st = self.sim.state();
+            let rel = (st.bag_vel - st.forebody_vel()).length();
+            let at = Some((t, rel, ms.separation_speed_ft_s));
+            if d.node == n_lines {
+                tr.line_stretch = at;
+            }
+            if d.node == n_lines + 1 {
+                tr.lines_taut = Some(t);
+            }
+            if d.node == m {
+                tr.canopy_stretch = at;
+            }
+        }
+        if sample_due || event || finished {
+            if sample_due {
+                tr.next_mark = (t / interval + 1e-9).floor() as u64 + 1;
+            }
+            self.record(&ms);
+        }
+    }
+
+    fn record(&mut self, ms: &Measures) {
+        let st = self.sim.state();
+        self.timeline.samples.push(Sample {
+            t_s: st.t_s,
+            deployed: st.deployed,
+            forebody_pos: st.forebody_pos(),
+            forebody_vel: st.forebody_vel(),
+            bag_pos: st.bag_pos,
+            bag_vel: st.bag_vel,
+            bag_mass_slug: st.bag_mass_slug,
+            nodes: st.deployed_nodes().to_vec(),
+            tensions_lb: self.sim.tensions().to_vec(),
+            separation_ft: ms.separation_ft,
+            separation_speed_ft_s: ms.separation_speed_ft_s,
+            bow: ms.bow,
+            overshoot_ft: ms.overshoot_ft,
+        });
+    }
+
+    /// The summary of the run so far (final once [`Run::is_finished`]).
+    pub fn summary(&self) -> Summary {
+        let tr = &self.tracker;
+        let model = self.sim.model();
+        let line = tr.line_stretch;
+        let canopy = tr.canopy_stretch;
+        let s0 = model.line_segment_ft();
+        Summary {
+            line_stretch_s: line.map(|x| x.0),
+            lines_taut_s: tr.lines_taut,
+            canopy_stretch_s: canopy.map(|x| x.0),
+            canopy_phase_s: line.zip(canopy).map(|(l, c)| c.0 - l.0),
+            end: if self.sim.canopy_stretched() {
+                End::CanopyStretch
+            } else {
+                End::TEnd
+            },
+            peak_riser_tension_lb: tr.peak_riser.0,
+            peak_riser_tension_t_s: tr.peak_riser.1,
+            peak_tension_lb: tr.peak_tension.clone(),
+            max_bow: tr.max_bow.map(|x| x.0),
+            max_bow_t_s: tr.max_bow.map(|x| x.1),
+            max_overshoot_ft: tr.max_overshoot.map(|x| x.0),
+            max_overshoot_t_s: tr.max_overshoot.map(|x| x.1),
+            line_sail: tr.max_overshoot.is_some_and(|x| x.0 > s0),
+            line_segment_ft: s0,
+            bag_speed_at_line_stretch_ft_s: line.map(|x| x.1),
+            bag_speed_at_canopy_stretch_ft_s: canopy.map(|x| x.1),
+            separation_speed_at_line_stretch_ft_s: line.map(|x| x.2),
+            separation_speed_at_canopy_stretch_ft_s: canopy.map(|x| x.2),
+            dt_s: model.dt_s,
+            courant: model.courant,
+            steps: self.sim.state().step,
+            line_nodes: model.n_lines,
+            canopy_nodes: model.n_canopy,
+            tie_breaks: self
+                .timeline
+                .events
+                .iter()
+                .filter(|e| matches!(e.kind, EventKind::TieBreak { .. }))
+                .count(),
+            events: self.timeline.events.clone(),
+        }
+    }
+
+    /// The finished run's case, timeline and summary.
+    pub fn into_outcome(self) -> Outcome {
+        let summary = self.summary();
+        Outcome {
+            case: self.case,
+            timeline: self.timeline,
+            summary,
+        }
+    }
+}

@@ -1,0 +1,104 @@
+//! The recorded history of a run: sampled states and events. This is what the screen scrubs
+//! through and what the CSV holds.
+
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+/// What happened at an event.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum EventKind {
+    /// A chain node left the bag.
+    Deploy,
+    /// A tied node left the bag, breaking its tie of this strength (lb).
+    TieBreak { tie_lb: f64 },
+    /// The skirt node (n_L) left the bag.
+    LineStretch,
+    /// The vent node (M) left the bag; the run ends.
+    CanopyStretch,
+}
+
+/// One event: the time at the end of the step in which it happened.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Event {
+    /// s.
+    pub t_s: f64,
+    #[serde(flatten)]
+    pub kind: EventKind,
+    /// The chain node concerned.
+    pub node: usize,
+    /// Tension in the segment that released it, lb.
+    pub tension_lb: f64,
+}
+
+/// One recorded instant.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Sample {
+    /// Time, s.
+    pub t_s: f64,
+    /// Last deployed chain node k.
+    pub deployed: usize,
+    /// Forebody position, ft, and velocity, ft/s.
+    pub forebody_pos: DVec2,
+    pub forebody_vel: DVec2,
+    /// Bag position, ft, and velocity, ft/s.
+    pub bag_pos: DVec2,
+    pub bag_vel: DVec2,
+    /// Bag mass with its packed material, slug.
+    pub bag_mass_slug: f64,
+    /// Positions of deployed chain nodes 1..=k, ft.
+    pub nodes: Vec<DVec2>,
+    /// Tensions of segments 0..=k at the start of the step that ended here, lb.
+    pub tensions_lb: Vec<f64>,
+    /// |p_b - p_0|, ft.
+    pub separation_ft: f64,
+    /// Separation speed along the chord, ft/s.
+    pub separation_speed_ft_s: f64,
+    /// Bow over s_L (`None` before two line nodes are out).
+    pub bow: Option<f64>,
+    /// Overshoot past the bag, ft (`None` before two line nodes are out).
+    pub overshoot_ft: Option<f64>,
+}
+
+impl Sample {
+    /// Riser (segment 0) tension, lb.
+    pub fn riser_tension_lb(&self) -> f64 {
+        self.tensions_lb.first().copied().unwrap_or(0.0)
+    }
+
+    /// Positions relative to the forebody, ft: the view's frame.
+    pub fn relative(&self, p: DVec2) -> DVec2 {
+        p - self.forebody_pos
+    }
+}
+
+/// Samples in time order and the events of a run.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Timeline {
+    pub samples: Vec<Sample>,
+    pub events: Vec<Event>,
+}
+
+impl Timeline {
+    /// Index of the last sample at or before `t_s` (the first sample before the start).
+    pub fn index_at(&self, t_s: f64) -> Option<usize> {
+        if self.samples.is_empty() {
+            return None;
+        }
+        Some(
+            self.samples
+                .partition_point(|s| s.t_s <= t_s)
+                .saturating_sub(1),
+        )
+    }
+
+    /// The last sample at or before `t_s`.
+    pub fn at(&self, t_s: f64) -> Option<&Sample> {
+        self.index_at(t_s).map(|i| &self.samples[i])
+    }
+
+    /// Time span covered, s.
+    pub fn span_s(&self) -> Option<(f64, f64)> {
+        Some((self.samples.first()?.t_s, self.samples.last()?.t_s))
+    }
+}

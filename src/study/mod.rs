@@ -1,0 +1,165 @@
+//! Studies made of several runs: refinement (does a figure move with node count and time
+//! step?) and parameter sweeps. They only build the cases and read the summaries; who runs
+//! them, and on how many threads, is the caller's business.
+
+use crate::case::{with_overrides, Case};
+use crate::error::CaseError;
+use crate::sim::Summary;
+
+/// A summary figure that studies compare.
+#[derive(Debug, Clone, Copy)]
+pub struct Figure {
+    /// Key, as in the JSON summary.
+    pub key: &'static str,
+    /// Unit for display.
+    pub unit: &'static str,
+    /// Reads the figure from a summary.
+    pub get: fn(&Summary) -> Option<f64>,
+}
+
+/// The figures a refinement study and a sweep report.
+pub const FIGURES: [Figure; 9] = [
+    Figure {
+        key: "line_stretch_s",
+        unit: "s",
+        get: |s| s.line_stretch_s,
+    },
+    Figure {
+        key: "lines_taut_s",
+        unit: "s",
+        get: |s| s.lines_taut_s,
+    },
+    Figure {
+        key: "canopy_stretch_s",
+        unit: "s",
+        get: |s| s.canopy_stretch_s,
+    },
+    Figure {
+        key: "canopy_phase_s",
+        unit: "s",
+        get: |s| s.canopy_phase_s,
+    },
+    Figure {
+        key: "peak_riser_tension_lb",
+        unit: "lb",
+        get: |s| Some(s.peak_riser_tension_lb),
+    },
+    Figure {
+        key: "max_bow",
+        unit: "s_L",
+        get: |s| s.max_bow,
+    },
+    Figure {
+        key: "max_overshoot_ft",
+        unit: "ft",
+        get: |s| s.max_overshoot_ft,
+    },
+    Figure {
+        key: "bag_speed_at_line_stretch_ft_s",
+        unit: "ft/s",
+        get: |s| s.bag_speed_at_line_stretch_ft_s,
+    },
+    Figure {
+        key: "bag_speed_at_canopy_stretch_ft_s",
+        unit: "ft/s",
+        get: |s| s.bag_speed_at_canopy_stretch_ft_s,
+    },
+];
+
+/// A case of a study with its label.
+#[derive(Debug, Clone)]
+pub struct Variant {
+    pub label: String,
+    pub case: Case,
+}
+
+/// The refinement study of a case: as given, node counts x2 and x4 (the automatic time step
+/// shrinks with the segments), and the time step halved at the given node counts.
+pub fn refinement_variants(case: &Case, base_dt_s: f64) -> Result<Vec<Variant>, CaseError> {
+    let nodes = |f: u32| {
+        let l = (case.lines.nodes * f).to_string();
+        let c = (case.canopy.nodes * f).to_string();
+        with_overrides(
+            case,
+            [("lines.nodes", l.as_str()), ("canopy.nodes", c.as_str())],
+        )
+    };
+    let half = (base_dt_s / 2.0).to_string();
+    Ok(vec![
+        Variant {
+            label: format!("{}+{} nodes", case.lines.nodes, case.canopy.nodes),
+            case: case.clone(),
+        },
+        Variant {
+            label: "nodes x2".into(),
+            case: nodes(2)?,
+        },
+        Variant {
+            label: "nodes x4".into(),
+            case: nodes(4)?,
+        },
+        Variant {
+            label: "dt / 2".into(),
+            case: with_overrides(case, [("solver.dt_s", half.as_str())])?,
+        },
+    ])
+}
+
+/// The values of a sweep `START:STOP:COUNT` (COUNT >= 2 evenly spaced values, ends included)
+/// or a comma list `A,B,C`.
+pub fn sweep_values(spec: &str) -> Result<Vec<String>, String> {
+    let parts: Vec<&str> = spec.split(':').collect();
+    match parts.as_slice() {
+        [single] => Ok(single.split(',').map(|s| s.trim().to_string()).collect()),
+        [a, b, n] => {
+            let a: f64 = a.trim().parse().map_err(|_| format!("bad start `{a}`"))?;
+            let b: f64 = b.trim().parse().map_err(|_| format!("bad stop `{b}`"))?;
+            let n: usize = n.trim().parse().map_err(|_| format!("bad count `{n}`"))?;
+            if n < 2 || !a.is_finite() || !b.is_finite() {
+                return Err("START:STOP:COUNT needs finite ends and COUNT >= 2".into());
+            }
+            Ok((0..n)
+                .map(|i| {
+                    let v = a + (b - a) * i as f64 / (n - 1) as f64;
+                    // Twelve significant digits hide the binary noise of the spacing.
+                    let v: f64 = format!("{v:.11e}").parse().expect("a formatted float");
+                    format!("{v}")
+                })
+                .collect())
+        }
+        _ => Err(format!(
+            "`{spec}` is neither START:STOP:COUNT nor a comma-separated list"
+        )),
+    }
+}
+
+/// The sweep's cases: `case` with `path` set to each value.
+pub fn sweep_variants(
+    case: &Case,
+    path: &str,
+    values: &[String],
+) -> Result<Vec<Variant>, CaseError> {
+    values
+        .iter()
+        .map(|v| {
+            Ok(Variant {
+                label: format!("{path}={v}"),
+                case: with_overrides(case, [(path, v.as_str())])?,
+            })
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sweep_specs() {
+        assert_eq!(sweep_values("1:2:3").unwrap(), vec!["1", "1.5", "2"]);
+        assert_eq!(sweep_values("0,10, 20").unwrap(), vec!["0", "10", "20"]);
+        assert!(sweep_values("1:2:1").is_err());
+        assert!(sweep_values("a:2:3").is_err());
+        assert!(sweep_values("1:2").is_err());
+    }
+}

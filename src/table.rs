@@ -1,0 +1,139 @@
+//! Piecewise-linear tables, clamped past their ends: the Mach and Reynolds tables of the
+//! model are all of this one kind.
+
+use serde::{Deserialize, Serialize};
+
+/// How a table's abscissa is interpolated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Axis {
+    /// Linear in x.
+    Linear,
+    /// Linear in log10(x) (x > 0): the Reynolds-number table.
+    Log10,
+}
+
+/// A strictly increasing list of (x, y) points, interpolated linearly and held constant past
+/// both ends. Built by [`Table::new`], which checks the order.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Table {
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    #[serde(skip, default = "linear")]
+    axis: Axis,
+}
+
+fn linear() -> Axis {
+    Axis::Linear
+}
+
+/// Why a list of points is not a table.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TableError {
+    #[error("needs at least one point")]
+    Empty,
+    #[error("point {index} is not finite ({x}, {y})")]
+    NotFinite { index: usize, x: f64, y: f64 },
+    #[error("x must increase strictly: point {index} has x = {x} after {prev}")]
+    NotIncreasing { index: usize, x: f64, prev: f64 },
+    #[error("x must be > 0 on a logarithmic axis: point {index} has x = {x}")]
+    NotPositive { index: usize, x: f64 },
+}
+
+impl Table {
+    /// A table from points, checked: non-empty, finite, x strictly increasing (and > 0 on a
+    /// log axis).
+    pub fn new(points: &[(f64, f64)], axis: Axis) -> Result<Self, TableError> {
+        if points.is_empty() {
+            return Err(TableError::Empty);
+        }
+        for (index, &(x, y)) in points.iter().enumerate() {
+            if !x.is_finite() || !y.is_finite() {
+                return Err(TableError::NotFinite { index, x, y });
+            }
+            if axis == Axis::Log10 && x <= 0.0 {
+                return Err(TableError::NotPositive { index, x });
+            }
+            if index > 0 && x <= points[index - 1].0 {
+                return Err(TableError::NotIncreasing {
+                    index,
+                    x,
+                    prev: points[index - 1].0,
+                });
+            }
+        }
+        let map = |x: f64| match axis {
+            Axis::Linear => x,
+            Axis::Log10 => x.log10(),
+        };
+        Ok(Self {
+            xs: points.iter().map(|p| map(p.0)).collect(),
+            ys: points.iter().map(|p| p.1).collect(),
+            axis,
+        })
+    }
+
+    /// The value at `x`, linear between points, constant past the ends.
+    pub fn eval(&self, x: f64) -> f64 {
+        let x = match self.axis {
+            Axis::Linear => x,
+            Axis::Log10 => x.max(f64::MIN_POSITIVE).log10(),
+        };
+        let n = self.xs.len();
+        if x <= self.xs[0] {
+            return self.ys[0];
+        }
+        if x >= self.xs[n - 1] {
+            return self.ys[n - 1];
+        }
+        // The first point strictly above x; tables are short, so a binary search is plenty.
+        let hi = self.xs.partition_point(|&xi| xi <= x);
+        let lo = hi - 1;
+        let f = (x - self.xs[lo]) / (self.xs[hi] - self.xs[lo]);
+        self.ys[lo] + f * (self.ys[hi] - self.ys[lo])
+    }
+
+    /// The value at the first point (the table's left end).
+    pub fn first_y(&self) -> f64 {
+        self.ys[0]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interpolates_and_clamps() {
+        let t = Table::new(&[(0.0, 1.0), (1.0, 3.0), (3.0, 2.0)], Axis::Linear).unwrap();
+        assert_eq!(t.eval(-5.0), 1.0);
+        assert_eq!(t.eval(0.0), 1.0);
+        assert_eq!(t.eval(0.5), 2.0);
+        assert_eq!(t.eval(1.0), 3.0);
+        assert_eq!(t.eval(2.0), 2.5);
+        assert_eq!(t.eval(9.0), 2.0);
+    }
+
+    #[test]
+    fn log_axis_interpolates_in_decades() {
+        let t = Table::new(&[(1e4, 1.0), (1e6, 3.0)], Axis::Log10).unwrap();
+        assert!((t.eval(1e5) - 2.0).abs() < 1e-12);
+        assert_eq!(t.eval(10.0), 1.0);
+    }
+
+    #[test]
+    fn rejects_bad_points() {
+        assert_eq!(Table::new(&[], Axis::Linear), Err(TableError::Empty));
+        assert!(matches!(
+            Table::new(&[(0.0, 1.0), (0.0, 2.0)], Axis::Linear),
+            Err(TableError::NotIncreasing { index: 1, .. })
+        ));
+        assert!(matches!(
+            Table::new(&[(0.0, 1.0)], Axis::Log10),
+            Err(TableError::NotPositive { index: 0, .. })
+        ));
+        assert!(matches!(
+            Table::new(&[(f64::NAN, 1.0)], Axis::Linear),
+            Err(TableError::NotFinite { .. })
+        ));
+    }
+}

@@ -1,0 +1,176 @@
+//! Case files: the built-in ones load and round-trip; bad input gets an error that names
+//! the place and what is allowed.
+
+use linesail::case::{self, from_ron, leaf_paths, to_json, to_ron, validate, with_overrides, Case};
+use linesail::model::Model;
+use linesail::CaseError;
+
+#[test]
+fn every_builtin_case_loads_and_round_trips_through_ron() {
+    for b in case::BUILTIN {
+        let c = case::builtin(b.name).unwrap();
+        let again = from_ron(&to_ron(&c), "roundtrip").unwrap();
+        assert_eq!(c, again, "{}", b.name);
+        let json: serde_json::Value = serde_json::from_str(&to_json(&c)).unwrap();
+        assert!(json["flight"]["aoa_deg"].is_number());
+    }
+}
+
+#[test]
+fn the_builtin_cases_keep_the_papers_node_counts() {
+    for b in case::BUILTIN {
+        let c = case::builtin(b.name).unwrap();
+        assert_eq!((c.lines.nodes, c.canopy.nodes), (30, 20), "{}", b.name);
+    }
+}
+
+#[test]
+fn a_minimal_file_takes_every_default() {
+    let c = from_ron("(name: \"mini\")", "mini.ron").unwrap();
+    assert_eq!(
+        c,
+        Case {
+            name: "mini".into(),
+            ..Case::default()
+        }
+    );
+}
+
+#[test]
+fn malformed_ron_names_file_line_and_column() {
+    let text = "Case(\n    name: \"x\",\n    flight: (mach: 1.2 aoa_deg: 3.0),\n)";
+    match from_ron(text, "bad.ron") {
+        Err(e @ CaseError::Syntax { line: 3, .. }) => {
+            let msg = e.to_string();
+            assert!(msg.starts_with("bad.ron:3:"), "{msg}");
+        }
+        other => panic!("expected a syntax error on line 3, got {other:?}"),
+    }
+}
+
+#[test]
+fn an_unknown_field_is_a_syntax_error_naming_it() {
+    let text = "Case(\n  lines: (nodes: 30, colour: 3),\n)";
+    let e = from_ron(text, "typo.ron").unwrap_err();
+    let msg = e.to_string();
+    assert!(msg.contains("typo.ron:2:"), "{msg}");
+    assert!(msg.contains("colour"), "{msg}");
+}
+
+fn invalid(sets: &[(&str, &str)]) -> String {
+    let base = case::builtin("f111").unwrap();
+    match with_overrides(&base, sets.iter().copied()) {
+        Err(e @ CaseError::Invalid { .. }) => e.to_string(),
+        other => panic!("{sets:?} should be out of range, got {other:?}"),
+    }
+}
+
+#[test]
+fn out_of_range_values_name_the_field_and_the_range() {
+    let m = invalid(&[("forebody.weight_lb", "-5")]);
+    assert!(m.starts_with("forebody.weight_lb: must be > 0"), "{m}");
+    let m = invalid(&[("lines.nodes", "0")]);
+    assert!(
+        m.starts_with("lines.nodes: must be an integer from 1"),
+        "{m}"
+    );
+    let m = invalid(&[("canopy.break_strain", "0")]);
+    assert!(m.starts_with("canopy.break_strain: must be between"), "{m}");
+    let m = invalid(&[("flight.mach", "11")]);
+    assert!(m.contains("between 0 and 10"), "{m}");
+    let m = invalid(&[("pilot.cds_ft2_vs_mach", "[[0, 9], [1.2, 5], [1.0, 7]]")]);
+    assert!(
+        m.starts_with("pilot.cds_ft2_vs_mach: x must increase"),
+        "{m}"
+    );
+    let m = invalid(&[("ties.positions_ft", "[10, 60]")]);
+    assert!(
+        m.starts_with("ties.positions_ft[1]: a tie must lie on the lines"),
+        "{m}"
+    );
+    let m = invalid(&[("solver.integrator", "euler"), ("solver.damping_b0", "0")]);
+    assert!(m.contains("never stable"), "{m}");
+    let m = invalid(&[("solver.courant", "0.6")]);
+    assert!(m.contains("stable up to courant 0.46"), "{m}");
+}
+
+#[test]
+fn non_finite_numbers_are_refused() {
+    let mut c = case::builtin("f111").unwrap();
+    c.flight.aoa_deg = f64::NAN;
+    let e = validate(&c).unwrap_err().to_string();
+    assert!(
+        e.starts_with("flight.aoa_deg: must be a finite number"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_fixed_time_step_past_the_stability_limit_is_refused() {
+    let c = with_overrides(&case::builtin("f111").unwrap(), [("solver.dt_s", "1e-4")]).unwrap();
+    let e = Model::new(&c).unwrap_err().to_string();
+    assert!(e.starts_with("solver.dt_s:"), "{e}");
+    assert!(e.contains("stable up to courant"), "{e}");
+}
+
+#[test]
+fn an_unknown_path_lists_the_valid_ones() {
+    let e = with_overrides(&case::builtin("f111").unwrap(), [("flight.aoa", "3")]).unwrap_err();
+    match &e {
+        CaseError::UnknownPath { path, valid } => {
+            assert_eq!(path, "flight.aoa");
+            assert!(valid.iter().any(|v| v == "flight.aoa_deg"));
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(e.to_string().contains("pilot.cds_scale"));
+}
+
+#[test]
+fn a_value_of_the_wrong_type_names_the_path() {
+    let e = with_overrides(&case::builtin("f111").unwrap(), [("lines.nodes", "many")])
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("lines.nodes=many:"), "{e}");
+}
+
+#[test]
+fn the_slider_and_layout_paths_exist_and_set() {
+    let paths = leaf_paths();
+    for p in case::SLIDER_PATHS.iter().chain(&[
+        "lines.nodes",
+        "canopy.nodes",
+        "flight.gravity",
+        "ties.spacing_ft",
+    ]) {
+        assert!(paths.iter().any(|x| x == p), "{p} missing");
+    }
+    let c = with_overrides(
+        &case::builtin("f111").unwrap(),
+        [
+            ("flight.aoa_deg", "12.5"),
+            ("flight.mach", "0.9"),
+            ("ties.strength_lb", "400"),
+            ("pilot.cds_scale", "2"),
+            ("flight.gravity", "false"),
+            ("solver.dt_s", "1e-5"),
+            ("aero.crossflow_mach", "freestream"),
+        ],
+    )
+    .unwrap();
+    assert_eq!(c.flight.aoa_deg, 12.5);
+    assert_eq!(c.flight.mach, 0.9);
+    assert_eq!(c.ties.strength_lb, 400.0);
+    assert_eq!(c.pilot.cds_scale, 2.0);
+    assert!(!c.flight.gravity);
+    assert_eq!(c.solver.dt_s, Some(1e-5));
+    assert_eq!(c.aero.crossflow_mach, case::CrossflowMach::Freestream);
+    let c = with_overrides(&c, [("solver.dt_s", "None")]).unwrap();
+    assert_eq!(c.solver.dt_s, None);
+}
+
+#[test]
+fn an_unknown_builtin_lists_the_known_ones() {
+    let e = case::builtin("f112").unwrap_err().to_string();
+    assert!(e.contains("f111") && e.contains("ground"), "{e}");
+}

@@ -1,0 +1,199 @@
+//! The `linesail` command line, run as a program.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn linesail(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_linesail"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn cases_lists_the_builtin_cases() {
+    let o = linesail(&["cases"]);
+    assert!(o.status.success());
+    for name in ["f111", "f111_pilot_x4", "mach124", "ground"] {
+        assert!(stdout(&o).lines().any(|l| l.starts_with(name)), "{name}");
+    }
+}
+
+#[test]
+fn run_json_has_the_summary_fields() {
+    let o = linesail(&["run", "ground", "--json", "--set", "ties.strength_lb=0"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    for key in [
+        "line_stretch_s",
+        "canopy_stretch_s",
+        "peak_riser_tension_lb",
+        "max_bow",
+        "max_overshoot_ft",
+        "bag_speed_at_line_stretch_ft_s",
+        "bag_speed_at_canopy_stretch_ft_s",
+        "dt_s",
+        "steps",
+        "events",
+    ] {
+        assert!(v.get(key).is_some(), "{key} missing");
+    }
+    assert_eq!(v["case"], "Ground ejection test");
+    assert!(v["line_stretch_s"].as_f64().unwrap() > 0.1);
+    assert!(v["events"].as_array().unwrap().len() >= 50);
+}
+
+#[test]
+fn run_prints_a_readable_table() {
+    let o = linesail(&["run", "ground", "--events"]);
+    assert!(o.status.success());
+    let out = stdout(&o);
+    assert!(out.contains("line stretch") && out.contains("canopy stretch"));
+    assert!(out.contains("LINE STRETCH"));
+}
+
+#[test]
+fn run_writes_a_whole_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("ground.csv");
+    let o = linesail(&["run", "ground", "--csv", path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header[0], "t_s");
+    assert!(header.contains(&"n50_y_ft"));
+    let rows: Vec<&str> = lines.collect();
+    assert!(rows.len() > 170, "{} rows", rows.len());
+    assert!(rows.iter().all(|r| r.split(',').count() == header.len()));
+    // Nothing but the CSV is left in the folder.
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}
+
+#[test]
+fn a_failed_run_leaves_no_csv_and_exits_1() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("out.csv");
+    let o = linesail(&[
+        "run",
+        "f111",
+        "--set",
+        "aero.flat_plate_cd=1e300",
+        "--csv",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("non-finite"), "{}", stderr(&o));
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+}
+
+#[test]
+fn bad_input_exits_2_with_a_clear_message() {
+    let o = linesail(&["run", "no_such_case"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("not a built-in case"));
+
+    let o = linesail(&["run", "f111", "--set", "flight.aoa=3"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("flight.aoa_deg"), "{}", stderr(&o));
+
+    let o = linesail(&["run", "f111", "--set", "lines.nodes=0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("lines.nodes: must be"),
+        "{}",
+        stderr(&o)
+    );
+
+    let o = linesail(&["run", "f111", "--set", "nonsense"]);
+    assert_eq!(o.status.code(), Some(2));
+
+    let o = linesail(&["run", "f111", "--csv", "/no/such/folder/x.csv"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("/no/such/folder"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_bad_case_file_names_file_line_and_column() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("bad.ron");
+    std::fs::write(&path, "Case(\n  flight: (mach: 1.2,\n  aoa_deg: [),\n)").unwrap();
+    let o = linesail(&["run", path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let want = format!("{}:3:", path.display());
+    assert!(stderr(&o).contains(&want), "{}", stderr(&o));
+
+    std::fs::write(&path, "Case(lines: (count: 0))").unwrap();
+    let o = linesail(&["run", path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let want = format!("{}: lines.count", path.display());
+    assert!(stderr(&o).contains(&want), "{}", stderr(&o));
+}
+
+#[test]
+fn case_prints_ron_that_loads_back_the_same() {
+    let o = linesail(&["case", "f111", "--ron", "--set", "flight.aoa_deg=7"]);
+    assert!(o.status.success());
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("f111.ron");
+    std::fs::write(&path, &o.stdout).unwrap();
+    let a = linesail(&["case", path.to_str().unwrap()]);
+    let b = linesail(&["case", "f111", "--set", "flight.aoa_deg=7"]);
+    assert!(a.status.success() && b.status.success());
+    assert_eq!(stdout(&a), stdout(&b));
+    let v: serde_json::Value = serde_json::from_slice(&a.stdout).unwrap();
+    assert_eq!(v["flight"]["aoa_deg"], 7.0);
+}
+
+#[test]
+fn converge_compares_four_variants() {
+    let o = linesail(&["converge", "ground", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 4);
+    assert_eq!(rows[1]["line_nodes"], 60);
+    assert_eq!(rows[2]["canopy_nodes"], 80);
+    let dt0 = rows[0]["dt_s"].as_f64().unwrap();
+    assert!((rows[3]["dt_s"].as_f64().unwrap() - dt0 / 2.0).abs() < 1e-15);
+}
+
+#[test]
+fn sweep_runs_each_value() {
+    let o = linesail(&[
+        "sweep",
+        "ground",
+        "--vary",
+        "bag.ejection_speed_ft_s=150:190:3",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let ls: Vec<f64> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["line_stretch_s"].as_f64().unwrap())
+        .collect();
+    assert_eq!(ls.len(), 3);
+    // Faster ejection, earlier line stretch.
+    assert!(ls[0] > ls[1] && ls[1] > ls[2], "{ls:?}");
+}
+
+#[test]
+fn every_subcommand_has_help() {
+    for sub in ["cases", "case", "run", "converge", "sweep"] {
+        let o = linesail(&[sub, "--help"]);
+        assert!(o.status.success(), "{sub}");
+        assert!(stdout(&o).contains("Usage"), "{sub}");
+    }
+    assert!(Path::new(env!("CARGO_BIN_EXE_linesail")).exists());
+}

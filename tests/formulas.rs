@@ -1,0 +1,121 @@
+//! Each formula of MODEL.md against values worked out by hand.
+
+use linesail::atmosphere::{at_altitude_ft, geopotential_m, temperature_pressure};
+use linesail::case::{Aero, CrossflowMach};
+use linesail::model::aero::{group_factor, skin_friction_coefficient, twist_factor, Crossflow};
+use linesail::model::tension::{tension, Elastic};
+use linesail::units::FT_PER_M;
+
+fn close(a: f64, b: f64, tol: f64) {
+    assert!((a - b).abs() <= tol, "{a} is not within {tol} of {b}");
+}
+
+#[test]
+fn twist_factor_matches_the_paper() {
+    // (2/30) * sum_{i=1..15} cos(pi i / 30)
+    close(twist_factor(30), 0.6027, 5e-5);
+    // Many lines: the sum tends to the integral, 2/pi.
+    close(twist_factor(20_000), 2.0 / std::f64::consts::PI, 1e-4);
+    // Two lines: (2/2) cos(pi/2) = 0.
+    close(twist_factor(2), 0.0, 1e-15);
+}
+
+#[test]
+fn group_factor_is_n_plus_one_over_two_n() {
+    close(group_factor(30), 31.0 / 60.0, 1e-15);
+    close(group_factor(1), 1.0, 1e-15);
+    close(group_factor(1_000_000), 0.5, 1e-6);
+}
+
+#[test]
+fn skin_friction_coefficient_by_hand() {
+    // Sea level, s_L = 50 ft: Re = 0.0023769 * 1116.45 * 50 / 3.7373e-7 = 3.550e8,
+    // Re^0.2 = 51.29, C_A = 0.37 / 51.29.
+    close(
+        skin_friction_coefficient(0.37, 0.0023769, 1116.45, 50.0, 3.7373e-7),
+        0.0072136,
+        1e-6,
+    );
+    close(
+        skin_friction_coefficient(0.074, 0.0023769, 1116.45, 50.0, 3.7373e-7),
+        0.0072136 / 5.0,
+        2e-7,
+    );
+}
+
+#[test]
+fn crossflow_table_is_scaled_to_the_flat_plate() {
+    let cf = Crossflow::new(&Aero::default());
+    let scale = 2.0 / 1.2;
+    close(cf.coefficient(0.0, 0.0, 0.0), 2.0, 1e-12);
+    close(cf.coefficient(0.45, 9.9, 0.0), 1.225 * scale, 1e-12);
+    close(cf.coefficient(1.0, 9.9, 0.0), 2.10 * scale, 1e-12);
+    close(cf.coefficient(1.3, 9.9, 0.0), 1.725 * scale, 1e-12);
+    close(cf.coefficient(7.0, 9.9, 0.0), 1.30 * scale, 1e-12);
+    // The freestream reading ignores the crossflow Mach number.
+    let free = Crossflow::new(&Aero {
+        crossflow_mach: CrossflowMach::Freestream,
+        ..Aero::default()
+    });
+    close(free.coefficient(0.0, 1.0, 0.0), 2.10 * scale, 1e-12);
+}
+
+#[test]
+fn reynolds_factor_through_the_drag_crisis() {
+    let cf = Crossflow::new(&Aero {
+        reynolds_factor: true,
+        ..Aero::default()
+    });
+    // Re 2.5e5: c_d 0.6, factor 0.5 at low crossflow Mach.
+    close(cf.coefficient(0.1, 0.1, 2.5e5), 2.0 * 0.5, 1e-12);
+    // Halfway through the 0.3..0.5 blend the factor is halfway to 1 (table value 1.2 there).
+    close(cf.coefficient(0.4, 0.4, 2.5e5), 2.0 * 0.75, 1e-12);
+    // Compressible crossflow: no crisis.
+    close(cf.coefficient(0.6, 0.6, 2.5e5), 1.32 * 2.0 / 1.2, 1e-12);
+    // Log interpolation: halfway in log10 between 1e5 (1.2) and 1.5e5 (1.15).
+    let re = 10f64.powf(0.5 * (5.0 + 1.5e5f64.log10()));
+    close(cf.coefficient(0.0, 0.0, re), 2.0 * 1.175 / 1.2, 1e-12);
+    // Clamped past the ends.
+    close(cf.coefficient(0.0, 0.0, 1e3), 2.0 * 1.15 / 1.2, 1e-12);
+}
+
+#[test]
+fn standard_atmosphere_checks() {
+    let sl = at_altitude_ft(0.0);
+    close(sl.rho_slug_ft3, 0.0023769, 1e-7);
+    close(sl.a_ft_s, 1116.45, 0.01);
+    close(sl.temperature_k, 288.15, 1e-9);
+    close(sl.mu_slug_ft_s, 3.7373e-7, 1e-10);
+    // Geometric 11 019 m is geopotential 11 km: the tropopause.
+    close(geopotential_m(11_019.0), 11_000.0, 0.1);
+    let trop = at_altitude_ft(11_019.0 * FT_PER_M);
+    close(trop.temperature_k, 216.65, 0.01);
+    close(trop.pressure_pa, 22_632.0, 2.0);
+    // Isothermal above: 20 km geopotential, 5474.9 Pa in the standard's tables.
+    let (t, p) = temperature_pressure(20_000.0);
+    close(t, 216.65, 1e-9);
+    close(p, 5474.9, 1.0);
+}
+
+#[test]
+fn tension_law_slack_stretched_damped_clamped() {
+    let (s0, ean, b) = (2.0, 1000.0, 10.0);
+    assert_eq!(tension(1.9, 50.0, s0, ean, b), 0.0, "slack carries nothing");
+    assert_eq!(
+        tension(2.0, 50.0, s0, ean, b),
+        0.0,
+        "just taut carries nothing"
+    );
+    close(tension(2.2, 0.0, s0, ean, b), 100.0, 1e-12); // 10 % strain
+    close(tension(2.2, 4.0, s0, ean, b), 120.0, 1e-12); // + B * (4/2)
+    assert_eq!(tension(2.2, -30.0, s0, ean, b), 0.0, "never compression");
+}
+
+#[test]
+fn damping_constant_is_two_b0_m_c() {
+    // lambda 0.01 slug/ft, EAN 4e6 lb: c = sqrt(4e8) = 20000 ft/s; m_seg = 0.01 * 2 = 0.02.
+    let e = Elastic::new(4.0e6, 0.01, 2.0, 0.5);
+    close(e.wave_speed_ft_s, 20_000.0, 1e-9);
+    close(e.b_lb_s, 2.0 * 0.5 * 0.02 * 20_000.0, 1e-9);
+    close(e.transit_s(), 1e-4, 1e-15);
+}
