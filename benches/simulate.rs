@@ -23,11 +23,7 @@ fn one_step(c: &mut Criterion) {
     let nodes = sim.state().deployed + 2;
     eprintln!("one step at t = 0.36 s moves {nodes} bodies");
     c.bench_function("step/f111_at_0.36s", |b| {
-        b.iter_batched_ref(
-            || sim.clone(),
-            |s| s.step().unwrap(),
-            BatchSize::SmallInput,
-        )
+        b.iter_batched_ref(|| sim.clone(), |s| s.step().unwrap(), BatchSize::SmallInput)
     });
 }
 

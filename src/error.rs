@@ -8,27 +8,49 @@ pub enum CaseError {
     /// The RON text does not parse, or names a field that does not exist.
     #[error("{source_name}:{line}:{col}: {message}")]
     Syntax {
+        /// The file (or `cases/NAME.ron` for a built-in case).
         source_name: String,
+        /// Line, from 1.
         line: usize,
+        /// Column, from 1.
         col: usize,
+        /// What is wrong there.
         message: String,
     },
     /// A value is out of its allowed range.
     #[error("{field}: {message}")]
-    Invalid { field: String, message: String },
+    Invalid {
+        /// The field's path, `lines.nodes`.
+        field: String,
+        /// What is allowed, and what was given.
+        message: String,
+    },
     /// A `--set` path that names no field.
     #[error("unknown field path `{path}`; the valid paths are:\n  {}", valid.join("\n  "))]
-    UnknownPath { path: String, valid: Vec<String> },
+    UnknownPath {
+        /// The path given.
+        path: String,
+        /// Every valid path.
+        valid: Vec<String>,
+    },
     /// A `--set` value of the wrong type for its field.
     #[error("{path}={value}: {message}")]
     BadValue {
+        /// The path given.
         path: String,
+        /// The value given.
         value: String,
+        /// Why it does not fit the field.
         message: String,
     },
     /// A case name that is neither built in nor a file.
     #[error("no case `{name}`: not a file, and not a built-in case ({})", known.join(", "))]
-    UnknownCase { name: String, known: Vec<String> },
+    UnknownCase {
+        /// The name given.
+        name: String,
+        /// The built-in case names.
+        known: Vec<String>,
+    },
 }
 
 impl CaseError {
@@ -43,9 +65,11 @@ impl CaseError {
 /// Which body of the model an error is about.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Body {
+    /// Node 0.
     Forebody,
     /// Chain node j (1..=M).
     Node(usize),
+    /// The bag with its pilot parachute.
     Bag,
 }
 
@@ -65,14 +89,23 @@ pub enum SimError {
     /// The state became NaN or infinite: the step is too large for this case, or the
     /// inputs drive the model out of its range.
     #[error("the state of {body} became non-finite at t = {time_s:.6} s (time step {dt_s:.3e} s); try a smaller solver.courant or solver.dt_s")]
-    NonFinite { time_s: f64, body: Body, dt_s: f64 },
+    NonFinite {
+        /// Time at the end of the failing step, s.
+        time_s: f64,
+        /// The first body found non-finite.
+        body: Body,
+        /// The time step, s.
+        dt_s: f64,
+    },
 }
 
 /// Either kind, for callers that do both.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Error {
+    /// The case could not be run.
     #[error(transparent)]
     Case(#[from] CaseError),
+    /// The run broke down.
     #[error(transparent)]
     Sim(#[from] SimError),
 }

@@ -19,6 +19,8 @@
 //!     out.summary.line_stretch_s, out.summary.max_overshoot_ft);
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod atmosphere;
 pub mod case;
 pub mod error;

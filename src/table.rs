@@ -29,13 +29,20 @@ fn linear() -> Axis {
 /// Why a list of points is not a table.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TableError {
+    /// No points.
     #[error("needs at least one point")]
     Empty,
+    /// A NaN or infinite coordinate at point `index` (from 0).
     #[error("point {index} is not finite ({x}, {y})")]
+    #[allow(missing_docs)]
     NotFinite { index: usize, x: f64, y: f64 },
+    /// Point `index` does not lie right of the one before it (`prev`).
     #[error("x must increase strictly: point {index} has x = {x} after {prev}")]
+    #[allow(missing_docs)]
     NotIncreasing { index: usize, x: f64, prev: f64 },
+    /// Point `index` has x <= 0 on a log axis.
     #[error("x must be > 0 on a logarithmic axis: point {index} has x = {x}")]
+    #[allow(missing_docs)]
     NotPositive { index: usize, x: f64 },
 }
 

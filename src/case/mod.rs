@@ -24,14 +24,23 @@ pub struct Case {
     pub name: String,
     /// Where the numbers come from (free text).
     pub notes: String,
+    /// Flight condition at release.
     pub flight: Flight,
+    /// The store (node 0).
     pub forebody: Forebody,
+    /// Suspension lines.
     pub lines: Lines,
+    /// Canopy.
     pub canopy: Canopy,
+    /// Deployment bag.
     pub bag: Bag,
+    /// Pilot parachute.
     pub pilot: Pilot,
+    /// Line ties.
     pub ties: Ties,
+    /// Aerodynamic laws and switches.
     pub aero: Aero,
+    /// Time stepping and recording.
     pub solver: Solver,
 }
 

@@ -24,13 +24,16 @@ pub const MAX_STEPS: u64 = 2_000_000_000;
 /// Line or canopy: what a segment is made of.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SegmentClass {
+    /// Segments 0..n_L-1.
     Line,
+    /// Segments n_L..M-1.
     Canopy,
 }
 
 /// Everything that differs between line and canopy segments.
 #[derive(Debug, Clone)]
 pub struct ClassConstants {
+    /// Segment length, stiffness and damping.
     pub elastic: Elastic,
     /// Mass per foot of the whole bundle, slug/ft.
     pub lambda_slug_ft: f64,
@@ -57,7 +60,9 @@ pub struct Model {
     pub n_canopy: usize,
     /// Chain nodes M = n_L + n_C (the vent is node M).
     pub m: usize,
+    /// Constants of line segments.
     pub line: ClassConstants,
+    /// Constants of canopy segments.
     pub canopy: ClassConstants,
     /// Line length s_L, ft.
     pub line_length_ft: f64,
@@ -65,6 +70,7 @@ pub struct Model {
     pub node_mass_slug: Vec<f64>,
     /// Forebody mass, slug.
     pub forebody_mass_slug: f64,
+    /// The forebody is held fixed (ground test stand).
     pub forebody_fixed: bool,
     /// Forebody drag area, ft^2 (0 with forebody aero off).
     pub forebody_cds_ft2: f64,
@@ -74,6 +80,7 @@ pub struct Model {
     pub chain_mass_slug: f64,
     /// Tension that must be exceeded before chain node j leaves the bag, lb (0..=M).
     pub tie_threshold_lb: Vec<f64>,
+    /// Air at the release altitude.
     pub air: Air,
     /// Initial forebody velocity, ft/s.
     pub v0: DVec2,
@@ -81,7 +88,9 @@ pub struct Model {
     pub deploy_dir: DVec2,
     /// Gravity, ft/s^2.
     pub gravity: DVec2,
+    /// Aerodynamic loads on the chain are on.
     pub chain_aero: bool,
+    /// The crossflow normal-force coefficient.
     pub crossflow: Crossflow,
     /// Skin-friction coefficient C_A.
     pub c_a: f64,
@@ -101,6 +110,7 @@ pub struct Model {
     pub max_steps: u64,
     /// Sample spacing, s.
     pub sample_interval_s: f64,
+    /// Integration scheme.
     pub integrator: crate::case::Integrator,
 }
 

@@ -33,34 +33,41 @@ pub struct Summary {
     pub canopy_phase_s: Option<f64>,
     /// How the run ended.
     pub end: End,
-    /// Peak riser (segment 0) tension before canopy stretch, lb, and when, s.
+    /// Peak riser (segment 0) tension before canopy stretch, lb.
     pub peak_riser_tension_lb: f64,
+    /// When the riser tension peaked, s.
     pub peak_riser_tension_t_s: f64,
     /// Peak tension of each segment 0..M-1, lb.
     pub peak_tension_lb: Vec<f64>,
-    /// Largest bow (over s_L) before line stretch, and when, s.
+    /// Largest bow (over s_L) before line stretch.
     pub max_bow: Option<f64>,
+    /// When the bow was largest, s.
     pub max_bow_t_s: Option<f64>,
-    /// Largest overshoot past the bag before line stretch, ft, and when, s.
+    /// Largest overshoot past the bag before line stretch, ft.
     pub max_overshoot_ft: Option<f64>,
+    /// When the overshoot was largest, s.
     pub max_overshoot_t_s: Option<f64>,
     /// The overshoot exceeded one line segment: the lines looped past the bag.
     pub line_sail: bool,
     /// One line segment s0_L, ft: the line-sail threshold.
     pub line_segment_ft: f64,
-    /// Bag speed relative to the forebody at line stretch and canopy stretch, ft/s.
+    /// Bag speed relative to the forebody at line stretch, ft/s.
     pub bag_speed_at_line_stretch_ft_s: Option<f64>,
+    /// Bag speed relative to the forebody at canopy stretch, ft/s.
     pub bag_speed_at_canopy_stretch_ft_s: Option<f64>,
-    /// Separation speed along the chord at both events, ft/s.
+    /// Separation speed along the chord at line stretch, ft/s.
     pub separation_speed_at_line_stretch_ft_s: Option<f64>,
+    /// Separation speed along the chord at canopy stretch, ft/s.
     pub separation_speed_at_canopy_stretch_ft_s: Option<f64>,
-    /// Time step, s, and its Courant number.
+    /// Time step, s.
     pub dt_s: f64,
+    /// The time step over the fastest segment's wave transit time.
     pub courant: f64,
     /// Steps taken.
     pub steps: u64,
-    /// Line and canopy segment counts.
+    /// Line segment count n_L.
     pub line_nodes: usize,
+    /// Canopy segment count n_C.
     pub canopy_nodes: usize,
     /// Number of tie breaks.
     pub tie_breaks: usize,
@@ -94,8 +101,11 @@ pub struct Run {
 /// A finished run.
 #[derive(Debug, Clone)]
 pub struct Outcome {
+    /// The case that was run.
     pub case: Case,
+    /// Its recorded history.
     pub timeline: Timeline,
+    /// Its figures.
     pub summary: Summary,
 }
 

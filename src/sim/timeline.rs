@@ -11,7 +11,10 @@ pub enum EventKind {
     /// A chain node left the bag.
     Deploy,
     /// A tied node left the bag, breaking its tie of this strength (lb).
-    TieBreak { tie_lb: f64 },
+    TieBreak {
+        /// Tie strength, lb.
+        tie_lb: f64,
+    },
     /// The skirt node (n_L) left the bag.
     LineStretch,
     /// The vent node (M) left the bag; the run ends.
@@ -23,6 +26,7 @@ pub enum EventKind {
 pub struct Event {
     /// s.
     pub t_s: f64,
+    /// What happened.
     #[serde(flatten)]
     pub kind: EventKind,
     /// The chain node concerned.
@@ -38,11 +42,13 @@ pub struct Sample {
     pub t_s: f64,
     /// Last deployed chain node k.
     pub deployed: usize,
-    /// Forebody position, ft, and velocity, ft/s.
+    /// Forebody position, ft.
     pub forebody_pos: DVec2,
+    /// Forebody velocity, ft/s.
     pub forebody_vel: DVec2,
-    /// Bag position, ft, and velocity, ft/s.
+    /// Bag position, ft.
     pub bag_pos: DVec2,
+    /// Bag velocity, ft/s.
     pub bag_vel: DVec2,
     /// Bag mass with its packed material, slug.
     pub bag_mass_slug: f64,
@@ -75,7 +81,9 @@ impl Sample {
 /// Samples in time order and the events of a run.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Timeline {
+    /// Samples, strictly increasing in time.
     pub samples: Vec<Sample>,
+    /// Events in the order they happened.
     pub events: Vec<Event>,
 }
 

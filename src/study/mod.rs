@@ -69,7 +69,9 @@ pub const FIGURES: [Figure; 9] = [
 /// A case of a study with its label.
 #[derive(Debug, Clone)]
 pub struct Variant {
+    /// What was changed, for display.
     pub label: String,
+    /// The case to run.
     pub case: Case,
 }
 
