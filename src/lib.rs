@@ -25,10 +25,12 @@ pub mod atmosphere;
 pub mod case;
 pub mod error;
 pub mod model;
+pub mod render;
 pub mod sim;
 pub mod study;
 pub mod table;
 pub mod units;
+pub mod view;
 
 pub use case::Case;
 pub use error::{CaseError, Error, SimError};

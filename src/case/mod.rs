@@ -98,6 +98,10 @@ pub struct Forebody {
     pub cds_ft2: f64,
     /// Held fixed at the origin (a ground test stand); then its speed is zero. Default false.
     pub fixed: bool,
+    /// Length forward of the attach point, ft: drawing only. Default 12.
+    pub length_ft: f64,
+    /// Diameter, ft: drawing only. Default 1.5.
+    pub diameter_ft: f64,
 }
 
 impl Default for Forebody {
@@ -106,6 +110,8 @@ impl Default for Forebody {
             weight_lb: 2400.0,
             cds_ft2: 0.7,
             fixed: false,
+            length_ft: 12.0,
+            diameter_ft: 1.5,
         }
     }
 }

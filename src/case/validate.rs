@@ -84,6 +84,8 @@ pub fn validate(c: &Case) -> Result<(), CaseError> {
 
     positive("forebody.weight_lb", c.forebody.weight_lb)?;
     non_negative("forebody.cds_ft2", c.forebody.cds_ft2)?;
+    non_negative("forebody.length_ft", c.forebody.length_ft)?;
+    non_negative("forebody.diameter_ft", c.forebody.diameter_ft)?;
 
     let l = &c.lines;
     if l.count == 0 {

@@ -3,6 +3,7 @@
 mod atomic;
 mod csv;
 mod load;
+mod render;
 mod report;
 mod study;
 
@@ -66,6 +67,9 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Render the deployment view to PNG: one instant, several overlaid, or the whole run
+    /// as a numbered frame sequence.
+    Render(render::RenderArgs),
     /// Run a case once per value of one field and tabulate the summary figures.
     Sweep {
         #[command(flatten)]
@@ -150,6 +154,7 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
         } => run(&case, json, events, csv),
         Command::Converge { case, json } => study::converge(&case, json),
         Command::Sweep { case, vary, json } => study::sweep(&case, &vary, json),
+        Command::Render(args) => render::render(&args),
     }
 }
 
@@ -183,7 +188,8 @@ fn run(args: &CaseArgs, json: bool, events: bool, csv: Option<PathBuf>) -> Resul
     Ok(())
 }
 
-fn check_writable(path: &std::path::Path) -> Result<()> {
+/// Fails unless `path` can be created: its folder exists and it is not a folder itself.
+pub fn check_writable(path: &std::path::Path) -> Result<()> {
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => std::path::Path::new("."),

@@ -105,6 +105,16 @@ impl Timeline {
         self.index_at(t_s).map(|i| &self.samples[i])
     }
 
+    /// The sample nearest to `t_s` (the earlier one on a tie).
+    pub fn nearest(&self, t_s: f64) -> Option<&Sample> {
+        let i = self.index_at(t_s)?;
+        let next = self.samples.get(i + 1);
+        match next {
+            Some(n) if (n.t_s - t_s) < (t_s - self.samples[i].t_s) => Some(n),
+            _ => Some(&self.samples[i]),
+        }
+    }
+
     /// Time span covered, s.
     pub fn span_s(&self) -> Option<(f64, f64)> {
         Some((self.samples.first()?.t_s, self.samples.last()?.t_s))

@@ -1,0 +1,15 @@
+//! The deployment view, the paper's Fig. 11 and 12: the forebody, the chain of line ("+")
+//! and canopy (circle) nodes, the bag and its pilot parachute, in the forebody's frame.
+//!
+//! [`scene`] says what is drawn (plain data), [`frame`] where (ft to pixels), [`paint`]
+//! draws it as an egui widget and [`gpu`] holds the wgpu pipeline that draws the markers.
+
+pub mod axes;
+pub mod frame;
+pub mod gpu;
+pub mod paint;
+pub mod scene;
+
+pub use frame::{Mapping, ViewBox};
+pub use paint::{show, ViewControl};
+pub use scene::Scene;

@@ -1,0 +1,183 @@
+//! What the deployment view shows, in the forebody frame (ft): one or several instants of a
+//! recorded run, each with its chain, bag, pilot parachute and chord, and the forebody.
+
+use super::frame::ViewBox;
+use crate::sim::{Outcome, Sample};
+use crate::units::rad;
+use glam::DVec2;
+
+/// How far behind the bag the pilot parachute is drawn, ft (its bridle is not modelled).
+pub const PILOT_OFFSET_FT: f64 = 3.0;
+
+/// One instant of the run, ready to draw.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Instant {
+    /// Time, s.
+    pub t_s: f64,
+    /// Deployed line nodes (1..=min(k, n_L)), ft from the forebody.
+    pub line_nodes: Vec<DVec2>,
+    /// Deployed canopy nodes (n_L+1..=k), ft.
+    pub canopy_nodes: Vec<DVec2>,
+    /// Bag, ft.
+    pub bag: DVec2,
+    /// Pilot parachute, drawn `PILOT_OFFSET_FT` downstream of the bag, ft.
+    pub pilot: DVec2,
+    /// Fraction of the chain's material still in the bag (0 at canopy stretch).
+    pub packed_fraction: f64,
+}
+
+impl Instant {
+    /// The chain from the forebody through every deployed node to the bag, ft.
+    pub fn chain(&self) -> impl Iterator<Item = DVec2> + '_ {
+        std::iter::once(DVec2::ZERO)
+            .chain(self.line_nodes.iter().copied())
+            .chain(self.canopy_nodes.iter().copied())
+            .chain(std::iter::once(self.bag))
+    }
+}
+
+/// An event reached in the run, for the corner of the view.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Milestone {
+    /// "line stretch" or "canopy stretch".
+    pub label: &'static str,
+    /// When the run reached it, s (`None`: not reached).
+    pub t_s: Option<f64>,
+}
+
+/// Everything the deployment view draws.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scene {
+    /// The case's name.
+    pub title: String,
+    /// Angle of attack, deg: the forebody's axis.
+    pub aoa_deg: f64,
+    /// Forebody length and diameter, ft.
+    pub forebody_length_ft: f64,
+    /// Forebody diameter, ft.
+    pub forebody_diameter_ft: f64,
+    /// The instants, in time order.
+    pub instants: Vec<Instant>,
+    /// Line stretch and canopy stretch.
+    pub milestones: Vec<Milestone>,
+    /// Time of the run's last sample, s.
+    pub end_s: f64,
+}
+
+/// A time that is not in the run.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("t = {t_s} s is outside the run, which covers 0 to {end_s:.4} s")]
+pub struct OutsideRun {
+    /// The time asked for, s.
+    pub t_s: f64,
+    /// The run's last sample, s.
+    pub end_s: f64,
+}
+
+fn instant(s: &Sample, n_lines: usize, chain_mass: f64, bag_mass: f64) -> Instant {
+    let rel = |p: DVec2| p - s.forebody_pos;
+    let nodes: Vec<DVec2> = s.nodes.iter().map(|&p| rel(p)).collect();
+    let split = nodes.len().min(n_lines);
+    let bag = rel(s.bag_pos);
+    let air = s.bag_vel;
+    let downstream = if air.length() > 1e-9 {
+        -air.normalize()
+    } else {
+        DVec2::NEG_X
+    };
+    Instant {
+        t_s: s.t_s,
+        line_nodes: nodes[..split].to_vec(),
+        canopy_nodes: nodes[split..].to_vec(),
+        bag,
+        pilot: bag + PILOT_OFFSET_FT * downstream,
+        packed_fraction: if chain_mass > 0.0 {
+            ((s.bag_mass_slug - bag_mass) / chain_mass).clamp(0.0, 1.0)
+        } else {
+            0.0
+        },
+    }
+}
+
+impl Scene {
+    /// The scene of `out` at `times` (s): each shows the sample nearest to it.
+    pub fn at_times(out: &Outcome, times: &[f64]) -> Result<Self, OutsideRun> {
+        let end_s = out.timeline.samples.last().map_or(0.0, |s| s.t_s);
+        let n_lines = out.case.lines.nodes as usize;
+        let bag_mass = crate::units::slug_from_lb(out.case.bag.weight_lb);
+        let first = &out.timeline.samples[0];
+        let chain_mass = first.bag_mass_slug - bag_mass;
+        let mut instants = Vec::with_capacity(times.len());
+        for &t in times {
+            if !(t.is_finite() && (-1e-12..=end_s + 1e-12).contains(&t)) {
+                return Err(OutsideRun { t_s: t, end_s });
+            }
+            let s = out.timeline.nearest(t).expect("a run has samples");
+            instants.push(instant(s, n_lines, chain_mass, bag_mass));
+        }
+        let sum = &out.summary;
+        Ok(Self {
+            title: out.case.name.clone(),
+            aoa_deg: out.case.flight.aoa_deg,
+            forebody_length_ft: out.case.forebody.length_ft,
+            forebody_diameter_ft: out.case.forebody.diameter_ft,
+            instants,
+            milestones: vec![
+                Milestone {
+                    label: "line stretch",
+                    t_s: sum.line_stretch_s,
+                },
+                Milestone {
+                    label: "canopy stretch",
+                    t_s: sum.canopy_stretch_s,
+                },
+            ],
+            end_s,
+        })
+    }
+
+    /// Instants every `dt_s` from 0 to the end of the run (canopy stretch), the end included.
+    pub fn every(out: &Outcome, dt_s: f64) -> Result<Self, OutsideRun> {
+        Self::at_times(out, &every_times(out, dt_s))
+    }
+
+    /// The forebody's nose, ft (its tail is the attach point at the origin).
+    pub fn forebody_nose(&self) -> DVec2 {
+        let a = rad(self.aoa_deg);
+        self.forebody_length_ft * DVec2::new(a.cos(), a.sin())
+    }
+
+    /// Every point drawn, for fitting the view.
+    pub fn points(&self) -> impl Iterator<Item = DVec2> + '_ {
+        let body = [DVec2::ZERO, self.forebody_nose()];
+        body.into_iter().chain(
+            self.instants
+                .iter()
+                .flat_map(|i| i.chain().chain(std::iter::once(i.pilot))),
+        )
+    }
+
+    /// The view box that fits everything drawn, with a margin.
+    pub fn fit(&self) -> ViewBox {
+        ViewBox::fit(self.points(), 0.06).expect("the forebody is always drawn")
+    }
+}
+
+/// Times every `dt_s` from 0 up to the run's end, the end included.
+pub fn every_times(out: &Outcome, dt_s: f64) -> Vec<f64> {
+    let end = out.timeline.samples.last().map_or(0.0, |s| s.t_s);
+    let n = (end / dt_s + 1e-9).floor() as usize;
+    let mut t: Vec<f64> = (0..=n).map(|i| i as f64 * dt_s).collect();
+    if end - t[n] > 1e-9 {
+        t.push(end);
+    }
+    t
+}
+
+/// The view box that fits a whole run (every sample), for a frame sequence.
+pub fn fit_run(out: &Outcome) -> ViewBox {
+    let all: Vec<f64> = out.timeline.samples.iter().map(|s| s.t_s).collect();
+    Scene::at_times(out, &all)
+        .expect("sample times are in the run")
+        .fit()
+}
