@@ -161,3 +161,17 @@ fn fs_segment(in: SegmentOut) -> @location(0) vec4<f32> {
     }
     return vec4<f32>(in.color.rgb * a, a);
 }
+
+// ---- background: the view's white page, one quad over the callback's viewport ----
+// (egui's own shader converts every fragment to gamma space, which a software rasterizer
+// pays dearly for over a whole picture; this one writes a constant.)
+
+@vertex
+fn vs_fill(@builtin(vertex_index) vi: u32) -> @builtin(position) vec4<f32> {
+    return vec4<f32>(corner(vi), 0.0, 1.0);
+}
+
+@fragment
+fn fs_fill() -> @location(0) vec4<f32> {
+    return vec4<f32>(1.0, 1.0, 1.0, 1.0);
+}

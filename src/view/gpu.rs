@@ -89,6 +89,7 @@ struct ViewBuffers {
 
 /// The pipelines, kept in egui_wgpu's callback resources; one set of buffers per view.
 pub struct DeploymentPipeline {
+    fill: wgpu::RenderPipeline,
     segments: wgpu::RenderPipeline,
     markers: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
@@ -184,7 +185,33 @@ impl DeploymentPipeline {
                 cache: None,
             })
         };
+        let fill = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("linesail background"),
+            layout: None,
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_fill"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_fill"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            multiview_mask: None,
+            cache: None,
+        });
         Self {
+            fill,
             segments: make(
                 "vs_segment",
                 "fs_segment",
@@ -306,6 +333,25 @@ impl DeploymentPipeline {
             pass.set_pipeline(&self.markers);
             pass.set_vertex_buffer(0, view.markers.slice(..));
             pass.draw(0..6, 0..view.n_markers);
+        }
+    }
+}
+
+/// Paints the view's white background over the callback's rectangle.
+pub struct BackgroundCallback;
+
+impl BackgroundCallback {
+    /// The egui shape that draws it.
+    pub fn shape(rect: egui::Rect) -> egui::Shape {
+        egui::Shape::Callback(egui_wgpu::Callback::new_paint_callback(rect, Self))
+    }
+}
+
+impl CallbackTrait for BackgroundCallback {
+    fn paint(&self, _info: PaintCallbackInfo, pass: &mut wgpu::RenderPass<'static>, resources: &CallbackResources) {
+        if let Some(p) = resources.get::<DeploymentPipeline>() {
+            pass.set_pipeline(&p.fill);
+            pass.draw(0..6, 0..1);
         }
     }
 }

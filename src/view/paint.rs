@@ -4,7 +4,9 @@
 
 use super::axes;
 use super::frame::{Mapping, ViewBox};
-use super::gpu::{DeploymentCallback, Instances, MarkerInstance, MarkerKind, SegmentInstance};
+use super::gpu::{
+    BackgroundCallback, DeploymentCallback, Instances, MarkerInstance, MarkerKind, SegmentInstance,
+};
 use super::scene::Scene;
 use eframe::egui::{
     self, pos2, vec2, Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, StrokeKind, Ui,
@@ -178,7 +180,7 @@ pub fn show(
 
     let painter = ui.painter_at(rect);
     let plot = map.rect;
-    painter.rect_filled(rect, 0.0, Color32::WHITE);
+    painter.add(BackgroundCallback::shape(rect));
     draw_axes(&painter, &map);
 
     let mut inst = Instances::default();

@@ -1,0 +1,169 @@
+//! `linesail render` as a program: pictures, frame sequences and its errors.
+
+use std::process::{Command, Output};
+
+fn linesail(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_linesail"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn renders_one_instant_and_an_overlay() {
+    let dir = tempfile::tempdir().unwrap();
+    let one = dir.path().join("one.png");
+    let o = linesail(&[
+        "render",
+        "f111",
+        "--time",
+        "0.3",
+        "--out",
+        one.to_str().unwrap(),
+        "--size",
+        "640x360",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(&one).unwrap();
+    assert_eq!((img.width(), img.height()), (640, 360));
+
+    let many = dir.path().join("many.png");
+    let o = linesail(&[
+        "render",
+        "f111",
+        "--every",
+        "0.1",
+        "--time",
+        "0.33",
+        "--out",
+        many.to_str().unwrap(),
+        "--size",
+        "640x360",
+        "--view-box",
+        "-80,-20,15,10",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_ne!(std::fs::read(&one).unwrap(), std::fs::read(&many).unwrap());
+    // Only the two pictures, no temporary files.
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
+}
+
+#[test]
+fn writes_a_numbered_frame_sequence() {
+    let dir = tempfile::tempdir().unwrap();
+    let frames = dir.path().join("frames");
+    let o = linesail(&[
+        "render",
+        "ground",
+        "--frames",
+        frames.to_str().unwrap(),
+        "--fps",
+        "100",
+        "--size",
+        "320x180",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mut names: Vec<String> = std::fs::read_dir(&frames)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    names.sort();
+    // The ground test ends at 0.174 s: frames at 0, 0.01, ..., 0.17 and the end.
+    assert_eq!(names.len(), 19, "{names:?}");
+    assert_eq!(names[0], "frame_00000.png");
+    assert_eq!(names[18], "frame_00018.png");
+    let first = image::open(frames.join(&names[0])).unwrap();
+    assert_eq!((first.width(), first.height()), (320, 180));
+    assert_ne!(
+        std::fs::read(frames.join(&names[0])).unwrap(),
+        std::fs::read(frames.join(&names[18])).unwrap()
+    );
+}
+
+#[test]
+fn bad_render_requests_are_refused_cleanly() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.png");
+    let out_s = out.to_str().unwrap();
+    let o = linesail(&["render", "f111", "--time", "2.0", "--out", out_s]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("outside the run"), "{}", stderr(&o));
+
+    let o = linesail(&[
+        "render", "f111", "--time", "0.1", "--out", out_s, "--size", "20x10",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("64 to 8192"), "{}", stderr(&o));
+
+    let o = linesail(&[
+        "render",
+        "f111",
+        "--time",
+        "0.1",
+        "--out",
+        "/no/such/folder/x.png",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("/no/such/folder"), "{}", stderr(&o));
+
+    let o = linesail(&["render", "f111", "--out", out_s]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--time"), "{}", stderr(&o));
+
+    let o = linesail(&[
+        "render",
+        "f111",
+        "--time",
+        "0.1",
+        "--out",
+        dir.path().join("x.jpg").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+
+    let o = linesail(&[
+        "render",
+        "f111",
+        "--time",
+        "0.1",
+        "--out",
+        out_s,
+        "--view-box",
+        "1,2,3",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        0,
+        "nothing written"
+    );
+}
+
+#[test]
+fn no_adapter_says_what_to_install() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.png");
+    // DX12 does not exist on this platform: no adapter at all.
+    let o = Command::new(env!("CARGO_BIN_EXE_linesail"))
+        .args([
+            "render",
+            "ground",
+            "--time",
+            "0.1",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .env("WGPU_BACKEND", "dx12")
+        .output()
+        .unwrap();
+    if cfg!(target_os = "windows") {
+        return;
+    }
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("mesa-vulkan-drivers"), "{}", stderr(&o));
+    assert!(!out.exists());
+}
