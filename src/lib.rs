@@ -21,9 +21,13 @@
 
 #![warn(missing_docs)]
 
+pub mod app;
 pub mod atmosphere;
 pub mod case;
 pub mod error;
+pub mod export;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod files;
 pub mod model;
 pub mod render;
 pub mod sim;

@@ -141,6 +141,7 @@ fn an_explicit_view_box_moves_the_picture() {
         &scene,
         ViewControl {
             view_box: Some(linesail::view::ViewBox::parse("-45,-8,-35,2").unwrap()),
+            fit: None,
         },
         SIZE,
     )

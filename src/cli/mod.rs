@@ -1,7 +1,5 @@
 //! The `linesail` command line.
 
-mod atomic;
-mod csv;
 mod load;
 mod render;
 mod report;
@@ -14,6 +12,8 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Lines-first parachute deployment and line-sail simulation (ft, lb, slug, s).
+///
+/// With no command, opens the desktop app on the F-111 case (or the last case used).
 #[derive(Parser, Debug)]
 #[command(name = "linesail", version, about, long_about = None)]
 pub struct Cli {
@@ -109,11 +109,7 @@ pub fn classify(e: linesail::Error) -> Failure {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        None => {
-            use clap::CommandFactory;
-            let _ = Cli::command().print_help();
-            Ok(())
-        }
+        None => linesail::app::run_native().map_err(|e| Failure::Run(anyhow::anyhow!("the window could not open: {e}"))),
         Some(cmd) => dispatch(cmd),
     };
     match result {
@@ -166,8 +162,7 @@ fn run(args: &CaseArgs, json: bool, events: bool, csv: Option<PathBuf>) -> Resul
     }
     let out = linesail::run(&c).map_err(classify)?;
     if let Some(path) = &csv {
-        let nodes = out.summary.line_nodes + out.summary.canopy_nodes;
-        atomic::write_atomic_with(path, |w| csv::write_csv(w, &out, nodes))
+        linesail::files::write_atomic_with(path, |w| linesail::export::write_csv(w, &out))
             .map_err(Failure::Input)?;
     }
     if json {

@@ -1,6 +1,6 @@
 //! `linesail render`: the deployment view off-screen, to PNG.
 
-use super::{atomic, check_writable, classify, load, CaseArgs, Failure};
+use super::{check_writable, classify, load, CaseArgs, Failure};
 use anyhow::{anyhow, Context};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -88,6 +88,7 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
     let out = linesail::run(&case).map_err(classify)?;
     let control = ViewControl {
         view_box: a.view_box,
+        fit: None,
     };
 
     if let Some(path) = &a.out {
@@ -101,7 +102,7 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
         let mut gpu = gpu()?;
         let img = render::render_scene(&mut gpu, &scene, control, a.size)
             .map_err(|e| Failure::Run(e.into()))?;
-        atomic::write_atomic_with(path, |w| std::io::Write::write_all(w, &encode_png(&img)))
+        linesail::files::write_atomic_with(path, |w| std::io::Write::write_all(w, &encode_png(&img)))
             .map_err(Failure::Input)?;
         return Ok(());
     }
@@ -127,6 +128,7 @@ fn frames(
     // One view box for the whole sequence, so that the picture does not jump.
     let control = ViewControl {
         view_box: Some(control.view_box.unwrap_or_else(|| fit_run(out))),
+        fit: None,
     };
     let mut gpu = gpu()?;
     let bar = ProgressBar::new(times.len() as u64).with_style(
@@ -138,7 +140,7 @@ fn frames(
         let img = render::render_scene(&mut gpu, &scene, control, size)
             .map_err(|e| Failure::Run(e.into()))?;
         let path = dir.join(format!("frame_{i:05}.png"));
-        atomic::write_atomic_with(&path, |w| std::io::Write::write_all(w, &encode_png(&img)))
+        linesail::files::write_atomic_with(&path, |w| std::io::Write::write_all(w, &encode_png(&img)))
             .map_err(Failure::Input)?;
         bar.inc(1);
     }

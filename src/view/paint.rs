@@ -21,11 +21,15 @@ const NODE_PT: f32 = 7.0;
 const BAG_PT: f32 = 11.0;
 const PILOT_PT: f32 = 13.0;
 
-/// What the user has done to the view: `None` fits the content.
+/// What the user has done to the view.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ViewControl {
-    /// An explicit view box (after a pan or zoom, or given on the command line).
+    /// An explicit view box (after a pan or zoom, or given on the command line); `None`
+    /// fits.
     pub view_box: Option<ViewBox>,
+    /// What "fit" shows: this box, or (`None`) the scene's own content. The app fits the
+    /// whole run so that the picture holds still while the time moves.
+    pub fit: Option<ViewBox>,
 }
 
 /// Colour of instant `i` of `n`: one dark colour alone, else a ramp from blue to orange.
@@ -135,10 +139,8 @@ pub fn plot_rect(rect: Rect) -> Rect {
 
 /// The mapping a view uses in `rect` for `scene`.
 pub fn mapping(rect: Rect, scene: &Scene, control: &ViewControl) -> Mapping {
-    Mapping::new(
-        control.view_box.unwrap_or_else(|| scene.fit()),
-        plot_rect(rect),
-    )
+    let fit = || control.fit.unwrap_or_else(|| scene.fit());
+    Mapping::new(control.view_box.unwrap_or_else(fit), plot_rect(rect))
 }
 
 /// Draws the deployment view of `scene` in all of `ui`'s available space, with `baseline`

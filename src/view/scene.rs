@@ -2,7 +2,8 @@
 //! recorded run, each with its chain, bag, pilot parachute and chord, and the forebody.
 
 use super::frame::ViewBox;
-use crate::sim::{Outcome, Sample};
+use crate::case::Case;
+use crate::sim::{EventKind, Outcome, Sample, Timeline};
 use crate::units::rad;
 use glam::DVec2;
 
@@ -102,34 +103,42 @@ fn instant(s: &Sample, n_lines: usize, chain_mass: f64, bag_mass: f64) -> Instan
 impl Scene {
     /// The scene of `out` at `times` (s): each shows the sample nearest to it.
     pub fn at_times(out: &Outcome, times: &[f64]) -> Result<Self, OutsideRun> {
-        let end_s = out.timeline.samples.last().map_or(0.0, |s| s.t_s);
-        let n_lines = out.case.lines.nodes as usize;
-        let bag_mass = crate::units::slug_from_lb(out.case.bag.weight_lb);
-        let first = &out.timeline.samples[0];
+        Self::from_timeline(&out.case, &out.timeline, times)
+    }
+
+    /// The scene of a (possibly still growing) timeline of `case` at `times`.
+    pub fn from_timeline(case: &Case, timeline: &Timeline, times: &[f64]) -> Result<Self, OutsideRun> {
+        let end_s = timeline.samples.last().map_or(0.0, |s| s.t_s);
+        if timeline.samples.is_empty() {
+            return Err(OutsideRun { t_s: times.first().copied().unwrap_or(0.0), end_s });
+        }
+        let n_lines = case.lines.nodes as usize;
+        let bag_mass = crate::units::slug_from_lb(case.bag.weight_lb);
+        let first = &timeline.samples[0];
         let chain_mass = first.bag_mass_slug - bag_mass;
         let mut instants = Vec::with_capacity(times.len());
         for &t in times {
             if !(t.is_finite() && (-1e-12..=end_s + 1e-12).contains(&t)) {
                 return Err(OutsideRun { t_s: t, end_s });
             }
-            let s = out.timeline.nearest(t).expect("a run has samples");
+            let s = timeline.nearest(t).expect("a run has samples");
             instants.push(instant(s, n_lines, chain_mass, bag_mass));
         }
-        let sum = &out.summary;
+        let when = |kind: EventKind| timeline.events.iter().find(|e| e.kind == kind).map(|e| e.t_s);
         Ok(Self {
-            title: out.case.name.clone(),
-            aoa_deg: out.case.flight.aoa_deg,
-            forebody_length_ft: out.case.forebody.length_ft,
-            forebody_diameter_ft: out.case.forebody.diameter_ft,
+            title: case.name.clone(),
+            aoa_deg: case.flight.aoa_deg,
+            forebody_length_ft: case.forebody.length_ft,
+            forebody_diameter_ft: case.forebody.diameter_ft,
             instants,
             milestones: vec![
                 Milestone {
                     label: "line stretch",
-                    t_s: sum.line_stretch_s,
+                    t_s: when(EventKind::LineStretch),
                 },
                 Milestone {
                     label: "canopy stretch",
-                    t_s: sum.canopy_stretch_s,
+                    t_s: when(EventKind::CanopyStretch),
                 },
             ],
             end_s,
@@ -165,7 +174,12 @@ impl Scene {
 
 /// Times every `dt_s` from 0 up to the run's end, the end included.
 pub fn every_times(out: &Outcome, dt_s: f64) -> Vec<f64> {
-    let end = out.timeline.samples.last().map_or(0.0, |s| s.t_s);
+    timeline_every(&out.timeline, dt_s)
+}
+
+/// Times every `dt_s` from 0 up to a timeline's last sample, that sample included.
+pub fn timeline_every(timeline: &Timeline, dt_s: f64) -> Vec<f64> {
+    let end = timeline.samples.last().map_or(0.0, |s| s.t_s);
     let n = (end / dt_s + 1e-9).floor() as usize;
     let mut t: Vec<f64> = (0..=n).map(|i| i as f64 * dt_s).collect();
     if end - t[n] > 1e-9 {

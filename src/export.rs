@@ -1,6 +1,6 @@
-//! The sampled time history as CSV.
+//! The sampled time history as CSV, for the command line and the app alike.
 
-use linesail::{Outcome, Timeline};
+use crate::sim::{Outcome, Timeline};
 use std::io::{self, Write};
 
 fn num(w: &mut impl Write, v: Option<f64>) -> io::Result<()> {
@@ -12,7 +12,8 @@ fn num(w: &mut impl Write, v: Option<f64>) -> io::Result<()> {
 
 /// Writes one row per sample: time, separation, riser tension, sail measures, deployed
 /// count, forebody, bag and every chain node's position (blank until deployed), ft.
-pub fn write_csv(w: &mut impl Write, out: &Outcome, nodes: usize) -> io::Result<()> {
+pub fn write_csv(w: &mut impl Write, out: &Outcome) -> io::Result<()> {
+    let nodes = out.summary.line_nodes + out.summary.canopy_nodes;
     write!(
         w,
         "t_s,separation_ft,separation_speed_ft_s,riser_tension_lb,bow,overshoot_ft,deployed,forebody_x_ft,forebody_y_ft,bag_x_ft,bag_y_ft"

@@ -1,9 +1,14 @@
 //! Output files appear whole or not at all: written to a temporary file beside the target,
-//! then renamed over it.
+//! then renamed over it. (Native only: the web build downloads instead.)
 
 use anyhow::{Context, Result};
 use std::io::Write;
 use std::path::Path;
+
+/// Writes `bytes` to `path` atomically.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    write_atomic_with(path, |w| w.write_all(bytes))
+}
 
 /// Writes what `fill` produces to `path` atomically.
 pub fn write_atomic_with(

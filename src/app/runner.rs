@@ -1,0 +1,320 @@
+//! The seam that steps the simulation for the app. Native: a named background thread.
+//! Web: the same [`Run`] stepped on the main thread inside a per-frame time budget. The
+//! rest of the app sees only [`Stepper`] and [`RunUpdate`].
+
+use crate::case::Case;
+use crate::sim::{Event, Outcome, Run, Sample};
+use web_time::{Duration, Instant};
+
+/// Steps per chunk between checks for cancellation and progress reports.
+const CHUNK: u64 = 2000;
+
+/// What a stepper reports about the run it was last given.
+#[derive(Debug, Clone)]
+pub enum RunUpdate {
+    /// More of the run: samples and events since the last report, and how far it is.
+    Progress {
+        /// The run this belongs to.
+        generation: u64,
+        /// New samples, in order.
+        samples: Vec<Sample>,
+        /// New events, in order.
+        events: Vec<Event>,
+        /// Fraction of t_end reached.
+        fraction: f64,
+    },
+    /// The run is over.
+    Done {
+        /// The run this belongs to.
+        generation: u64,
+        /// Its case, timeline and summary.
+        outcome: Box<Outcome>,
+        /// Wall time it took.
+        elapsed: Duration,
+    },
+    /// The case could not be run, or its state went non-finite.
+    Failed {
+        /// The run this belongs to.
+        generation: u64,
+        /// Why.
+        message: String,
+    },
+}
+
+/// Runs cases for the app, newest first: starting a run abandons the one before.
+pub trait Stepper {
+    /// Starts running `case`; its updates carry `generation`.
+    fn start(&mut self, generation: u64, case: Case);
+    /// Updates that have arrived since the last call.
+    fn poll(&mut self) -> Vec<RunUpdate>;
+}
+
+/// A run being stepped, with what of it has been reported.
+struct Job {
+    generation: u64,
+    run: Run,
+    sent_samples: usize,
+    sent_events: usize,
+    started: Instant,
+}
+
+impl Job {
+    fn new(generation: u64, case: Case) -> Result<Self, RunUpdate> {
+        match Run::new(&case) {
+            Ok(run) => Ok(Self {
+                generation,
+                run,
+                sent_samples: 0,
+                sent_events: 0,
+                started: Instant::now(),
+            }),
+            Err(e) => Err(RunUpdate::Failed {
+                generation,
+                message: e.to_string(),
+            }),
+        }
+    }
+
+    /// Steps one chunk; returns the updates it makes and whether the job is over.
+    fn chunk(&mut self) -> (Vec<RunUpdate>, bool) {
+        if let Err(e) = self.run.advance(CHUNK) {
+            return (
+                vec![RunUpdate::Failed {
+                    generation: self.generation,
+                    message: e.to_string(),
+                }],
+                true,
+            );
+        }
+        let tl = self.run.timeline();
+        let mut out = vec![RunUpdate::Progress {
+            generation: self.generation,
+            samples: tl.samples[self.sent_samples..].to_vec(),
+            events: tl.events[self.sent_events..].to_vec(),
+            fraction: self.run.progress(),
+        }];
+        self.sent_samples = tl.samples.len();
+        self.sent_events = tl.events.len();
+        let done = self.run.is_finished();
+        if done {
+            out.push(RunUpdate::Done {
+                generation: self.generation,
+                outcome: Box::new(self.run.clone().into_outcome()),
+                elapsed: self.started.elapsed(),
+            });
+        }
+        (out, done)
+    }
+}
+
+/// Steps on the caller's thread, at most `budget` of wall time per [`Stepper::poll`]: the
+/// web build's stepper (no threads there), usable anywhere.
+pub struct FrameStepper {
+    job: Option<Job>,
+    pending: Vec<RunUpdate>,
+    budget: Duration,
+}
+
+impl FrameStepper {
+    /// A stepper that spends at most `budget` per poll.
+    pub fn new(budget: Duration) -> Self {
+        Self {
+            job: None,
+            pending: Vec::new(),
+            budget,
+        }
+    }
+}
+
+impl Stepper for FrameStepper {
+    fn start(&mut self, generation: u64, case: Case) {
+        match Job::new(generation, case) {
+            Ok(job) => self.job = Some(job),
+            Err(failed) => {
+                self.job = None;
+                self.pending.push(failed);
+            }
+        }
+    }
+
+    fn poll(&mut self) -> Vec<RunUpdate> {
+        let mut out = std::mem::take(&mut self.pending);
+        let start = Instant::now();
+        while let Some(job) = &mut self.job {
+            let (updates, done) = job.chunk();
+            out.extend(updates);
+            if done {
+                self.job = None;
+            }
+            if start.elapsed() >= self.budget {
+                break;
+            }
+        }
+        out
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+pub use native::ThreadStepper;
+
+#[cfg(not(target_arch = "wasm32"))]
+mod native {
+    use super::{Job, RunUpdate, Stepper};
+    use crate::case::Case;
+    use std::sync::atomic::{AtomicU64, Ordering};
+    use std::sync::mpsc::{channel, Receiver, Sender};
+    use std::sync::Arc;
+
+    /// Steps on a background thread named `linesail-sim`; `wake` is called whenever an
+    /// update is ready (the app passes a repaint request).
+    pub struct ThreadStepper {
+        jobs: Sender<(u64, Case)>,
+        updates: Receiver<RunUpdate>,
+        latest: Arc<AtomicU64>,
+    }
+
+    impl ThreadStepper {
+        /// Starts the thread.
+        pub fn new(wake: impl Fn() + Send + 'static) -> Self {
+            let (jobs, job_rx) = channel::<(u64, Case)>();
+            let (tx, updates) = channel();
+            let latest = Arc::new(AtomicU64::new(0));
+            let current = latest.clone();
+            std::thread::Builder::new()
+                .name("linesail-sim".into())
+                .spawn(move || worker(job_rx, tx, current, wake))
+                .expect("the simulation thread starts");
+            Self {
+                jobs,
+                updates,
+                latest,
+            }
+        }
+    }
+
+    fn worker(jobs: Receiver<(u64, Case)>, tx: Sender<RunUpdate>, latest: Arc<AtomicU64>, wake: impl Fn()) {
+        while let Ok(mut next) = jobs.recv() {
+            // Only the newest request matters.
+            while let Ok(newer) = jobs.try_recv() {
+                next = newer;
+            }
+            let (generation, case) = next;
+            let mut job = match Job::new(generation, case) {
+                Ok(job) => job,
+                Err(failed) => {
+                    let _ = tx.send(failed);
+                    wake();
+                    continue;
+                }
+            };
+            loop {
+                if latest.load(Ordering::Acquire) != generation {
+                    break; // a newer case is waiting: drop this run
+                }
+                let (updates, done) = job.chunk();
+                for u in updates {
+                    if tx.send(u).is_err() {
+                        return;
+                    }
+                }
+                wake();
+                if done {
+                    break;
+                }
+            }
+        }
+    }
+
+    impl Stepper for ThreadStepper {
+        fn start(&mut self, generation: u64, case: Case) {
+            self.latest.store(generation, Ordering::Release);
+            let _ = self.jobs.send((generation, case));
+        }
+
+        fn poll(&mut self) -> Vec<RunUpdate> {
+            self.updates.try_iter().collect()
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn drain(s: &mut dyn Stepper, generation: u64) -> Box<Outcome> {
+        for _ in 0..100_000 {
+            for u in s.poll() {
+                match u {
+                    RunUpdate::Done { generation: g, outcome, .. } if g == generation => return outcome,
+                    RunUpdate::Failed { message, .. } => panic!("{message}"),
+                    _ => {}
+                }
+            }
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        panic!("no result");
+    }
+
+    #[test]
+    fn both_steppers_give_the_library_result() {
+        let case = crate::case::builtin("ground").unwrap();
+        let direct = crate::run(&case).unwrap();
+        let mut frame = FrameStepper::new(Duration::from_millis(2));
+        frame.start(1, case.clone());
+        assert_eq!(drain(&mut frame, 1).summary, direct.summary);
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let mut thread = ThreadStepper::new(|| {});
+            thread.start(7, case);
+            assert_eq!(drain(&mut thread, 7).summary, direct.summary);
+        }
+    }
+
+    #[test]
+    fn progress_streams_the_whole_timeline() {
+        let case = crate::case::builtin("f111").unwrap();
+        let mut s = FrameStepper::new(Duration::from_micros(1));
+        s.start(3, case);
+        let mut samples = Vec::new();
+        let mut reports = 0;
+        let outcome = loop {
+            let mut done = None;
+            for u in s.poll() {
+                match u {
+                    RunUpdate::Progress { samples: new, .. } => {
+                        reports += 1;
+                        samples.extend(new);
+                    }
+                    RunUpdate::Done { outcome, .. } => done = Some(outcome),
+                    RunUpdate::Failed { message, .. } => panic!("{message}"),
+                }
+            }
+            if let Some(o) = done {
+                break o;
+            }
+        };
+        assert!(reports > 5, "{reports} reports");
+        assert_eq!(samples, outcome.timeline.samples);
+    }
+
+    #[test]
+    fn a_newer_start_replaces_the_older_run() {
+        let f111 = crate::case::builtin("f111").unwrap();
+        let ground = crate::case::builtin("ground").unwrap();
+        let mut s = FrameStepper::new(Duration::from_millis(50));
+        s.start(1, f111);
+        s.start(2, ground.clone());
+        let out = drain(&mut s, 2);
+        assert_eq!(out.case, ground);
+    }
+
+    #[test]
+    fn a_bad_case_reports_failure() {
+        let mut c = crate::case::builtin("ground").unwrap();
+        c.lines.nodes = 0;
+        let mut s = FrameStepper::new(Duration::from_millis(5));
+        s.start(4, c);
+        let u = s.poll();
+        assert!(matches!(&u[0], RunUpdate::Failed { generation: 4, message } if message.contains("lines.nodes")));
+    }
+}
