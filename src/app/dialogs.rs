@@ -54,7 +54,7 @@ pub struct FileDialog {
 /// What an action did.
 pub enum Done {
     /// A case was opened: the case and its source.
-    Opened(Case, String),
+    Opened(Box<Case>, String),
     /// Something was written: a message for the status line.
     Wrote(String),
 }
@@ -76,12 +76,13 @@ pub fn perform(
     let write = |bytes: &[u8]| crate::files::write_atomic(p, bytes).map_err(|e| format!("{e:#}"));
     match action {
         FileAction::OpenCase => {
-            let text = std::fs::read_to_string(p).map_err(|e| format!("cannot read {path}: {e}"))?;
+            let text =
+                std::fs::read_to_string(p).map_err(|e| format!("cannot read {path}: {e}"))?;
             let c = from_ron(&text, path).map_err(|e| match e {
                 crate::CaseError::Invalid { .. } => format!("{path}: {e}"),
                 other => other.to_string(),
             })?;
-            Ok(Done::Opened(c, path.to_string()))
+            Ok(Done::Opened(Box::new(c), path.to_string()))
         }
         FileAction::SaveCase => {
             write(to_ron(case).as_bytes())?;
@@ -89,13 +90,15 @@ pub fn perform(
         }
         FileAction::ExportCsv => {
             let out = outcome.ok_or("the run has not finished yet")?;
-            crate::files::write_atomic_with(p, |w| write_csv(w, out)).map_err(|e| format!("{e:#}"))?;
+            crate::files::write_atomic_with(p, |w| write_csv(w, out))
+                .map_err(|e| format!("{e:#}"))?;
             Ok(Done::Wrote(format!("wrote the time history to {path}")))
         }
         FileAction::ExportPng => {
             let scene = scene.ok_or("nothing to draw yet")?;
             let mut gpu = Headless::new().map_err(|e| e.to_string())?;
-            let img = render_scene(&mut gpu, scene, view, EXPORT_SIZE).map_err(|e| e.to_string())?;
+            let img =
+                render_scene(&mut gpu, scene, view, EXPORT_SIZE).map_err(|e| e.to_string())?;
             write(&encode_png(&img))?;
             Ok(Done::Wrote(format!("wrote the view to {path}")))
         }

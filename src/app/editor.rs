@@ -53,20 +53,28 @@ pub fn show(ui: &mut Ui, case: &Case, state: &mut EditorState) -> Option<Case> {
     for (section, body) in sections {
         match body {
             Value::Object(fields) => {
-                egui::CollapsingHeader::new(section.as_str()).id_salt(("editor", section)).show(ui, |ui| {
-                    egui::Grid::new(("fields", section)).num_columns(2).show(ui, |ui| {
-                        for (key, value) in fields {
-                            let path = format!("{section}.{key}");
-                            let (name, unit) = unit_label(key);
-                            ui.label(if unit.is_empty() { name } else { format!("{name}, {unit}") })
-                                .on_hover_text(&path);
-                            if let Some(text) = field(ui, &path, value, state) {
-                                changed = Some((path, text));
-                            }
-                            ui.end_row();
-                        }
+                egui::CollapsingHeader::new(section.as_str())
+                    .id_salt(("editor", section))
+                    .show(ui, |ui| {
+                        egui::Grid::new(("fields", section))
+                            .num_columns(2)
+                            .show(ui, |ui| {
+                                for (key, value) in fields {
+                                    let path = format!("{section}.{key}");
+                                    let (name, unit) = unit_label(key);
+                                    ui.label(if unit.is_empty() {
+                                        name
+                                    } else {
+                                        format!("{name}, {unit}")
+                                    })
+                                    .on_hover_text(&path);
+                                    if let Some(text) = field(ui, &path, value, state) {
+                                        changed = Some((path, text));
+                                    }
+                                    ui.end_row();
+                                }
+                            });
                     });
-                });
             }
             _ => {
                 let path = section.clone();
@@ -101,13 +109,15 @@ fn field(ui: &mut Ui, path: &str, value: &Value, state: &mut EditorState) -> Opt
     if let Some((_, options)) = OPTIONS.iter().find(|(p, _)| *p == path) {
         let current = value.as_str().unwrap_or_default().to_string();
         let mut out = None;
-        egui::ComboBox::from_id_salt(path).selected_text(&current).show_ui(ui, |ui| {
-            for o in options.iter() {
-                if ui.selectable_label(current == *o, *o).clicked() && current != *o {
-                    out = Some(o.to_string());
+        egui::ComboBox::from_id_salt(path)
+            .selected_text(&current)
+            .show_ui(ui, |ui| {
+                for o in options.iter() {
+                    if ui.selectable_label(current == *o, *o).clicked() && current != *o {
+                        out = Some(o.to_string());
+                    }
                 }
-            }
-        });
+            });
         return out;
     }
     match value {
@@ -117,7 +127,9 @@ fn field(ui: &mut Ui, path: &str, value: &Value, state: &mut EditorState) -> Opt
         }
         Value::Number(n) if n.is_u64() => {
             let mut v = n.as_u64().unwrap_or(0);
-            ui.add(egui::DragValue::new(&mut v).range(0..=100_000)).changed().then(|| v.to_string())
+            ui.add(egui::DragValue::new(&mut v).range(0..=100_000))
+                .changed()
+                .then(|| v.to_string())
         }
         Value::Number(n) => {
             let mut v = n.as_f64().unwrap_or(0.0);
@@ -128,12 +140,26 @@ fn field(ui: &mut Ui, path: &str, value: &Value, state: &mut EditorState) -> Opt
         }
         _ => {
             // Tables, lists, optional values and names: typed as JSON or RON.
-            let shown = if let Value::String(s) = value { s.clone() } else { value.to_string() };
-            let draft = state.drafts.entry(path.to_string()).or_insert_with(|| shown.clone());
-            if !ui.memory(|m| m.has_focus(egui::Id::unique(("draft", path)))) && *draft != shown && state.error.as_ref().is_none_or(|(p, _)| p != path) {
+            let shown = if let Value::String(s) = value {
+                s.clone()
+            } else {
+                value.to_string()
+            };
+            let draft = state
+                .drafts
+                .entry(path.to_string())
+                .or_insert_with(|| shown.clone());
+            if !ui.memory(|m| m.has_focus(egui::Id::unique(("draft", path))))
+                && *draft != shown
+                && state.error.as_ref().is_none_or(|(p, _)| p != path)
+            {
                 *draft = shown.clone();
             }
-            let r = ui.add(egui::TextEdit::singleline(draft).id(egui::Id::unique(("draft", path))).desired_width(260.0));
+            let r = ui.add(
+                egui::TextEdit::singleline(draft)
+                    .id(egui::Id::unique(("draft", path)))
+                    .desired_width(260.0),
+            );
             let commit = r.lost_focus() && *draft != shown;
             commit.then(|| draft.clone())
         }
@@ -147,7 +173,10 @@ mod tests {
     #[test]
     fn units_come_from_the_field_names() {
         assert_eq!(unit_label("weight_lb"), ("weight".into(), "lb"));
-        assert_eq!(unit_label("ejection_speed_ft_s"), ("ejection speed".into(), "ft/s"));
+        assert_eq!(
+            unit_label("ejection_speed_ft_s"),
+            ("ejection speed".into(), "ft/s")
+        );
         assert_eq!(unit_label("weight_lb_per_ft"), ("weight".into(), "lb/ft"));
         assert_eq!(unit_label("cds_ft2"), ("cds".into(), "ft^2"));
         assert_eq!(unit_label("aoa_deg"), ("aoa".into(), "deg"));

@@ -68,7 +68,10 @@ impl LiveRun {
                 self.fraction = 1.0;
                 true
             }
-            RunUpdate::Failed { generation, message } if generation == self.generation => {
+            RunUpdate::Failed {
+                generation,
+                message,
+            } if generation == self.generation => {
                 self.error = Some(message);
                 true
             }

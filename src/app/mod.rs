@@ -62,6 +62,8 @@ pub struct LinesailApp {
     first_drawn: bool,
     time_touched: bool,
     fit: Option<(u64, usize, view::ViewBox)>,
+    /// Wall time from the last change to the frame that first drew its whole deployment.
+    shown_after: Option<web_time::Duration>,
 }
 
 fn slider_value(c: &Case, path: &str) -> f64 {
@@ -98,8 +100,17 @@ impl LinesailApp {
             .as_deref()
             .and_then(|text| case::from_ron(text, "saved state").ok());
         let (case, source) = match restored {
-            Some(c) => (c, settings.last_case_source.clone().unwrap_or_else(|| "saved state".into())),
-            None => (case::builtin("f111").expect("built-in case"), "f111".to_string()),
+            Some(c) => (
+                c,
+                settings
+                    .last_case_source
+                    .clone()
+                    .unwrap_or_else(|| "saved state".into()),
+            ),
+            None => (
+                case::builtin("f111").expect("built-in case"),
+                "f111".to_string(),
+            ),
         };
         Self::with_case(cc.egui_ctx.clone(), settings, case, source)
     }
@@ -127,6 +138,7 @@ impl LinesailApp {
             first_drawn: false,
             time_touched: false,
             fit: None,
+            shown_after: None,
         };
         app.time.t_s = 0.0;
         app.rerun();
@@ -207,6 +219,8 @@ impl LinesailApp {
         self.generation += 1;
         self.live = LiveRun::new(self.generation, self.case.clone());
         self.run_started = Instant::now();
+        self.first_drawn = false;
+        self.shown_after = None;
         self.stepper.start(self.generation, self.case.clone());
         self.settings.last_case_ron = Some(case::to_ron(&self.case));
         self.settings.last_case_source = Some(self.source.clone());
@@ -233,7 +247,10 @@ impl LinesailApp {
                 // figures are about.
                 if !self.time_touched {
                     if let Some(o) = &self.live.outcome {
-                        self.time.t_s = o.summary.line_stretch_s.unwrap_or(o.timeline.samples.last().map_or(0.0, |s| s.t_s));
+                        self.time.t_s = o
+                            .summary
+                            .line_stretch_s
+                            .unwrap_or(o.timeline.samples.last().map_or(0.0, |s| s.t_s));
                     }
                 }
             }
@@ -265,11 +282,15 @@ impl LinesailApp {
     fn toolbar(&mut self, ui: &mut Ui) {
         ui.horizontal_wrapped(|ui| {
             let mut pick = None;
-            egui::ComboBox::from_id_salt("case picker")
+            egui::ComboBox::from_label("built-in cases")
                 .selected_text(format!("case: {}", self.source))
                 .show_ui(ui, |ui| {
                     for b in case::BUILTIN {
-                        if ui.selectable_label(self.source == b.name, b.name).on_hover_text(b.title).clicked() {
+                        if ui
+                            .selectable_label(self.source == b.name, b.name)
+                            .on_hover_text(b.title)
+                            .clicked()
+                        {
                             pick = Some(b.name);
                         }
                     }
@@ -277,10 +298,20 @@ impl LinesailApp {
             if let Some(name) = pick {
                 match case::builtin(name) {
                     Ok(c) => self.load(c, name.to_string()),
-                    Err(e) => self.status = Some(Status { text: e.to_string(), error: true }),
+                    Err(e) => {
+                        self.status = Some(Status {
+                            text: e.to_string(),
+                            error: true,
+                        })
+                    }
                 }
             }
-            for action in [FileAction::OpenCase, FileAction::SaveCase, FileAction::ExportPng, FileAction::ExportCsv] {
+            for action in [
+                FileAction::OpenCase,
+                FileAction::SaveCase,
+                FileAction::ExportPng,
+                FileAction::ExportCsv,
+            ] {
                 if ui.button(format!("{}...", action.title())).clicked() {
                     self.dialog = Some(FileDialog {
                         action,
@@ -288,13 +319,22 @@ impl LinesailApp {
                     });
                 }
             }
-            if ui.button("Reset").on_hover_text("Back to the case as loaded").clicked() {
+            if ui
+                .button("Reset")
+                .on_hover_text("Back to the case as loaded")
+                .clicked()
+            {
                 let c = self.original.clone();
                 self.set_case(c);
             }
             ui.separator();
-            ui.checkbox(&mut self.settings.overlay, "Overlay").on_hover_text("Instants every 0.05 s up to now (Fig. 11)");
-            if ui.button("Pin baseline").on_hover_text("Keep this run, faded, under the next ones").clicked() {
+            ui.checkbox(&mut self.settings.overlay, "Overlay")
+                .on_hover_text("Instants every 0.05 s up to now (Fig. 11)");
+            if ui
+                .button("Pin baseline")
+                .on_hover_text("Keep this run, faded, under the next ones")
+                .clicked()
+            {
                 self.baseline = self.live.outcome.clone();
             }
             if self.baseline.is_some() && ui.button("Clear baseline").clicked() {
@@ -303,7 +343,11 @@ impl LinesailApp {
             ui.checkbox(&mut self.settings.show_plots, "Plots");
         });
         if let Some(s) = &self.status {
-            let color = if s.error { ui.visuals().error_fg_color } else { ui.visuals().text_color() };
+            let color = if s.error {
+                ui.visuals().error_fg_color
+            } else {
+                ui.visuals().text_color()
+            };
             ui.colored_label(color, &s.text);
         }
     }
@@ -315,7 +359,9 @@ impl LinesailApp {
         let mut changed = false;
         for (path, label, lo, hi, suffix) in SLIDERS {
             let mut v = slider_value(&edited, path);
-            let mut s = egui::Slider::new(&mut v, lo..=hi).text(label).suffix(suffix);
+            let mut s = egui::Slider::new(&mut v, lo..=hi)
+                .text(label)
+                .suffix(suffix);
             if path == "pilot.cds_scale" {
                 s = s.logarithmic(true);
             }
@@ -327,15 +373,24 @@ impl LinesailApp {
         if changed {
             match case::validate(&edited) {
                 Ok(()) => self.set_case(edited),
-                Err(e) => self.status = Some(Status { text: e.to_string(), error: true }),
+                Err(e) => {
+                    self.status = Some(Status {
+                        text: e.to_string(),
+                        error: true,
+                    })
+                }
             }
         }
         ui.separator();
         ui.heading("Summary");
         let run_text = if self.live.running() {
             format!("running... {:.0} %", self.live.fraction * 100.0)
-        } else if let Some(d) = self.live.elapsed {
-            format!("run took {:.1} ms", d.as_secs_f64() * 1000.0)
+        } else if let (Some(d), Some(shown)) = (self.live.elapsed, self.shown_after) {
+            format!(
+                "run took {:.1} ms; shown {:.1} ms after the change",
+                d.as_secs_f64() * 1000.0,
+                shown.as_secs_f64() * 1000.0
+            )
         } else {
             "run failed".into()
         };
@@ -361,24 +416,47 @@ impl LinesailApp {
         };
         let mut open = true;
         let mut go = false;
-        egui::Window::new(d.action.title()).collapsible(false).open(&mut open).show(ctx, |ui| {
-            ui.label("File path:");
-            let r = ui.add(egui::TextEdit::singleline(&mut d.path).desired_width(360.0));
-            go = r.lost_focus() && ui.input(|i| i.key_pressed(Key::Enter));
-            if ui.button("OK").clicked() {
-                go = true;
-            }
-        });
+        egui::Window::new(d.action.title())
+            .collapsible(false)
+            .open(&mut open)
+            .show(ctx, |ui| {
+                ui.label("File path:");
+                let r = ui.add(egui::TextEdit::singleline(&mut d.path).desired_width(360.0));
+                go = r.lost_focus() && ui.input(|i| i.key_pressed(Key::Enter));
+                if ui.button("OK").clicked() {
+                    go = true;
+                }
+            });
         if go {
             let d = self.dialog.take().expect("open");
             let scene = self.scene();
-            match dialogs::perform(d.action, &d.path, &self.case, self.live.outcome.as_ref(), scene.as_ref(), self.view) {
+            match dialogs::perform(
+                d.action,
+                &d.path,
+                &self.case,
+                self.live.outcome.as_ref(),
+                scene.as_ref(),
+                self.view,
+            ) {
                 Ok(Done::Opened(c, source)) => {
-                    self.status = Some(Status { text: format!("opened {source}"), error: false });
-                    self.load(c, source);
+                    self.status = Some(Status {
+                        text: format!("opened {source}"),
+                        error: false,
+                    });
+                    self.load(*c, source);
                 }
-                Ok(Done::Wrote(msg)) => self.status = Some(Status { text: msg, error: false }),
-                Err(e) => self.status = Some(Status { text: e, error: true }),
+                Ok(Done::Wrote(msg)) => {
+                    self.status = Some(Status {
+                        text: msg,
+                        error: false,
+                    })
+                }
+                Err(e) => {
+                    self.status = Some(Status {
+                        text: e,
+                        error: true,
+                    })
+                }
             }
         } else if !open {
             self.dialog = None;
@@ -393,7 +471,9 @@ fn make_stepper(ctx: egui::Context) -> Box<dyn Stepper> {
 
 #[cfg(target_arch = "wasm32")]
 fn make_stepper(_ctx: egui::Context) -> Box<dyn Stepper> {
-    Box::new(runner::FrameStepper::new(web_time::Duration::from_millis(8)))
+    Box::new(runner::FrameStepper::new(web_time::Duration::from_millis(
+        8,
+    )))
 }
 
 impl eframe::App for LinesailApp {
@@ -408,9 +488,12 @@ impl eframe::App for LinesailApp {
         let ctx = ui.ctx().clone();
 
         egui::Panel::top("toolbar").show(ui, |ui| self.toolbar(ui));
-        egui::Panel::left("controls").resizable(true).default_size(330.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
-        });
+        egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(330.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
+            });
         egui::Panel::bottom("timeline").show(ui, |ui| {
             let end = self.live.times.last().copied().unwrap_or(0.0);
             for c in timeline_bar::show(ui, &self.time, &self.live.timeline, end) {
@@ -418,12 +501,15 @@ impl eframe::App for LinesailApp {
             }
         });
         if self.settings.show_plots {
-            egui::Panel::right("plots").resizable(true).default_size(420.0).show(ui, |ui| {
-                let base = self.baseline.as_ref().map(|b| &b.timeline);
-                if let Some(t) = plots::show(ui, &self.live.timeline, base, self.time.t_s) {
-                    self.command(TimeCommand::SetTime(t));
-                }
-            });
+            egui::Panel::right("plots")
+                .resizable(true)
+                .default_size(420.0)
+                .show(ui, |ui| {
+                    let base = self.baseline.as_ref().map(|b| &b.timeline);
+                    if let Some(t) = plots::show(ui, &self.live.timeline, base, self.time.t_s) {
+                        self.command(TimeCommand::SetTime(t));
+                    }
+                });
         }
         self.view.fit = self.fit_box();
         egui::CentralPanel::default().show(ui, |ui| {
@@ -433,8 +519,9 @@ impl eframe::App for LinesailApp {
                     Scene::at_times(b, &times).ok()
                 });
                 view::show(ui, &scene, base.as_ref(), &mut self.view, 1);
-                if !self.first_drawn && !self.live.running() {
+                if !self.first_drawn && self.live.outcome.is_some() {
                     self.first_drawn = true;
+                    self.shown_after = Some(self.run_started.elapsed());
                 }
             } else {
                 ui.centered_and_justified(|ui| ui.label("running..."));
@@ -461,5 +548,9 @@ pub fn run_native() -> eframe::Result {
             .with_inner_size([1500.0, 900.0]),
         ..Default::default()
     };
-    eframe::run_native("linesail", options, Box::new(|cc| Ok(Box::new(LinesailApp::new(cc)))))
+    eframe::run_native(
+        "linesail",
+        options,
+        Box::new(|cc| Ok(Box::new(LinesailApp::new(cc)))),
+    )
 }

@@ -7,29 +7,55 @@ use eframe::egui::{self, Color32, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints, Span, VLine};
 
 /// The paper's measured line stretch and canopy stretch, s, with their uncertainty.
-pub const MEASURED: [(&str, f64, f64); 2] = [("measured line stretch", 0.33, 0.02), ("measured canopy stretch", 0.41, 0.02)];
+pub const MEASURED: [(&str, f64, f64); 2] = [
+    ("measured line stretch", 0.33, 0.02),
+    ("measured canopy stretch", 0.41, 0.02),
+];
 // The bands are the paper's F-111 measurements; the vertical lines are this run's events
 // (green: line stretch, red: canopy stretch) and the time shown (grey).
 
 type Series = (&'static str, fn(&Sample) -> Option<f64>);
 
 const PLOTS: [(&str, &str, &[Series]); 4] = [
-    ("separation", "separation distance, ft", &[("separation, ft", |s| Some(s.separation_ft))]),
-    ("speed", "separation speed, ft/s", &[("separation speed, ft/s", |s| Some(s.separation_speed_ft_s))]),
-    ("riser", "riser tension, lb", &[("riser tension, lb", |s| Some(s.riser_tension_lb()))]),
+    (
+        "separation",
+        "separation distance, ft",
+        &[("separation, ft", |s| Some(s.separation_ft))],
+    ),
+    (
+        "speed",
+        "separation speed, ft/s",
+        &[("separation speed, ft/s", |s| Some(s.separation_speed_ft_s))],
+    ),
+    (
+        "riser",
+        "riser tension, lb",
+        &[("riser tension, lb", |s| Some(s.riser_tension_lb()))],
+    ),
     (
         "sail",
         "bow (fraction of s_L) and overshoot, ft",
-        &[("bow, s_L", |s| s.bow), ("overshoot, ft", |s| s.overshoot_ft)],
+        &[
+            ("bow, s_L", |s| s.bow),
+            ("overshoot, ft", |s| s.overshoot_ft),
+        ],
     ),
 ];
 
 fn points(tl: &Timeline, get: fn(&Sample) -> Option<f64>) -> Vec<[f64; 2]> {
-    tl.samples.iter().filter_map(|s| get(s).map(|v| [s.t_s, v])).collect()
+    tl.samples
+        .iter()
+        .filter_map(|s| get(s).map(|v| [s.t_s, v]))
+        .collect()
 }
 
 /// Draws the plots; returns a time the user clicked, s.
-pub fn show(ui: &mut Ui, timeline: &Timeline, baseline: Option<&Timeline>, t_s: f64) -> Option<f64> {
+pub fn show(
+    ui: &mut Ui,
+    timeline: &Timeline,
+    baseline: Option<&Timeline>,
+    t_s: f64,
+) -> Option<f64> {
     let mut clicked = None;
     let height = ((ui.available_height() - 8.0) / PLOTS.len() as f32 - 6.0).max(60.0);
     let group = egui::Id::unique("linesail plots");
@@ -44,7 +70,10 @@ pub fn show(ui: &mut Ui, timeline: &Timeline, baseline: Option<&Timeline>, t_s: 
             .allow_scroll(false)
             .show(ui, |p| {
                 for (_, lo, hi) in MEASURED {
-                    p.span(Span::new("", (lo - hi)..=(lo + hi)).fill(Color32::from_rgba_unmultiplied(120, 160, 220, 40)));
+                    p.span(
+                        Span::new("", (lo - hi)..=(lo + hi))
+                            .fill(Color32::from_rgba_unmultiplied(120, 160, 220, 40)),
+                    );
                 }
                 for e in &timeline.events {
                     let (name, color) = match e.kind {
@@ -57,12 +86,22 @@ pub fn show(ui: &mut Ui, timeline: &Timeline, baseline: Option<&Timeline>, t_s: 
                 for (k, (name, get)) in series.iter().enumerate() {
                     if let Some(b) = baseline {
                         p.line(
-                            Line::new(format!("baseline {name}"), PlotPoints::from(points(b, *get)))
-                                .color(Color32::from_gray(150)),
+                            Line::new(
+                                format!("baseline {name}"),
+                                PlotPoints::from(points(b, *get)),
+                            )
+                            .color(Color32::from_gray(150)),
                         );
                     }
-                    let color = [Color32::from_rgb(30, 70, 170), Color32::from_rgb(200, 100, 20)][k % 2];
-                    p.line(Line::new(*name, PlotPoints::from(points(timeline, *get))).color(color).width(1.5));
+                    let color = [
+                        Color32::from_rgb(30, 70, 170),
+                        Color32::from_rgb(200, 100, 20),
+                    ][k % 2];
+                    p.line(
+                        Line::new(*name, PlotPoints::from(points(timeline, *get)))
+                            .color(color)
+                            .width(1.5),
+                    );
                 }
                 p.vline(VLine::new("", t_s).color(Color32::from_gray(160)));
                 p.pointer_coordinate()

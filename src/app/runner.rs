@@ -192,7 +192,12 @@ mod native {
         }
     }
 
-    fn worker(jobs: Receiver<(u64, Case)>, tx: Sender<RunUpdate>, latest: Arc<AtomicU64>, wake: impl Fn()) {
+    fn worker(
+        jobs: Receiver<(u64, Case)>,
+        tx: Sender<RunUpdate>,
+        latest: Arc<AtomicU64>,
+        wake: impl Fn(),
+    ) {
         while let Ok(mut next) = jobs.recv() {
             // Only the newest request matters.
             while let Ok(newer) = jobs.try_recv() {
@@ -245,7 +250,11 @@ mod tests {
         for _ in 0..100_000 {
             for u in s.poll() {
                 match u {
-                    RunUpdate::Done { generation: g, outcome, .. } if g == generation => return outcome,
+                    RunUpdate::Done {
+                        generation: g,
+                        outcome,
+                        ..
+                    } if g == generation => return outcome,
                     RunUpdate::Failed { message, .. } => panic!("{message}"),
                     _ => {}
                 }
@@ -315,6 +324,8 @@ mod tests {
         let mut s = FrameStepper::new(Duration::from_millis(5));
         s.start(4, c);
         let u = s.poll();
-        assert!(matches!(&u[0], RunUpdate::Failed { generation: 4, message } if message.contains("lines.nodes")));
+        assert!(
+            matches!(&u[0], RunUpdate::Failed { generation: 4, message } if message.contains("lines.nodes"))
+        );
     }
 }

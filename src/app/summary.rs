@@ -11,10 +11,14 @@ const ROWS: [Row; 8] = [
     ("lines taut", "s", |s| s.lines_taut_s),
     ("canopy stretch", "s", |s| s.canopy_stretch_s),
     ("canopy phase", "s", |s| s.canopy_phase_s),
-    ("peak riser tension", "lb", |s| Some(s.peak_riser_tension_lb)),
+    ("peak riser tension", "lb", |s| {
+        Some(s.peak_riser_tension_lb)
+    }),
     ("max bow", "s_L", |s| s.max_bow),
     ("max overshoot", "ft", |s| s.max_overshoot_ft),
-    ("bag speed at l.s.", "ft/s", |s| s.bag_speed_at_line_stretch_ft_s),
+    ("bag speed at l.s.", "ft/s", |s| {
+        s.bag_speed_at_line_stretch_ft_s
+    }),
 ];
 
 fn fmt(v: Option<f64>, unit: &str) -> String {
@@ -32,30 +36,33 @@ pub fn show(ui: &mut Ui, current: Option<&Summary>, baseline: Option<&Summary>) 
         ui.label("running...");
         return;
     };
-    egui::Grid::new("summary").striped(true).num_columns(if baseline.is_some() { 4 } else { 2 }).show(ui, |ui| {
-        ui.strong("figure");
-        ui.strong("value");
-        if baseline.is_some() {
-            ui.strong("baseline");
-            ui.strong("change");
-        }
-        ui.end_row();
-        for (label, unit, get) in ROWS {
-            ui.label(format!("{label}, {unit}"));
-            ui.monospace(fmt(get(s), unit));
-            if let Some(b) = baseline {
-                ui.monospace(fmt(get(b), unit));
-                let d = get(s).zip(get(b)).map(|(a, b)| a - b);
-                ui.monospace(d.map_or("-".into(), |d| format!("{d:+.4}")));
+    egui::Grid::new("summary")
+        .striped(true)
+        .num_columns(if baseline.is_some() { 4 } else { 2 })
+        .show(ui, |ui| {
+            ui.strong("figure");
+            ui.strong("value");
+            if baseline.is_some() {
+                ui.strong("baseline");
+                ui.strong("change");
             }
             ui.end_row();
-        }
-        ui.label("line sail");
-        ui.monospace(if s.line_sail { "yes" } else { "no" });
-        if let Some(b) = baseline {
-            ui.monospace(if b.line_sail { "yes" } else { "no" });
-            ui.label("");
-        }
-        ui.end_row();
-    });
+            for (label, unit, get) in ROWS {
+                ui.label(format!("{label}, {unit}"));
+                ui.monospace(fmt(get(s), unit));
+                if let Some(b) = baseline {
+                    ui.monospace(fmt(get(b), unit));
+                    let d = get(s).zip(get(b)).map(|(a, b)| a - b);
+                    ui.monospace(d.map_or("-".into(), |d| format!("{d:+.4}")));
+                }
+                ui.end_row();
+            }
+            ui.label("line sail");
+            ui.monospace(if s.line_sail { "yes" } else { "no" });
+            if let Some(b) = baseline {
+                ui.monospace(if b.line_sail { "yes" } else { "no" });
+                ui.label("");
+            }
+            ui.end_row();
+        });
 }

@@ -12,20 +12,40 @@ pub const SCRUB_LABEL: &str = "Timeline scrub bar";
 pub fn show(ui: &mut Ui, time: &TimeControl, timeline: &Timeline, end_s: f64) -> Vec<TimeCommand> {
     let mut cmds = Vec::new();
     ui.horizontal(|ui| {
-        if ui.button("Start").on_hover_text("Jump to the start (Home)").clicked() {
+        if ui
+            .button("Start")
+            .on_hover_text("Jump to the start (Home)")
+            .clicked()
+        {
             cmds.push(TimeCommand::Start);
         }
-        if ui.button("Step back").on_hover_text("One sample back (Left)").clicked() {
+        if ui
+            .button("Step back")
+            .on_hover_text("One sample back (Left)")
+            .clicked()
+        {
             cmds.push(TimeCommand::Step(-1));
         }
         let play = if time.playing { "Pause" } else { "Play" };
-        if ui.button(play).on_hover_text("Play or pause (Space)").clicked() {
+        if ui
+            .button(play)
+            .on_hover_text("Play or pause (Space)")
+            .clicked()
+        {
             cmds.push(TimeCommand::TogglePlay);
         }
-        if ui.button("Step forward").on_hover_text("One sample forward (Right)").clicked() {
+        if ui
+            .button("Step forward")
+            .on_hover_text("One sample forward (Right)")
+            .clicked()
+        {
             cmds.push(TimeCommand::Step(1));
         }
-        if ui.button("End").on_hover_text("Jump to the end (End)").clicked() {
+        if ui
+            .button("End")
+            .on_hover_text("Jump to the end (End)")
+            .clicked()
+        {
             cmds.push(TimeCommand::End);
         }
         let mut looping = time.looping;
@@ -43,9 +63,19 @@ pub fn show(ui: &mut Ui, time: &TimeControl, timeline: &Timeline, end_s: f64) ->
             cmds.push(TimeCommand::SetSpeed(speed));
         }
         ui.separator();
-        for (kind, label) in [(EventKind::LineStretch, "Line stretch"), (EventKind::CanopyStretch, "Canopy stretch")] {
-            let at = timeline.events.iter().find(|e| e.kind == kind).map(|e| e.t_s);
-            if ui.add_enabled(at.is_some(), egui::Button::new(label)).clicked() {
+        for (kind, label) in [
+            (EventKind::LineStretch, "Line stretch"),
+            (EventKind::CanopyStretch, "Canopy stretch"),
+        ] {
+            let at = timeline
+                .events
+                .iter()
+                .find(|e| e.kind == kind)
+                .map(|e| e.t_s);
+            if ui
+                .add_enabled(at.is_some(), egui::Button::new(label))
+                .clicked()
+            {
                 cmds.push(TimeCommand::SetTime(at.unwrap_or(0.0)));
             }
         }
@@ -54,12 +84,15 @@ pub fn show(ui: &mut Ui, time: &TimeControl, timeline: &Timeline, end_s: f64) ->
             .iter()
             .filter(|e| matches!(e.kind, EventKind::TieBreak { .. }))
             .collect();
-        egui::ComboBox::from_id_salt("tie breaks")
+        egui::ComboBox::from_label("jump to a tie break")
             .selected_text(format!("{} tie breaks", ties.len()))
             .show_ui(ui, |ui| {
                 for e in ties {
                     if ui
-                        .selectable_label(false, format!("node {} at {:.4} s ({:.0} lb)", e.node, e.t_s, e.tension_lb))
+                        .selectable_label(
+                            false,
+                            format!("node {} at {:.4} s ({:.0} lb)", e.node, e.t_s, e.tension_lb),
+                        )
                         .clicked()
                     {
                         cmds.push(TimeCommand::SetTime(e.t_s));
@@ -73,14 +106,23 @@ pub fn show(ui: &mut Ui, time: &TimeControl, timeline: &Timeline, end_s: f64) ->
     cmds
 }
 
-fn scrub_bar(ui: &mut Ui, time: &TimeControl, timeline: &Timeline, end_s: f64, cmds: &mut Vec<TimeCommand>) {
+fn scrub_bar(
+    ui: &mut Ui,
+    time: &TimeControl,
+    timeline: &Timeline,
+    end_s: f64,
+    cmds: &mut Vec<TimeCommand>,
+) {
     let width = ui.available_width();
     let (rect, response) = ui.allocate_exact_size(vec2(width, 26.0), Sense::click_and_drag());
     response.widget_info(|| WidgetInfo::labeled(Role::Slider, true, SCRUB_LABEL));
     let end = end_s.max(1e-9);
     let x_of = |t: f64| rect.left() + (t / end).clamp(0.0, 1.0) as f32 * rect.width();
     let painter = ui.painter_at(rect);
-    let track = egui::Rect::from_min_max(pos2(rect.left(), rect.center().y - 3.0), pos2(rect.right(), rect.center().y + 3.0));
+    let track = egui::Rect::from_min_max(
+        pos2(rect.left(), rect.center().y - 3.0),
+        pos2(rect.right(), rect.center().y + 3.0),
+    );
     painter.rect_filled(track, 3.0, ui.visuals().widgets.inactive.bg_fill);
     let recorded = timeline.samples.last().map_or(0.0, |s| s.t_s);
     painter.rect_filled(
@@ -96,10 +138,17 @@ fn scrub_bar(ui: &mut Ui, time: &TimeControl, timeline: &Timeline, end_s: f64, c
             EventKind::Deploy => continue,
         };
         let x = x_of(e.t_s);
-        painter.line_segment([pos2(x, rect.center().y - h), pos2(x, rect.center().y + h)], Stroke::new(2.0, color));
+        painter.line_segment(
+            [pos2(x, rect.center().y - h), pos2(x, rect.center().y + h)],
+            Stroke::new(2.0, color),
+        );
     }
     let x = x_of(time.t_s);
-    painter.circle_filled(pos2(x, rect.center().y), 7.0, ui.visuals().strong_text_color());
+    painter.circle_filled(
+        pos2(x, rect.center().y),
+        7.0,
+        ui.visuals().strong_text_color(),
+    );
 
     // Scrubbing starts on press, not on release.
     let pressed = response.is_pointer_button_down_on();

@@ -109,7 +109,8 @@ pub fn classify(e: linesail::Error) -> Failure {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        None => linesail::app::run_native().map_err(|e| Failure::Run(anyhow::anyhow!("the window could not open: {e}"))),
+        None => linesail::app::run_native()
+            .map_err(|e| Failure::Run(anyhow::anyhow!("the window could not open: {e}"))),
         Some(cmd) => dispatch(cmd),
     };
     match result {

@@ -102,8 +102,10 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
         let mut gpu = gpu()?;
         let img = render::render_scene(&mut gpu, &scene, control, a.size)
             .map_err(|e| Failure::Run(e.into()))?;
-        linesail::files::write_atomic_with(path, |w| std::io::Write::write_all(w, &encode_png(&img)))
-            .map_err(Failure::Input)?;
+        linesail::files::write_atomic_with(path, |w| {
+            std::io::Write::write_all(w, &encode_png(&img))
+        })
+        .map_err(Failure::Input)?;
         return Ok(());
     }
 
@@ -140,8 +142,10 @@ fn frames(
         let img = render::render_scene(&mut gpu, &scene, control, size)
             .map_err(|e| Failure::Run(e.into()))?;
         let path = dir.join(format!("frame_{i:05}.png"));
-        linesail::files::write_atomic_with(&path, |w| std::io::Write::write_all(w, &encode_png(&img)))
-            .map_err(Failure::Input)?;
+        linesail::files::write_atomic_with(&path, |w| {
+            std::io::Write::write_all(w, &encode_png(&img))
+        })
+        .map_err(Failure::Input)?;
         bar.inc(1);
     }
     bar.finish_and_clear();

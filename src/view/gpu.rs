@@ -348,7 +348,12 @@ impl BackgroundCallback {
 }
 
 impl CallbackTrait for BackgroundCallback {
-    fn paint(&self, _info: PaintCallbackInfo, pass: &mut wgpu::RenderPass<'static>, resources: &CallbackResources) {
+    fn paint(
+        &self,
+        _info: PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &CallbackResources,
+    ) {
         if let Some(p) = resources.get::<DeploymentPipeline>() {
             pass.set_pipeline(&p.fill);
             pass.draw(0..6, 0..1);

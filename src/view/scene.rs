@@ -107,10 +107,17 @@ impl Scene {
     }
 
     /// The scene of a (possibly still growing) timeline of `case` at `times`.
-    pub fn from_timeline(case: &Case, timeline: &Timeline, times: &[f64]) -> Result<Self, OutsideRun> {
+    pub fn from_timeline(
+        case: &Case,
+        timeline: &Timeline,
+        times: &[f64],
+    ) -> Result<Self, OutsideRun> {
         let end_s = timeline.samples.last().map_or(0.0, |s| s.t_s);
         if timeline.samples.is_empty() {
-            return Err(OutsideRun { t_s: times.first().copied().unwrap_or(0.0), end_s });
+            return Err(OutsideRun {
+                t_s: times.first().copied().unwrap_or(0.0),
+                end_s,
+            });
         }
         let n_lines = case.lines.nodes as usize;
         let bag_mass = crate::units::slug_from_lb(case.bag.weight_lb);
@@ -124,7 +131,13 @@ impl Scene {
             let s = timeline.nearest(t).expect("a run has samples");
             instants.push(instant(s, n_lines, chain_mass, bag_mass));
         }
-        let when = |kind: EventKind| timeline.events.iter().find(|e| e.kind == kind).map(|e| e.t_s);
+        let when = |kind: EventKind| {
+            timeline
+                .events
+                .iter()
+                .find(|e| e.kind == kind)
+                .map(|e| e.t_s)
+        };
         Ok(Self {
             title: case.name.clone(),
             aoa_deg: case.flight.aoa_deg,

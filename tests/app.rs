@@ -1,0 +1,243 @@
+//! The real app, driven through egui_kittest on the software adapter: sliders re-run the
+//! model, the scrub bar and the keys move the time, play advances it, files open and save.
+
+use eframe::egui::{self, Key, Modifiers};
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+use linesail::app::timeline_bar::SCRUB_LABEL;
+use linesail::app::LinesailApp;
+use std::time::{Duration, Instant};
+
+fn harness() -> Harness<'static, LinesailApp> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1500.0, 900.0))
+        .wgpu()
+        .build_eframe(|cc| LinesailApp::new(cc));
+    settle(&mut h);
+    h
+}
+
+/// Steps frames until the run in flight has arrived.
+fn settle(h: &mut Harness<'static, LinesailApp>) {
+    let start = Instant::now();
+    loop {
+        h.step();
+        if !h.state().live().running() {
+            h.step();
+            return;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "the run never finished"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
+}
+
+fn line_stretch(h: &Harness<'static, LinesailApp>) -> f64 {
+    h.state()
+        .live()
+        .outcome
+        .as_ref()
+        .unwrap()
+        .summary
+        .line_stretch_s
+        .unwrap()
+}
+
+#[test]
+fn moving_a_slider_reruns_and_changes_the_summary() {
+    let mut h = harness();
+    let before = line_stretch(&h);
+    assert_eq!(h.state().case().flight.aoa_deg, 20.0);
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "angle of attack")
+        .set_value_accesskit(5.0);
+    h.step();
+    assert_eq!(h.state().case().flight.aoa_deg, 5.0);
+    settle(&mut h);
+    let after = h.state().live().outcome.as_ref().unwrap();
+    assert_eq!(after.case.flight.aoa_deg, 5.0);
+    assert_ne!(after.summary.line_stretch_s.unwrap(), before);
+    // The summary panel shows the new figure.
+    let shown = format!("{:.4}", after.summary.line_stretch_s.unwrap());
+    assert!(
+        h.query_by_label(&shown).is_some(),
+        "summary does not show {shown}"
+    );
+}
+
+#[test]
+fn scrubbing_changes_the_frame_shown() {
+    let mut h = harness();
+    let bar = h.get_by_label(SCRUB_LABEL).rect();
+    let at = |f: f32| egui::pos2(bar.left() + f * bar.width(), bar.center().y);
+    // Press at 30 % of the run: the time moves on press, before any release.
+    h.hover_at(at(0.3));
+    h.event(egui::Event::PointerButton {
+        pos: at(0.3),
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: Modifiers::NONE,
+    });
+    h.step();
+    let end = *h.state().live().times.last().unwrap();
+    let t = h.state().time().t_s;
+    assert!((t - 0.3 * end).abs() < 0.01 * end, "t = {t}, end = {end}");
+    assert!(h.state().time().scrubbing);
+    h.event(egui::Event::PointerButton {
+        pos: at(0.3),
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: Modifiers::NONE,
+    });
+    h.step();
+    assert!(!h.state().time().scrubbing);
+    h.remove_cursor();
+    h.step();
+    // The picture: compared with a snapshot rendered here (the run-time label masked).
+    // Its width moves with the digits, so mask the whole row of the left panel.
+    let label = h.get_by_label_contains("run took").rect();
+    h.mask(egui::Rect::from_min_max(
+        egui::pos2(0.0, label.top()),
+        egui::pos2(label.left() + 320.0, label.bottom()),
+    ));
+    h.snapshot("app_scrubbed_to_30_percent");
+}
+
+#[test]
+fn play_advances_time() {
+    let mut h = harness();
+    h.get_by_label("Start").click();
+    h.step();
+    assert_eq!(h.state().time().t_s, 0.0);
+    h.get_by_label("Play").click();
+    h.step();
+    assert!(h.state().time().playing);
+    std::thread::sleep(Duration::from_millis(300));
+    h.step();
+    h.step();
+    let t = h.state().time().t_s;
+    // 0.1x real time for at least 0.3 s of wall time: at least 0.03 s of deployment.
+    assert!(t >= 0.03, "t = {t}");
+    h.get_by_label("Pause").click();
+    h.step();
+    assert!(!h.state().time().playing);
+}
+
+#[test]
+fn the_keys_drive_the_timeline() {
+    let mut h = harness();
+    let times = h.state().live().times.clone();
+    h.key_press(Key::Home);
+    h.step();
+    assert_eq!(h.state().time().t_s, 0.0);
+    h.key_press(Key::ArrowRight);
+    h.step();
+    assert_eq!(h.state().time().t_s, times[1]);
+    h.key_press(Key::ArrowLeft);
+    h.step();
+    assert_eq!(h.state().time().t_s, 0.0);
+    h.key_press(Key::End);
+    h.step();
+    assert_eq!(h.state().time().t_s, *times.last().unwrap());
+    h.key_press(Key::Space);
+    h.step();
+    assert!(h.state().time().playing);
+    h.key_press(Key::Space);
+    h.step();
+    assert!(!h.state().time().playing);
+}
+
+fn file_dialog(h: &mut Harness<'static, LinesailApp>, button: &str, path: &str) {
+    h.get_by_label(button).click();
+    // A new window takes a frame or two to size itself.
+    h.step();
+    h.step();
+    h.step();
+    h.get_by_role(egui::accesskit::Role::TextInput)
+        .set_text_value_accesskit(path);
+    h.step();
+    h.get_by_label("OK").click();
+    h.step();
+    h.step();
+}
+
+#[test]
+fn a_bad_case_file_shows_its_error_and_keeps_the_case() {
+    let mut h = harness();
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.ron");
+    std::fs::write(&bad, "Case(\n  flight: (mach: ),\n)").unwrap();
+    let before = h.state().case().clone();
+    file_dialog(&mut h, "Open case...", bad.to_str().unwrap());
+    let status = h.state().status().expect("a status line").clone();
+    assert!(status.error);
+    assert!(
+        status.text.contains(&format!("{}:2:", bad.display())),
+        "{}",
+        status.text
+    );
+    assert_eq!(h.state().case(), &before);
+    assert!(
+        h.query_by_label_contains("bad.ron:2:").is_some(),
+        "the error is on screen"
+    );
+}
+
+#[test]
+fn save_and_reopen_gives_the_same_case() {
+    let mut h = harness();
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "tie strength")
+        .set_value_accesskit(750.0);
+    h.step();
+    settle(&mut h);
+    let saved = h.state().case().clone();
+    assert_eq!(saved.ties.strength_lb, 750.0);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("mine.ron");
+    file_dialog(&mut h, "Save case as...", path.to_str().unwrap());
+    assert!(path.exists());
+    h.get_by_label("Reset").click();
+    h.step();
+    settle(&mut h);
+    assert_eq!(h.state().case().ties.strength_lb, 150.0);
+    file_dialog(&mut h, "Open case...", path.to_str().unwrap());
+    settle(&mut h);
+    assert_eq!(h.state().case(), &saved);
+}
+
+#[test]
+fn exports_write_png_and_csv() {
+    let mut h = harness();
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("view.png");
+    let csv = dir.path().join("history.csv");
+    file_dialog(&mut h, "Export PNG...", png.to_str().unwrap());
+    assert!(
+        !h.state().status().unwrap().error,
+        "{:?}",
+        h.state().status()
+    );
+    let img = image::open(&png).unwrap();
+    assert_eq!((img.width(), img.height()), (1600, 900));
+    file_dialog(&mut h, "Export CSV...", csv.to_str().unwrap());
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(text.lines().count(), h.state().live().times.len() + 1);
+}
+
+#[test]
+fn pinning_a_baseline_shows_the_difference() {
+    let mut h = harness();
+    h.get_by_label("Pin baseline").click();
+    h.step();
+    assert!(h.state().has_baseline());
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "pilot drag area")
+        .set_value_accesskit(4.0);
+    h.step();
+    settle(&mut h);
+    assert!(
+        h.query_by_label("baseline").is_some(),
+        "the summary grows a baseline column"
+    );
+    assert!(h.query_by_label("change").is_some());
+}
