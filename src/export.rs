@@ -3,6 +3,14 @@
 use crate::sim::{Outcome, Timeline};
 use std::io::{self, Write};
 
+/// The image as PNG bytes.
+pub fn encode_png(img: &image::RgbaImage) -> Vec<u8> {
+    let mut out = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut out, image::ImageFormat::Png)
+        .expect("encoding PNG into memory cannot fail");
+    out.into_inner()
+}
+
 fn num(w: &mut impl Write, v: Option<f64>) -> io::Result<()> {
     match v {
         Some(x) => write!(w, ",{x}"),

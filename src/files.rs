@@ -36,6 +36,14 @@ pub fn write_atomic_with(
         w.flush()
             .with_context(|| format!("cannot write {}", path.display()))?;
     }
+    // A temporary file is private (0600); the finished output gets the usual 0644.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        tmp.as_file()
+            .set_permissions(std::fs::Permissions::from_mode(0o644))
+            .with_context(|| format!("cannot write {}", path.display()))?;
+    }
     tmp.persist(path)
         .map_err(|e| e.error)
         .with_context(|| format!("cannot write {}", path.display()))?;

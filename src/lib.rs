@@ -29,6 +29,7 @@ pub mod export;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod files;
 pub mod model;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod render;
 pub mod sim;
 pub mod study;

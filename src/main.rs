@@ -1,7 +1,15 @@
-//! The `linesail` program: the command line over the library.
+//! The `linesail` program. Native: the command line, and the desktop app when no command is
+//! given. Web: the app on the page's canvas.
 
+#[cfg(not(target_arch = "wasm32"))]
 mod cli;
 
+#[cfg(not(target_arch = "wasm32"))]
 fn main() -> std::process::ExitCode {
     cli::main()
+}
+
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    linesail::app::web::start("linesail_canvas");
 }

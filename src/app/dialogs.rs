@@ -1,11 +1,15 @@
 //! Open, save and export. On native the user types a path; the web build (which has the
 //! browser's file picker and downloads instead) replaces this file's `perform`.
 
-use crate::case::{from_ron, to_ron, Case};
-use crate::export::write_csv;
-use crate::render::{encode_png, render_scene, Headless};
-use crate::sim::Outcome;
-use crate::view::{Scene, ViewControl};
+use crate::case::Case;
+#[cfg(not(target_arch = "wasm32"))]
+use crate::{
+    case::{from_ron, to_ron},
+    export::{encode_png, write_csv},
+    render::{render_scene, Headless},
+    sim::Outcome,
+    view::{Scene, ViewControl},
+};
 
 /// What a file dialog is for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -64,6 +68,7 @@ pub const EXPORT_SIZE: [u32; 2] = [1600, 900];
 
 /// Carries out `action` on `path`. The picture goes through the same off-screen path as
 /// `linesail render`.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn perform(
     action: FileAction,
     path: &str,

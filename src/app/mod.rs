@@ -11,13 +11,17 @@ pub mod settings;
 pub mod summary;
 pub mod time_control;
 pub mod timeline_bar;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
 
 use crate::case::{self, Case};
 use crate::sim::Outcome;
 use crate::view::gpu::DeploymentPipeline;
 use crate::view::scene::timeline_every;
 use crate::view::{self, Scene, ViewControl};
-use dialogs::{Done, FileAction, FileDialog};
+#[cfg(not(target_arch = "wasm32"))]
+use dialogs::Done;
+use dialogs::{FileAction, FileDialog};
 use eframe::egui::{self, Key, Ui};
 use live::LiveRun;
 use runner::Stepper;
@@ -64,6 +68,11 @@ pub struct LinesailApp {
     fit: Option<(u64, usize, view::ViewBox)>,
     /// Wall time from the last change to the frame that first drew its whole deployment.
     shown_after: Option<web_time::Duration>,
+    /// Where the view was drawn last frame, points (the web export crops a screenshot to it).
+    view_rect: Option<egui::Rect>,
+    /// A screenshot asked for, to export the view as PNG (web): it lands here.
+    #[cfg(target_arch = "wasm32")]
+    screenshot: Option<std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>>,
 }
 
 fn slider_value(c: &Case, path: &str) -> f64 {
@@ -139,6 +148,9 @@ impl LinesailApp {
             time_touched: false,
             fit: None,
             shown_after: None,
+            view_rect: None,
+            #[cfg(target_arch = "wasm32")]
+            screenshot: None,
         };
         app.time.t_s = 0.0;
         app.rerun();
@@ -313,10 +325,7 @@ impl LinesailApp {
                 FileAction::ExportCsv,
             ] {
                 if ui.button(format!("{}...", action.title())).clicked() {
-                    self.dialog = Some(FileDialog {
-                        action,
-                        path: action.default_path().to_string(),
-                    });
+                    self.begin(action, ui.ctx());
                 }
             }
             if ui
@@ -410,6 +419,121 @@ impl LinesailApp {
             });
     }
 
+    /// Starts a file action: a path dialog on native.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn begin(&mut self, action: FileAction, _ctx: &egui::Context) {
+        self.dialog = Some(FileDialog {
+            action,
+            path: action.default_path().to_string(),
+        });
+    }
+
+    /// Starts a file action: the browser's picker or a download.
+    #[cfg(target_arch = "wasm32")]
+    fn begin(&mut self, action: FileAction, ctx: &egui::Context) {
+        let result = match action {
+            FileAction::OpenCase => web::pick_case_file(ctx.clone()),
+            FileAction::SaveCase => web::download(
+                "linesail_case.ron",
+                "text/plain",
+                case::to_ron(&self.case).as_bytes(),
+            ),
+            FileAction::ExportCsv => match &self.live.outcome {
+                Some(o) => {
+                    let mut bytes = Vec::new();
+                    crate::export::write_csv(&mut bytes, o)
+                        .map_err(|e| e.to_string())
+                        .and_then(|_| web::download("linesail_history.csv", "text/csv", &bytes))
+                }
+                None => Err("the run has not finished yet".into()),
+            },
+            FileAction::ExportPng => {
+                let slot = std::sync::Arc::new(std::sync::Mutex::new(None));
+                let fill = slot.clone();
+                let wake = ctx.clone();
+                ctx.send_viewport_cmd(egui::ViewportCommand::Screenshot(
+                    egui::ScreenshotCallback::new(move |img| {
+                        if let Ok(mut s) = fill.lock() {
+                            *s = Some(img);
+                        }
+                        wake.request_repaint();
+                    }),
+                ));
+                self.screenshot = Some(slot);
+                Ok(())
+            }
+        };
+        if let Err(e) = result {
+            self.status = Some(Status {
+                text: e,
+                error: true,
+            });
+        }
+        let _ = &self.dialog;
+    }
+
+    /// Takes in a file the browser delivered, or a screenshot to export.
+    #[cfg(target_arch = "wasm32")]
+    fn web_files(&mut self, ui: &Ui) {
+        if let Some(got) = web::take_opened() {
+            match got.and_then(|(name, text)| {
+                case::from_ron(&text, &name)
+                    .map(|c| (c, name))
+                    .map_err(|e| e.to_string())
+            }) {
+                Ok((c, name)) => {
+                    self.status = Some(Status {
+                        text: format!("opened {name}"),
+                        error: false,
+                    });
+                    self.load(c, name);
+                }
+                Err(e) => {
+                    self.status = Some(Status {
+                        text: e,
+                        error: true,
+                    })
+                }
+            }
+        }
+        let shot = self
+            .screenshot
+            .as_ref()
+            .and_then(|s| s.lock().ok().and_then(|mut g| g.take()));
+        {
+            if let Some(img) = shot {
+                self.screenshot = None;
+                let ppp = ui.ctx().pixels_per_point();
+                let rect = self.view_rect.unwrap_or(egui::Rect::EVERYTHING);
+                let region = img.region(&rect, Some(ppp));
+                let rgba = image::RgbaImage::from_raw(
+                    region.size[0] as u32,
+                    region.size[1] as u32,
+                    region.pixels.iter().flat_map(|c| c.to_array()).collect(),
+                );
+                let result = rgba
+                    .ok_or_else(|| "bad screenshot".to_string())
+                    .and_then(|i| {
+                        web::download(
+                            "linesail_view.png",
+                            "image/png",
+                            &crate::export::encode_png(&i),
+                        )
+                    });
+                if let Err(e) = result {
+                    self.status = Some(Status {
+                        text: e,
+                        error: true,
+                    });
+                }
+            }
+        }
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn dialog(&mut self, _ctx: &egui::Context) {}
+
+    #[cfg(not(target_arch = "wasm32"))]
     fn dialog(&mut self, ctx: &egui::Context) {
         let Some(d) = &mut self.dialog else {
             return;
@@ -479,6 +603,8 @@ fn make_stepper(_ctx: egui::Context) -> Box<dyn Stepper> {
 impl eframe::App for LinesailApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         self.poll();
+        #[cfg(target_arch = "wasm32")]
+        self.web_files(ui);
         self.keys(ui);
         let now = Instant::now();
         if let Some(prev) = self.last_frame {
@@ -518,10 +644,15 @@ impl eframe::App for LinesailApp {
                     let times: Vec<f64> = scene.instants.iter().map(|i| i.t_s).collect();
                     Scene::at_times(b, &times).ok()
                 });
-                view::show(ui, &scene, base.as_ref(), &mut self.view, 1);
+                let r = view::show(ui, &scene, base.as_ref(), &mut self.view, 1);
+                self.view_rect = Some(r.rect);
                 if !self.first_drawn && self.live.outcome.is_some() {
                     self.first_drawn = true;
                     self.shown_after = Some(self.run_started.elapsed());
+                    #[cfg(target_arch = "wasm32")]
+                    if self.generation == 1 {
+                        web::report_first_draw(web::since_page_load_ms());
+                    }
                 }
             } else {
                 ui.centered_and_justified(|ui| ui.label("running..."));

@@ -261,11 +261,3 @@ impl Headless {
             .ok_or_else(|| RenderError::Readback("wrong pixel count".into()))
     }
 }
-
-/// The image as PNG bytes.
-pub fn encode_png(img: &RgbaImage) -> Vec<u8> {
-    let mut out = std::io::Cursor::new(Vec::new());
-    img.write_to(&mut out, image::ImageFormat::Png)
-        .expect("encoding PNG into memory cannot fail");
-    out.into_inner()
-}

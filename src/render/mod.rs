@@ -4,7 +4,8 @@
 
 mod headless;
 
-pub use headless::{encode_png, Headless, RenderError};
+pub use crate::export::encode_png;
+pub use headless::{Headless, RenderError};
 
 use crate::sim::Outcome;
 use crate::view::{self, Scene, ViewControl};

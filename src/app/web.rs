@@ -1,0 +1,128 @@
+//! The browser's side of the app: start-up on a canvas, the file picker, downloads, and
+//! the report that the first deployment is drawn (the page's CI test waits for it).
+
+use super::LinesailApp;
+use eframe::egui;
+use eframe::wasm_bindgen::{closure::Closure, JsCast, JsValue};
+use std::cell::RefCell;
+
+thread_local! {
+    static OPENED: RefCell<Option<Result<(String, String), String>>> = const { RefCell::new(None) };
+}
+
+fn js(e: JsValue) -> String {
+    format!("{e:?}")
+}
+
+fn document() -> Result<web_sys::Document, String> {
+    web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or_else(|| "no document".to_string())
+}
+
+/// Starts the app on the canvas with this id.
+pub fn start(canvas_id: &str) {
+    let id = canvas_id.to_string();
+    wasm_bindgen_futures::spawn_local(async move {
+        let canvas = document()
+            .ok()
+            .and_then(|d| d.get_element_by_id(&id))
+            .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+            .expect("index.html has the canvas");
+        let result = eframe::WebRunner::new()
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(|cc| Ok(Box::new(LinesailApp::new(cc)))),
+            )
+            .await;
+        if let Err(e) = result {
+            if let Ok(d) = document() {
+                d.set_title(&format!("linesail: failed to start: {e:?}"));
+            }
+        }
+    });
+}
+
+/// Milliseconds since the page started loading.
+pub fn since_page_load_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}
+
+/// Tells the page that the first deployment is drawn: the title says so, with the time
+/// since page load.
+pub fn report_first_draw(ms: f64) {
+    if let Ok(d) = document() {
+        d.set_title(&format!(
+            "linesail: first deployment drawn {ms:.0} ms after page load"
+        ));
+    }
+}
+
+/// Offers `bytes` as a download named `name`.
+pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
+    let array = js_sys::Uint8Array::from(bytes);
+    let parts = js_sys::Array::new();
+    parts.push(&array.buffer());
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type(mime);
+    let blob =
+        web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(js)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js)?;
+    let a: web_sys::HtmlAnchorElement = document()?
+        .create_element("a")
+        .map_err(js)?
+        .dyn_into()
+        .map_err(|_| "not an anchor".to_string())?;
+    a.set_href(&url);
+    a.set_download(name);
+    a.click();
+    web_sys::Url::revoke_object_url(&url).map_err(js)?;
+    Ok(())
+}
+
+/// Opens the browser's file picker for a RON case; the file arrives later through
+/// [`take_opened`], and `ctx` is asked to repaint when it does.
+pub fn pick_case_file(ctx: egui::Context) -> Result<(), String> {
+    let input: web_sys::HtmlInputElement = document()?
+        .create_element("input")
+        .map_err(js)?
+        .dyn_into()
+        .map_err(|_| "not an input".to_string())?;
+    input.set_type("file");
+    input.set_accept(".ron,text/plain");
+    let picked = input.clone();
+    let on_change = Closure::<dyn FnMut()>::new(move || {
+        let Some(file) = picked.files().and_then(|f| f.get(0)) else {
+            return;
+        };
+        let name = file.name();
+        let Ok(reader) = web_sys::FileReader::new() else {
+            return;
+        };
+        let done = reader.clone();
+        let ctx = ctx.clone();
+        let on_load = Closure::<dyn FnMut()>::new(move || {
+            let text = done.result().ok().and_then(|v| v.as_string());
+            let got = text
+                .map(|t| (name.clone(), t))
+                .ok_or_else(|| format!("could not read {name}"));
+            OPENED.with(|o| *o.borrow_mut() = Some(got));
+            ctx.request_repaint();
+        });
+        reader.set_onload(Some(on_load.as_ref().unchecked_ref()));
+        on_load.forget();
+        let _ = reader.read_as_text(&file);
+    });
+    input.set_onchange(Some(on_change.as_ref().unchecked_ref()));
+    on_change.forget();
+    input.click();
+    Ok(())
+}
+
+/// A case file the picker has delivered: its name and text.
+pub fn take_opened() -> Option<Result<(String, String), String>> {
+    OPENED.with(|o| o.borrow_mut().take())
+}
