@@ -241,3 +241,67 @@ fn pinning_a_baseline_shows_the_difference() {
     );
     assert!(h.query_by_label("change").is_some());
 }
+
+#[test]
+fn the_overlay_toggle_draws_several_instants() {
+    let mut h = harness();
+    assert_eq!(h.state().scene().unwrap().instants.len(), 1);
+    h.get_by_label("Overlay").click();
+    h.step();
+    let scene = h.state().scene().unwrap();
+    // Every 0.05 s up to line stretch (0.318 s), and that instant: 0, 0.05, ..., 0.30, 0.318.
+    assert_eq!(
+        scene.instants.len(),
+        8,
+        "{:?}",
+        scene.instants.iter().map(|i| i.t_s).collect::<Vec<_>>()
+    );
+}
+
+/// eframe's storage, in memory.
+#[derive(Default)]
+struct Memory(std::collections::HashMap<String, String>);
+
+impl eframe::Storage for Memory {
+    fn get_string(&self, key: &str) -> Option<String> {
+        self.0.get(key).cloned()
+    }
+    fn set_string(&mut self, key: &str, value: String) {
+        self.0.insert(key.to_string(), value);
+    }
+    fn remove_string(&mut self, key: &str) {
+        self.0.remove(key);
+    }
+    fn flush(&mut self) {}
+}
+
+#[test]
+fn the_last_case_and_playback_settings_persist() {
+    use eframe::App;
+    let mut h = harness();
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "Mach")
+        .set_value_accesskit(1.1);
+    h.step();
+    settle(&mut h);
+    let mut store = Memory::default();
+    h.state_mut().save(&mut store);
+    let settings: linesail::app::settings::Settings =
+        eframe::get_value(&store, eframe::APP_KEY).unwrap();
+    let saved =
+        linesail::case::from_ron(settings.last_case_ron.as_deref().unwrap(), "saved").unwrap();
+    assert_eq!(&saved, h.state().case());
+    assert_eq!(saved.flight.mach, 1.1);
+    assert_eq!(settings.time.speed, h.state().time().speed);
+
+    // A new app started with that storage opens the same case.
+    let store: &'static Memory = Box::leak(Box::new(store));
+    let mut again = Harness::builder()
+        .with_size(egui::vec2(1500.0, 900.0))
+        .wgpu()
+        .build_eframe(|cc| {
+            cc.storage = Some(store);
+            LinesailApp::new(cc)
+        });
+    settle(&mut again);
+    assert_eq!(again.state().case(), &saved);
+}

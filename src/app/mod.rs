@@ -70,6 +70,8 @@ pub struct LinesailApp {
     shown_after: Option<web_time::Duration>,
     /// Where the view was drawn last frame, points (the web export crops a screenshot to it).
     view_rect: Option<egui::Rect>,
+    /// The graphics backend and adapter, for the toolbar.
+    adapter: String,
     /// A screenshot asked for, to export the view as PNG (web): it lands here.
     #[cfg(target_arch = "wasm32")]
     screenshot: Option<std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>>,
@@ -97,8 +99,11 @@ impl LinesailApp {
     /// The app as eframe creates it: the pipeline installed, settings restored, the last
     /// case (or the F-111 case) running.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        let mut adapter = String::from("no wgpu adapter");
         if let Some(rs) = cc.wgpu_render_state.as_ref() {
             DeploymentPipeline::install(&mut rs.renderer.write(), &rs.device, rs.target_format);
+            let info = rs.adapter.get_info();
+            adapter = format!("{:?}: {}", info.backend, info.name);
         }
         let settings: Settings = cc
             .storage
@@ -121,7 +126,9 @@ impl LinesailApp {
                 "f111".to_string(),
             ),
         };
-        Self::with_case(cc.egui_ctx.clone(), settings, case, source)
+        let mut app = Self::with_case(cc.egui_ctx.clone(), settings, case, source);
+        app.adapter = adapter;
+        app
     }
 
     /// The app on `case`, with `settings`.
@@ -149,6 +156,7 @@ impl LinesailApp {
             fit: None,
             shown_after: None,
             view_rect: None,
+            adapter: String::new(),
             #[cfg(target_arch = "wasm32")]
             screenshot: None,
         };
@@ -350,6 +358,9 @@ impl LinesailApp {
                 self.baseline = None;
             }
             ui.checkbox(&mut self.settings.show_plots, "Plots");
+            ui.separator();
+            ui.weak(&self.adapter)
+                .on_hover_text("The graphics backend drawing this window");
         });
         if let Some(s) = &self.status {
             let color = if s.error {

@@ -1,6 +1,7 @@
 // Opens the linesail web build in headless Chromium (software WebGL2: no GPU, no WebGPU),
 // waits until the app reports its first drawn deployment, takes a screenshot and checks
-// that the deployment view is drawn: a white page with the chain's dark markers on it.
+// that the deployment view is drawn: a white page with the chain's dark markers on it; then
+// that saving the case and exporting the CSV download their files.
 //
 //   node tests/web/check.mjs URL SCREENSHOT.png
 //
@@ -51,7 +52,20 @@ try {
   report.white_fraction = white / pixels;
   report.marker_pixels = ink;
   report.errors = errors;
-  ok = report.title.startsWith('linesail: first deployment drawn') && report.white_fraction > 0.15 && ink > 300;
+  // The toolbar's Save case as... and Export CSV... download their files. (egui draws on a
+  // canvas: the buttons are found by where the 1500-wide toolbar lays them out.)
+  const downloaded = async (x, y) => {
+    const [d] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.mouse.click(x, y)]);
+    return { name: d.suggestedFilename(), text: fs.readFileSync(await d.path(), 'utf8') };
+  };
+  const ron = await downloaded(341, 12);
+  report.case_download = ron.name;
+  const csv = await downloaded(540, 12);
+  report.csv_download = csv.name;
+  const downloads_ok = ron.name === 'linesail_case.ron' && ron.text.startsWith('Case(') && ron.text.includes('F-111')
+    && csv.name === 'linesail_history.csv' && csv.text.startsWith('t_s,');
+  report.downloads_ok = downloads_ok;
+  ok = report.title.startsWith('linesail: first deployment drawn') && report.white_fraction > 0.15 && ink > 300 && downloads_ok;
 } catch (e) {
   report.error = String(e);
 } finally {
