@@ -305,3 +305,28 @@ fn the_last_case_and_playback_settings_persist() {
     settle(&mut again);
     assert_eq!(again.state().case(), &saved);
 }
+
+#[test]
+fn clicking_a_plot_sets_the_time() {
+    let mut h = harness();
+    h.get_by_label("Start").click();
+    h.step();
+    assert_eq!(h.state().time().t_s, 0.0);
+    // Inside the separation plot, below and right of its legend (top left in the plot).
+    let legend = h.get_by_label_contains("separation, ft").rect();
+    let at = egui::pos2(legend.right() + 120.0, legend.bottom() + 50.0);
+    h.hover_at(at);
+    h.step();
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: Modifiers::NONE,
+        });
+        h.step();
+    }
+    h.step();
+    let t = h.state().time().t_s;
+    assert!(t > 0.05 && t < 0.5, "t = {t}");
+}

@@ -1,22 +1,9 @@
 //! The `linesail` command line, run as a program.
 
+mod common;
+
+use common::{linesail, refused, stderr, stdout};
 use std::path::Path;
-use std::process::{Command, Output};
-
-fn linesail(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_linesail"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 #[test]
 fn cases_lists_the_builtin_cases() {
@@ -97,28 +84,17 @@ fn a_failed_run_leaves_no_csv_and_exits_1() {
 
 #[test]
 fn bad_input_exits_2_with_a_clear_message() {
-    let o = linesail(&["run", "no_such_case"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("not a built-in case"));
-
-    let o = linesail(&["run", "f111", "--set", "flight.aoa=3"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("flight.aoa_deg"), "{}", stderr(&o));
-
-    let o = linesail(&["run", "f111", "--set", "lines.nodes=0"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("lines.nodes: must be"),
-        "{}",
-        stderr(&o)
+    refused(&["run", "no_such_case"], "not a built-in case");
+    refused(&["run", "f111", "--set", "flight.aoa=3"], "flight.aoa_deg");
+    refused(
+        &["run", "f111", "--set", "lines.nodes=0"],
+        "lines.nodes: must be",
     );
-
-    let o = linesail(&["run", "f111", "--set", "nonsense"]);
-    assert_eq!(o.status.code(), Some(2));
-
-    let o = linesail(&["run", "f111", "--csv", "/no/such/folder/x.csv"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("/no/such/folder"), "{}", stderr(&o));
+    refused(&["run", "f111", "--set", "nonsense"], "PATH=VALUE");
+    refused(
+        &["run", "f111", "--csv", "/no/such/folder/x.csv"],
+        "/no/such/folder",
+    );
 }
 
 #[test]

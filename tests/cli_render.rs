@@ -1,17 +1,9 @@
 //! `linesail render` as a program: pictures, frame sequences and its errors.
 
-use std::process::{Command, Output};
+mod common;
 
-fn linesail(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_linesail"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use common::{linesail, refused, stderr};
+use std::process::Command;
 
 #[test]
 fn renders_one_instant_and_an_overlay() {
@@ -89,53 +81,53 @@ fn bad_render_requests_are_refused_cleanly() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("x.png");
     let out_s = out.to_str().unwrap();
-    let o = linesail(&["render", "f111", "--time", "2.0", "--out", out_s]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("outside the run"), "{}", stderr(&o));
-
-    let o = linesail(&[
-        "render", "f111", "--time", "0.1", "--out", out_s, "--size", "20x10",
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("64 to 8192"), "{}", stderr(&o));
-
-    let o = linesail(&[
-        "render",
-        "f111",
-        "--time",
-        "0.1",
-        "--out",
-        "/no/such/folder/x.png",
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("/no/such/folder"), "{}", stderr(&o));
-
-    let o = linesail(&["render", "f111", "--out", out_s]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("--time"), "{}", stderr(&o));
-
-    let o = linesail(&[
-        "render",
-        "f111",
-        "--time",
-        "0.1",
-        "--out",
-        dir.path().join("x.jpg").to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-
-    let o = linesail(&[
-        "render",
-        "f111",
-        "--time",
-        "0.1",
-        "--out",
-        out_s,
-        "--view-box",
-        "1,2,3",
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-
+    let jpg = dir.path().join("x.jpg");
+    refused(
+        &["render", "f111", "--time", "2.0", "--out", out_s],
+        "outside the run",
+    );
+    refused(
+        &[
+            "render", "f111", "--time", "0.1", "--out", out_s, "--size", "20x10",
+        ],
+        "64 to 8192",
+    );
+    refused(
+        &[
+            "render",
+            "f111",
+            "--time",
+            "0.1",
+            "--out",
+            "/no/such/folder/x.png",
+        ],
+        "/no/such/folder",
+    );
+    refused(&["render", "f111", "--out", out_s], "--time");
+    refused(
+        &[
+            "render",
+            "f111",
+            "--time",
+            "0.1",
+            "--out",
+            jpg.to_str().unwrap(),
+        ],
+        "must end in .png",
+    );
+    refused(
+        &[
+            "render",
+            "f111",
+            "--time",
+            "0.1",
+            "--out",
+            out_s,
+            "--view-box",
+            "1,2,3",
+        ],
+        "XMIN,YMIN,XMAX,YMAX",
+    );
     assert_eq!(
         std::fs::read_dir(dir.path()).unwrap().count(),
         0,
