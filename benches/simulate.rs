@@ -10,6 +10,17 @@ fn full_runs(c: &mut Criterion) {
         let case = case::builtin(name).unwrap();
         g.bench_function(name, |b| b.iter(|| run(black_box(&case)).unwrap()));
     }
+    // The bare model, without the recording (samples, measures, peaks).
+    let case = case::builtin("f111").unwrap();
+    g.bench_function("f111_steps_only", |b| {
+        b.iter(|| {
+            let mut sim = Simulation::new(black_box(&case)).unwrap();
+            while !sim.is_finished() {
+                sim.step().unwrap();
+            }
+            sim.state().t_s
+        })
+    });
     g.finish();
 }
 

@@ -330,3 +330,39 @@ fn clicking_a_plot_sets_the_time() {
     let t = h.state().time().t_s;
     assert!(t > 0.05 && t < 0.5, "t = {t}");
 }
+
+#[test]
+fn the_field_editor_changes_any_case_field() {
+    let mut h = harness();
+    h.get_by_label("All case fields").click();
+    h.step();
+    h.get_by_label("bag").click();
+    h.step();
+    h.step();
+    h.get_by_role_and_label(egui::accesskit::Role::SpinButton, "ejection speed, ft/s")
+        .set_value_accesskit(80.0);
+    h.step();
+    assert_eq!(h.state().case().bag.ejection_speed_ft_s, 80.0);
+    settle(&mut h);
+    assert_eq!(
+        h.state()
+            .live()
+            .outcome
+            .as_ref()
+            .unwrap()
+            .case
+            .bag
+            .ejection_speed_ft_s,
+        80.0
+    );
+    // A value out of range is refused with its reason, and the case stays.
+    h.get_by_role_and_label(egui::accesskit::Role::SpinButton, "weight, lb")
+        .set_value_accesskit(-3.0);
+    h.step();
+    h.step();
+    assert_eq!(h.state().case().bag.weight_lb, 20.0);
+    assert!(
+        h.query_by_label_contains("must be > 0").is_some(),
+        "the error is shown"
+    );
+}

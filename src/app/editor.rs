@@ -62,13 +62,14 @@ pub fn show(ui: &mut Ui, case: &Case, state: &mut EditorState) -> Option<Case> {
                                 for (key, value) in fields {
                                     let path = format!("{section}.{key}");
                                     let (name, unit) = unit_label(key);
-                                    ui.label(if unit.is_empty() {
-                                        name
-                                    } else {
-                                        format!("{name}, {unit}")
-                                    })
-                                    .on_hover_text(&path);
-                                    if let Some(text) = field(ui, &path, value, state) {
+                                    let label = ui
+                                        .label(if unit.is_empty() {
+                                            name
+                                        } else {
+                                            format!("{name}, {unit}")
+                                        })
+                                        .on_hover_text(&path);
+                                    if let Some(text) = field(ui, &path, value, state, label.id) {
                                         changed = Some((path, text));
                                     }
                                     ui.end_row();
@@ -79,8 +80,8 @@ pub fn show(ui: &mut Ui, case: &Case, state: &mut EditorState) -> Option<Case> {
             _ => {
                 let path = section.clone();
                 ui.horizontal(|ui| {
-                    ui.label(section.as_str());
-                    if let Some(text) = field(ui, &path, body, state) {
+                    let label = ui.label(section.as_str());
+                    if let Some(text) = field(ui, &path, body, state, label.id) {
                         changed = Some((path, text));
                     }
                 });
@@ -104,8 +105,15 @@ pub fn show(ui: &mut Ui, case: &Case, state: &mut EditorState) -> Option<Case> {
     }
 }
 
-/// One field's widget; returns the new value as text when it changed.
-fn field(ui: &mut Ui, path: &str, value: &Value, state: &mut EditorState) -> Option<String> {
+/// One field's widget, named by its label (`label`); returns the new value as text when it
+/// changed.
+fn field(
+    ui: &mut Ui,
+    path: &str,
+    value: &Value,
+    state: &mut EditorState,
+    label: egui::Id,
+) -> Option<String> {
     if let Some((_, options)) = OPTIONS.iter().find(|(p, _)| *p == path) {
         let current = value.as_str().unwrap_or_default().to_string();
         let mut out = None;
@@ -117,17 +125,23 @@ fn field(ui: &mut Ui, path: &str, value: &Value, state: &mut EditorState) -> Opt
                         out = Some(o.to_string());
                     }
                 }
-            });
+            })
+            .response
+            .labelled_by(label);
         return out;
     }
     match value {
         Value::Bool(b) => {
             let mut v = *b;
-            ui.checkbox(&mut v, "").changed().then(|| v.to_string())
+            ui.checkbox(&mut v, "")
+                .labelled_by(label)
+                .changed()
+                .then(|| v.to_string())
         }
         Value::Number(n) if n.is_u64() => {
             let mut v = n.as_u64().unwrap_or(0);
             ui.add(egui::DragValue::new(&mut v).range(0..=100_000))
+                .labelled_by(label)
                 .changed()
                 .then(|| v.to_string())
         }
@@ -135,6 +149,7 @@ fn field(ui: &mut Ui, path: &str, value: &Value, state: &mut EditorState) -> Opt
             let mut v = n.as_f64().unwrap_or(0.0);
             let speed = v.abs().max(1e-3) * 0.01;
             ui.add(egui::DragValue::new(&mut v).speed(speed).max_decimals(6))
+                .labelled_by(label)
                 .changed()
                 .then(|| v.to_string())
         }
@@ -155,11 +170,13 @@ fn field(ui: &mut Ui, path: &str, value: &Value, state: &mut EditorState) -> Opt
             {
                 *draft = shown.clone();
             }
-            let r = ui.add(
-                egui::TextEdit::singleline(draft)
-                    .id(egui::Id::unique(("draft", path)))
-                    .desired_width(260.0),
-            );
+            let r = ui
+                .add(
+                    egui::TextEdit::singleline(draft)
+                        .id(egui::Id::unique(("draft", path)))
+                        .desired_width(260.0),
+                )
+                .labelled_by(label);
             let commit = r.lost_focus() && *draft != shown;
             commit.then(|| draft.clone())
         }
