@@ -21,7 +21,9 @@ use crate::view::scene::timeline_every;
 use crate::view::{self, Scene, ViewControl};
 #[cfg(not(target_arch = "wasm32"))]
 use dialogs::Done;
-use dialogs::{FileAction, FileDialog};
+use dialogs::FileAction;
+#[cfg(not(target_arch = "wasm32"))]
+use dialogs::FileDialog;
 use eframe::egui::{self, Key, Ui};
 use live::LiveRun;
 use runner::Stepper;
@@ -59,6 +61,8 @@ pub struct LinesailApp {
     time: TimeControl,
     view: ViewControl,
     status: Option<Status>,
+    /// The open path dialog (native; the web uses the browser's picker and downloads).
+    #[cfg(not(target_arch = "wasm32"))]
     dialog: Option<FileDialog>,
     editor: editor::EditorState,
     last_frame: Option<Instant>,
@@ -147,6 +151,7 @@ impl LinesailApp {
             time,
             view: ViewControl::default(),
             status: None,
+            #[cfg(not(target_arch = "wasm32"))]
             dialog: None,
             editor: editor::EditorState::default(),
             last_frame: None,
@@ -480,7 +485,6 @@ impl LinesailApp {
                 error: true,
             });
         }
-        let _ = &self.dialog;
     }
 
     /// Takes in a file the browser delivered, or a screenshot to export.
