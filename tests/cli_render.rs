@@ -105,6 +105,14 @@ fn bad_render_requests_are_refused_cleanly() {
     );
     refused(&["render", "f111", "--out", out_s], "--time");
     refused(
+        &["render", "f111", "--every", "1e-9", "--out", out_s],
+        "at most 1000",
+    );
+    refused(
+        &["render", "ground", "--frames", out_s, "--fps", "1e12"],
+        "at most 100000",
+    );
+    refused(
         &[
             "render",
             "f111",

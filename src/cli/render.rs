@@ -9,6 +9,11 @@ use linesail::view::scene::{every_times, fit_run};
 use linesail::view::{Scene, ViewBox, ViewControl};
 use std::path::{Path, PathBuf};
 
+/// Most instants one picture overlays.
+const MAX_INSTANTS: usize = 1000;
+/// Most frames one sequence writes.
+const MAX_FRAMES: usize = 100_000;
+
 /// Arguments of `linesail render`.
 #[derive(Args, Debug)]
 pub struct RenderArgs {
@@ -94,6 +99,13 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
     if let Some(path) = &a.out {
         let mut times = a.times.clone();
         if let Some(dt) = a.every {
+            let end = out.timeline.samples.last().map_or(0.0, |s| s.t_s);
+            if end / dt > MAX_INSTANTS as f64 {
+                return Err(Failure::input(anyhow!(
+                    "--every {dt}: that is {:.0} instants over the {end:.3} s run; at most {MAX_INSTANTS} are drawn",
+                    end / dt
+                )));
+            }
             times.extend(every_times(&out, dt));
         }
         times.sort_by(f64::total_cmp);
@@ -123,6 +135,13 @@ fn frames(
     size: [u32; 2],
     control: ViewControl,
 ) -> Result<(), Failure> {
+    let end = out.timeline.samples.last().map_or(0.0, |s| s.t_s);
+    if end * fps > MAX_FRAMES as f64 {
+        return Err(Failure::input(anyhow!(
+            "--fps {fps}: that is {:.0} frames for the {end:.3} s run; at most {MAX_FRAMES} are written",
+            end * fps
+        )));
+    }
     std::fs::create_dir_all(dir)
         .with_context(|| format!("cannot create the folder {}", dir.display()))
         .map_err(Failure::Input)?;

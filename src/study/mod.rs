@@ -107,6 +107,9 @@ pub fn refinement_variants(case: &Case, base_dt_s: f64) -> Result<Vec<Variant>, 
     ])
 }
 
+/// Most runs one sweep makes.
+pub const MAX_SWEEP: usize = 10_000;
+
 /// The values of a sweep `START:STOP:COUNT` (COUNT >= 2 evenly spaced values, ends included)
 /// or a comma list `A,B,C`.
 pub fn sweep_values(spec: &str) -> Result<Vec<String>, String> {
@@ -117,8 +120,10 @@ pub fn sweep_values(spec: &str) -> Result<Vec<String>, String> {
             let a: f64 = a.trim().parse().map_err(|_| format!("bad start `{a}`"))?;
             let b: f64 = b.trim().parse().map_err(|_| format!("bad stop `{b}`"))?;
             let n: usize = n.trim().parse().map_err(|_| format!("bad count `{n}`"))?;
-            if n < 2 || !a.is_finite() || !b.is_finite() {
-                return Err("START:STOP:COUNT needs finite ends and COUNT >= 2".into());
+            if !(2..=MAX_SWEEP).contains(&n) || !a.is_finite() || !b.is_finite() {
+                return Err(format!(
+                    "START:STOP:COUNT needs finite ends and COUNT from 2 to {MAX_SWEEP}"
+                ));
             }
             Ok((0..n)
                 .map(|i| {
@@ -161,6 +166,7 @@ mod tests {
         assert_eq!(sweep_values("1:2:3").unwrap(), vec!["1", "1.5", "2"]);
         assert_eq!(sweep_values("0,10, 20").unwrap(), vec!["0", "10", "20"]);
         assert!(sweep_values("1:2:1").is_err());
+        assert!(sweep_values("1:2:1000000000").is_err());
         assert!(sweep_values("a:2:3").is_err());
         assert!(sweep_values("1:2").is_err());
     }
