@@ -10,6 +10,18 @@ fn full_runs(c: &mut Criterion) {
         let case = case::builtin(name).unwrap();
         g.bench_function(name, |b| b.iter(|| run(black_box(&case)).unwrap()));
     }
+    // The implicit-tension step at courant 1 (4x the explicit step).
+    let implicit = case::with_overrides(
+        &case::builtin("f111").unwrap(),
+        [
+            ("solver.integrator", "implicit_tension"),
+            ("solver.courant", "1"),
+        ],
+    )
+    .unwrap();
+    g.bench_function("f111_implicit_courant1", |b| {
+        b.iter(|| run(black_box(&implicit)).unwrap())
+    });
     // The bare model, without the recording (samples, measures, peaks).
     let case = case::builtin("f111").unwrap();
     g.bench_function("f111_steps_only", |b| {

@@ -174,3 +174,18 @@ fn an_unknown_builtin_lists_the_known_ones() {
     let e = case::builtin("f112").unwrap_err().to_string();
     assert!(e.contains("f111") && e.contains("ground"), "{e}");
 }
+
+#[test]
+fn the_implicit_tension_step_takes_any_courant_number() {
+    let f111 = case::builtin("f111").unwrap();
+    assert!(with_overrides(&f111, [("solver.courant", "4")]).is_err());
+    let c = with_overrides(
+        &f111,
+        [
+            ("solver.integrator", "implicit_tension"),
+            ("solver.courant", "4"),
+        ],
+    )
+    .unwrap();
+    assert!(Model::new(&c).is_ok());
+}

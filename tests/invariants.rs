@@ -152,3 +152,57 @@ fn euler_and_symplectic_agree_on_the_ground_test() {
     let (a, b) = (sym.canopy_stretch_s.unwrap(), eul.canopy_stretch_s.unwrap());
     assert!((a - b).abs() < 0.002, "symplectic {a} s, euler {b} s");
 }
+
+#[test]
+fn the_implicit_tension_step_keeps_momentum_and_stays_stable_past_the_explicit_limit() {
+    // Courant 2: far past the explicit schemes' limits (0.46 and 0.85).
+    let c = case_with(
+        "ground",
+        &[
+            ("forebody.fixed", "false"),
+            ("forebody.weight_lb", "300"),
+            ("solver.integrator", "implicit_tension"),
+            ("solver.courant", "2"),
+        ],
+    );
+    let mut sim = Simulation::new(&c).unwrap();
+    let momentum = |sim: &Simulation| {
+        let st = sim.state();
+        let m = sim.model();
+        let mut p = m.forebody_mass_slug * st.vel[0] + st.bag_mass_slug * st.bag_vel;
+        for j in 1..=st.deployed.min(m.m - 1) {
+            p += m.node_mass_slug[j] * st.vel[j];
+        }
+        p
+    };
+    let p0 = momentum(&sim);
+    while !sim.is_finished() {
+        sim.step().unwrap();
+        if sim.canopy_stretched() {
+            break;
+        }
+        assert!((momentum(&sim) - p0).length() <= 1e-9 * p0.length());
+    }
+    assert!(sim.canopy_stretched());
+}
+
+#[test]
+fn the_implicit_tension_step_matches_the_explicit_one_at_the_same_step() {
+    for name in ["ground", "f111"] {
+        let explicit = run(&case::builtin(name).unwrap()).unwrap().summary;
+        let implicit = run(&case_with(
+            name,
+            &[("solver.integrator", "implicit_tension")],
+        ))
+        .unwrap()
+        .summary;
+        let (a, b) = (
+            explicit.canopy_stretch_s.unwrap(),
+            implicit.canopy_stretch_s.unwrap(),
+        );
+        assert!(
+            (a - b).abs() < 0.001,
+            "{name}: explicit {a} s, implicit {b} s"
+        );
+    }
+}

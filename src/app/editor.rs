@@ -10,7 +10,10 @@ use std::collections::HashMap;
 const OPTIONS: [(&str, &[&str]); 3] = [
     ("aero.crossflow_mach", &["normal", "freestream"]),
     ("aero.skin_friction", &["paper", "prandtl"]),
-    ("solver.integrator", &["symplectic", "euler"]),
+    (
+        "solver.integrator",
+        &["symplectic", "euler", "implicit_tension"],
+    ),
 ];
 
 /// Field name to (name, unit) for display: `weight_lb` is "weight" in lb.

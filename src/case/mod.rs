@@ -386,6 +386,10 @@ pub enum Integrator {
     /// Semi-implicit (symplectic) Euler: velocities first, positions with the new
     /// velocities (default).
     Symplectic,
+    /// Symplectic Euler with the segment tensions taken implicitly (linearised about the
+    /// start of the step, one banded solve along the chain): stable at any Courant number,
+    /// so the step is set by accuracy instead of the lines' wave speed. Not the paper's.
+    ImplicitTension,
 }
 
 impl Integrator {
@@ -396,6 +400,7 @@ impl Integrator {
             Integrator::Euler if b0 <= 0.0 => None,
             Integrator::Euler => Some(2.0 * b0),
             Integrator::Symplectic => Some((4.0 * b0 * b0 + 1.0).sqrt() - 2.0 * b0),
+            Integrator::ImplicitTension => Some(f64::INFINITY),
         }
     }
 }

@@ -7,6 +7,8 @@ use crate::error::{Body, CaseError, SimError};
 use crate::model::{aero, Model, SHORT_SEGMENT_FT};
 use glam::DVec2;
 
+mod implicit;
+
 /// A node leaving the bag during a step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Deployment {
@@ -97,7 +99,11 @@ impl Simulation {
         self.last_k = k;
         self.segments(k);
         let bag_acc = self.accelerations(k);
-        self.integrate(k, bag_acc);
+        if self.model.integrator == Integrator::ImplicitTension {
+            self.integrate_implicit(k, bag_acc);
+        } else {
+            self.integrate(k, bag_acc);
+        }
         let out = self.deploy(k);
         let st = &mut self.state;
         st.step += 1;
@@ -252,7 +258,7 @@ impl Simulation {
                 st.bag_pos += dt * st.bag_vel;
                 st.bag_vel += dt * bag_acc;
             }
-            Integrator::Symplectic => {
+            Integrator::Symplectic | Integrator::ImplicitTension => {
                 for i in first..=k {
                     st.vel[i] += dt * self.acc[i];
                     st.pos[i] += dt * st.vel[i];
