@@ -501,6 +501,7 @@ impl LinesailApp {
                         text: format!("opened {name}"),
                         error: false,
                     });
+                    web::show_case_name(&c.name);
                     self.load(c, name);
                 }
                 Err(e) => {
@@ -515,6 +516,10 @@ impl LinesailApp {
             .screenshot
             .as_ref()
             .and_then(|s| s.lock().ok().and_then(|mut g| g.take()));
+        if self.screenshot.is_some() && shot.is_none() {
+            // Keep frames coming until the screenshot lands.
+            ui.ctx().request_repaint();
+        }
         {
             if let Some(img) = shot {
                 self.screenshot = None;

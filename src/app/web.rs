@@ -61,6 +61,13 @@ pub fn report_first_draw(ms: f64) {
     }
 }
 
+/// Names the page after the case shown (a case opened from a file says so in the title).
+pub fn show_case_name(name: &str) {
+    if let Ok(d) = document() {
+        d.set_title(&format!("linesail: {name}"));
+    }
+}
+
 /// Offers `bytes` as a download named `name`.
 pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
     let array = js_sys::Uint8Array::from(bytes);

@@ -1,7 +1,8 @@
 // Opens the linesail web build in headless Chromium (software WebGL2: no GPU, no WebGPU),
 // waits until the app reports its first drawn deployment, takes a screenshot and checks
 // that the deployment view is drawn: a white page with the chain's dark markers on it; then
-// that saving the case and exporting the CSV download their files.
+// that saving the case and exporting the CSV and PNG download their files, and that Open...
+// takes a case through the browser's file picker.
 //
 //   node tests/web/check.mjs URL SCREENSHOT.png
 //
@@ -62,10 +63,24 @@ try {
   report.case_download = ron.name;
   const csv = await downloaded(540, 12);
   report.csv_download = csv.name;
+  const [pngDownload] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.mouse.click(442, 12)]);
+  const picture = PNG.sync.read(fs.readFileSync(await pngDownload.path()));
+  report.png_download = `${pngDownload.suggestedFilename()} ${picture.width}x${picture.height}`;
   const downloads_ok = ron.name === 'linesail_case.ron' && ron.text.startsWith('Case(') && ron.text.includes('F-111')
-    && csv.name === 'linesail_history.csv' && csv.text.startsWith('t_s,');
+    && csv.name === 'linesail_history.csv' && csv.text.startsWith('t_s,')
+    && pngDownload.suggestedFilename() === 'linesail_view.png' && picture.width > 400 && picture.height > 300;
   report.downloads_ok = downloads_ok;
-  ok = report.title.startsWith('linesail: first deployment drawn') && report.white_fraction > 0.15 && ink > 300 && downloads_ok;
+
+  // Open... takes a case through the browser's file picker: the saved case, renamed.
+  const renamed = ron.text.replace(/name: "[^"]*"/, 'name: "opened through the picker"');
+  const picked = `${out}.case.ron`;
+  fs.writeFileSync(picked, renamed);
+  const [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 20000 }), page.mouse.click(240, 12)]);
+  await chooser.setFiles(picked);
+  await page.waitForFunction(() => document.title === 'linesail: opened through the picker', null, { timeout: 20000 });
+  report.opened = await page.title();
+  ok = report.title.startsWith('linesail: first deployment drawn') && report.white_fraction > 0.15 && ink > 300 && downloads_ok
+    && report.opened === 'linesail: opened through the picker';
 } catch (e) {
   report.error = String(e);
 } finally {
