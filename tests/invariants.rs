@@ -52,6 +52,17 @@ fn plus_and_minus_alpha_mirror_each_other() {
     }
 }
 
+/// Total momentum of forebody, deployed nodes and bag (with its packed material), slug ft/s.
+fn momentum(sim: &Simulation) -> glam::DVec2 {
+    let st = sim.state();
+    let m = sim.model();
+    let mut p = m.forebody_mass_slug * st.vel[0] + st.bag_mass_slug * st.bag_vel;
+    for j in 1..=st.deployed.min(m.m - 1) {
+        p += m.node_mass_slug[j] * st.vel[j];
+    }
+    p
+}
+
 #[test]
 fn momentum_is_conserved_without_external_forces() {
     // A free forebody, no aerodynamics, no gravity: tension, bag friction and the release
@@ -61,15 +72,6 @@ fn momentum_is_conserved_without_external_forces() {
         &[("forebody.fixed", "false"), ("forebody.weight_lb", "300")],
     );
     let mut sim = Simulation::new(&c).unwrap();
-    let momentum = |sim: &Simulation| {
-        let st = sim.state();
-        let m = sim.model();
-        let mut p = m.forebody_mass_slug * st.vel[0] + st.bag_mass_slug * st.bag_vel;
-        for j in 1..=st.deployed.min(m.m - 1) {
-            p += m.node_mass_slug[j] * st.vel[j];
-        }
-        p
-    };
     let p0 = momentum(&sim);
     assert!(p0.length() > 100.0);
     while !sim.is_finished() {
@@ -166,15 +168,6 @@ fn the_implicit_tension_step_keeps_momentum_and_stays_stable_past_the_explicit_l
         ],
     );
     let mut sim = Simulation::new(&c).unwrap();
-    let momentum = |sim: &Simulation| {
-        let st = sim.state();
-        let m = sim.model();
-        let mut p = m.forebody_mass_slug * st.vel[0] + st.bag_mass_slug * st.bag_vel;
-        for j in 1..=st.deployed.min(m.m - 1) {
-            p += m.node_mass_slug[j] * st.vel[j];
-        }
-        p
-    };
     let p0 = momentum(&sim);
     while !sim.is_finished() {
         sim.step().unwrap();

@@ -268,12 +268,19 @@ impl Simulation {
             }
         }
         if stroke {
-            let d = self.model.deploy_dir;
-            let rp = st.bag_pos - st.pos[0];
-            let rv = st.bag_vel - st.vel[0];
-            st.bag_pos = st.pos[0] + rp.dot(d) * d;
-            st.bag_vel = st.vel[0] + rv.dot(d) * d;
+            self.keep_bag_on_axis();
         }
+    }
+
+    /// Inside the extraction stroke: the bag's position and velocity relative to the
+    /// forebody, projected onto the deployment axis.
+    fn keep_bag_on_axis(&mut self) {
+        let d = self.model.deploy_dir;
+        let st = &mut self.state;
+        let rp = st.bag_pos - st.pos[0];
+        let rv = st.bag_vel - st.vel[0];
+        st.bag_pos = st.pos[0] + rp.dot(d) * d;
+        st.bag_vel = st.vel[0] + rv.dot(d) * d;
     }
 
     /// Releases node k+1 when the start-of-step tension of segment k exceeds its tie (or

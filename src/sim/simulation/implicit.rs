@@ -97,11 +97,7 @@ impl Simulation {
             }
         }
         if stroke {
-            let dir = self.model.deploy_dir;
-            let rp = st.bag_pos - st.pos[0];
-            let rv = st.bag_vel - st.vel[0];
-            st.bag_pos = st.pos[0] + rp.dot(dir) * dir;
-            st.bag_vel = st.vel[0] + rv.dot(dir) * dir;
+            self.keep_bag_on_axis();
         }
     }
 }
