@@ -9,8 +9,14 @@ use linesail::app::LinesailApp;
 use std::time::{Duration, Instant};
 
 fn harness() -> Harness<'static, LinesailApp> {
+    harness_stepping(0.25)
+}
+
+/// The app with frames `step_dt` seconds apart in its input clock.
+fn harness_stepping(step_dt: f32) -> Harness<'static, LinesailApp> {
     let mut h = Harness::builder()
         .with_size(egui::vec2(1500.0, 900.0))
+        .with_step_dt(step_dt)
         .wgpu()
         .build_eframe(|cc| LinesailApp::new(cc));
     settle(&mut h);
@@ -365,4 +371,118 @@ fn the_field_editor_changes_any_case_field() {
         h.query_by_label_contains("must be > 0").is_some(),
         "the error is shown"
     );
+}
+
+#[test]
+fn the_case_picker_loads_a_builtin_case() {
+    let mut h = harness();
+    h.get_by_label("built-in cases").click();
+    h.step();
+    h.step();
+    h.get_by_label("ground").click();
+    h.step();
+    settle(&mut h);
+    assert_eq!(h.state().case().name, "Ground ejection test");
+    assert_eq!(
+        h.state().live().outcome.as_ref().unwrap().case.name,
+        "Ground ejection test"
+    );
+}
+
+#[test]
+fn the_event_buttons_jump_to_their_events() {
+    let mut h = harness();
+    let s = h.state().live().outcome.as_ref().unwrap().summary.clone();
+    h.get_by_label("Canopy stretch").click();
+    h.step();
+    assert_eq!(h.state().time().t_s, s.canopy_stretch_s.unwrap());
+    h.get_by_label("Line stretch").click();
+    h.step();
+    assert_eq!(h.state().time().t_s, s.line_stretch_s.unwrap());
+    // The tie-break list: its first entry is the first tie that broke.
+    let first_tie = s
+        .events
+        .iter()
+        .find(|e| matches!(e.kind, linesail::sim::EventKind::TieBreak { .. }))
+        .unwrap();
+    h.get_by_label("jump to a tie break").click();
+    h.step();
+    h.step();
+    h.get_by_label_contains(&format!("node {} at", first_tie.node))
+        .click();
+    h.step();
+    assert_eq!(h.state().time().t_s, first_tie.t_s);
+}
+
+fn pointer(h: &Harness<'static, LinesailApp>, pos: egui::Pos2, pressed: bool) {
+    h.event(egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: Modifiers::NONE,
+    });
+}
+
+#[test]
+fn the_view_pans_zooms_and_fits() {
+    use linesail::view::paint::VIEW_LABEL;
+    // Frames 50 ms apart, so that two clicks fit in egui's 0.3 s double-click delay.
+    let mut h = harness_stepping(0.05);
+    assert_eq!(h.state().view().view_box, None, "fits the run at first");
+    let centre = h.get_by_label(VIEW_LABEL).rect().center();
+    // Drag 100 points right: the picture follows the pointer, so the box moves left.
+    h.event(egui::Event::PointerMoved(centre));
+    pointer(&h, centre, true);
+    h.step();
+    for k in 1..=5 {
+        h.event(egui::Event::PointerMoved(
+            centre + egui::vec2(20.0 * k as f32, 0.0),
+        ));
+        h.step();
+    }
+    pointer(&h, centre + egui::vec2(100.0, 0.0), false);
+    h.step();
+    let panned = h.state().view().view_box.expect("a pan sets a view box");
+    let fit = h.state().view().fit.unwrap();
+    assert!(
+        panned.center().x < fit.center().x - 1.0,
+        "{panned:?} against {fit:?}"
+    );
+    // Scroll up over the view: zoom in (a smaller box).
+    h.event(egui::Event::MouseWheel {
+        unit: egui::MouseWheelUnit::Point,
+        delta: egui::vec2(0.0, 200.0),
+        phase: egui::TouchPhase::Move,
+        source: egui::MouseWheelSource::Wheel,
+        modifiers: Modifiers::NONE,
+    });
+    for _ in 0..100 {
+        h.step();
+    }
+    let zoomed = h.state().view().view_box.unwrap();
+    assert!(
+        zoomed.size().x < 0.8 * panned.size().x,
+        "{zoomed:?} against {panned:?}"
+    );
+    // Double-click: back to the fit.
+    h.event(egui::Event::PointerMoved(centre));
+    h.step();
+    for _ in 0..2 {
+        pointer(&h, centre, true);
+        h.step();
+        pointer(&h, centre, false);
+        h.step();
+    }
+    assert_eq!(h.state().view().view_box, None);
+}
+
+#[test]
+fn a_baseline_can_be_cleared() {
+    let mut h = harness();
+    h.get_by_label("Pin baseline").click();
+    h.step();
+    assert!(h.state().has_baseline());
+    h.get_by_label("Clear baseline").click();
+    h.step();
+    assert!(!h.state().has_baseline());
 }

@@ -61,8 +61,8 @@ impl LiveRun {
                 outcome,
                 elapsed,
             } if generation == self.generation => {
-                self.timeline = outcome.timeline.clone();
-                self.times = self.timeline.samples.iter().map(|s| s.t_s).collect();
+                // Every sample and event has already streamed in with the progress reports.
+                debug_assert_eq!(self.timeline.samples.len(), outcome.timeline.samples.len());
                 self.outcome = Some(*outcome);
                 self.elapsed = Some(elapsed);
                 self.fraction = 1.0;

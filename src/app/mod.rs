@@ -190,6 +190,11 @@ impl LinesailApp {
         self.status.as_ref()
     }
 
+    /// The view's pan and zoom.
+    pub fn view(&self) -> &ViewControl {
+        &self.view
+    }
+
     /// Whether the pinned baseline exists.
     pub fn has_baseline(&self) -> bool {
         self.baseline.is_some()

@@ -6,11 +6,9 @@ use crate::sim::{EventKind, Sample, Timeline};
 use eframe::egui::{self, Color32, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints, Span, VLine};
 
-/// The paper's measured line stretch and canopy stretch, s, with their uncertainty.
-pub const MEASURED: [(&str, f64, f64); 2] = [
-    ("measured line stretch", 0.33, 0.02),
-    ("measured canopy stretch", 0.41, 0.02),
-];
+/// The paper's measured F-111 line stretch and canopy stretch, s, each with its
+/// uncertainty, s.
+pub const MEASURED: [(f64, f64); 2] = [(0.33, 0.02), (0.41, 0.02)];
 // The bands are the paper's F-111 measurements; the vertical lines are this run's events
 // (green: line stretch, red: canopy stretch) and the time shown (grey).
 
@@ -69,9 +67,9 @@ pub fn show(
             .y_axis_label(title)
             .allow_scroll(false)
             .show(ui, |p| {
-                for (_, lo, hi) in MEASURED {
+                for (mid, tol) in MEASURED {
                     p.span(
-                        Span::new("", (lo - hi)..=(lo + hi))
+                        Span::new("", (mid - tol)..=(mid + tol))
                             .fill(Color32::from_rgba_unmultiplied(120, 160, 220, 40)),
                     );
                 }

@@ -99,7 +99,7 @@ impl Job {
         if done {
             out.push(RunUpdate::Done {
                 generation: self.generation,
-                outcome: Box::new(self.run.clone().into_outcome()),
+                outcome: Box::new(self.run.outcome()),
                 elapsed: self.started.elapsed(),
             });
         }

@@ -7,7 +7,6 @@ mod headless;
 pub use crate::export::encode_png;
 pub use headless::{Headless, RenderError};
 
-use crate::sim::Outcome;
 use crate::view::{self, Scene, ViewControl};
 use image::RgbaImage;
 
@@ -47,16 +46,4 @@ pub fn render_scene(
     gpu.render(size, |ui| {
         view::show(ui, scene, None, &mut control, 0);
     })
-}
-
-/// The scene of `out` at `times` as an image.
-pub fn render_times(
-    gpu: &mut Headless,
-    out: &Outcome,
-    times: &[f64],
-    control: ViewControl,
-    size: [u32; 2],
-) -> Result<RgbaImage, RenderError> {
-    let scene = Scene::at_times(out, times).map_err(|e| RenderError::Input(e.to_string()))?;
-    render_scene(gpu, &scene, control, size)
 }

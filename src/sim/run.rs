@@ -205,13 +205,12 @@ impl Run {
         let (n_lines, m, interval) = (model.n_lines, model.m, model.sample_interval_s);
         let tensions = self.sim.tensions();
         let tr = &mut self.tracker;
-        if self.sim.state().deployed < m || dep.is_some() {
-            if tensions[0] > tr.peak_riser.0 {
-                tr.peak_riser = (tensions[0], t);
-            }
-            for (peak, &ti) in tr.peak_tension.iter_mut().zip(tensions) {
-                *peak = peak.max(ti);
-            }
+        // Every step's tensions come from its start, before any canopy stretch it ends in.
+        if tensions[0] > tr.peak_riser.0 {
+            tr.peak_riser = (tensions[0], t);
+        }
+        for (peak, &ti) in tr.peak_tension.iter_mut().zip(tensions) {
+            *peak = peak.max(ti);
         }
         let before_line_stretch = tr.line_stretch.is_none();
         let mut event = false;
@@ -340,6 +339,15 @@ impl Run {
                 .filter(|e| matches!(e.kind, EventKind::TieBreak { .. }))
                 .count(),
             events: self.timeline.events.clone(),
+        }
+    }
+
+    /// A copy of the run's case, timeline and summary (the simulation state stays behind).
+    pub fn outcome(&self) -> Outcome {
+        Outcome {
+            case: self.case.clone(),
+            timeline: self.timeline.clone(),
+            summary: self.summary(),
         }
     }
 

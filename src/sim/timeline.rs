@@ -71,11 +71,6 @@ impl Sample {
     pub fn riser_tension_lb(&self) -> f64 {
         self.tensions_lb.first().copied().unwrap_or(0.0)
     }
-
-    /// Positions relative to the forebody, ft: the view's frame.
-    pub fn relative(&self, p: DVec2) -> DVec2 {
-        p - self.forebody_pos
-    }
 }
 
 /// Samples in time order and the events of a run.
@@ -100,11 +95,6 @@ impl Timeline {
         )
     }
 
-    /// The last sample at or before `t_s`.
-    pub fn at(&self, t_s: f64) -> Option<&Sample> {
-        self.index_at(t_s).map(|i| &self.samples[i])
-    }
-
     /// The sample nearest to `t_s` (the earlier one on a tie).
     pub fn nearest(&self, t_s: f64) -> Option<&Sample> {
         let i = self.index_at(t_s)?;
@@ -113,10 +103,5 @@ impl Timeline {
             Some(n) if (n.t_s - t_s) < (t_s - self.samples[i].t_s) => Some(n),
             _ => Some(&self.samples[i]),
         }
-    }
-
-    /// Time span covered, s.
-    pub fn span_s(&self) -> Option<(f64, f64)> {
-        Some((self.samples.first()?.t_s, self.samples.last()?.t_s))
     }
 }

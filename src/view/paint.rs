@@ -21,6 +21,9 @@ const NODE_PT: f32 = 7.0;
 const BAG_PT: f32 = 11.0;
 const PILOT_PT: f32 = 13.0;
 
+/// The view's accessible name (screen readers, UI tests).
+pub const VIEW_LABEL: &str = "Deployment view";
+
 /// What the user has done to the view.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ViewControl {
@@ -155,6 +158,7 @@ pub fn show(
 ) -> egui::Response {
     let rect = ui.available_rect_before_wrap();
     let response = ui.allocate_rect(rect, Sense::click_and_drag());
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, VIEW_LABEL));
     let mut map = mapping(rect, scene, control);
 
     // Interaction: all of it ends up as an explicit view box.
