@@ -54,16 +54,18 @@ try {
   report.marker_pixels = ink;
   report.errors = errors;
   // The toolbar's Save case as... and Export CSV... download their files. (egui draws on a
-  // canvas: the buttons are found by where the 1500-wide toolbar lays them out.)
+  // canvas: the buttons are found by where the 1500-wide toolbar lays them out. Each click
+  // holds the button for 120 ms: egui counts a click only when press and release land in
+  // different frames.)
   const downloaded = async (x, y) => {
-    const [d] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.mouse.click(x, y)]);
+    const [d] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.mouse.click(x, y, { delay: 120 })]);
     return { name: d.suggestedFilename(), text: fs.readFileSync(await d.path(), 'utf8') };
   };
   const ron = await downloaded(341, 12);
   report.case_download = ron.name;
   const csv = await downloaded(540, 12);
   report.csv_download = csv.name;
-  const [pngDownload] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.mouse.click(442, 12)]);
+  const [pngDownload] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.mouse.click(442, 12, { delay: 120 })]);
   const picture = PNG.sync.read(fs.readFileSync(await pngDownload.path()));
   report.png_download = `${pngDownload.suggestedFilename()} ${picture.width}x${picture.height}`;
   const downloads_ok = ron.name === 'linesail_case.ron' && ron.text.startsWith('Case(') && ron.text.includes('F-111')
@@ -75,7 +77,7 @@ try {
   const renamed = ron.text.replace(/name: "[^"]*"/, 'name: "opened through the picker"');
   const picked = `${out}.case.ron`;
   fs.writeFileSync(picked, renamed);
-  const [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 20000 }), page.mouse.click(240, 12)]);
+  const [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 20000 }), page.mouse.click(240, 12, { delay: 120 })]);
   await chooser.setFiles(picked);
   await page.waitForFunction(() => document.title === 'linesail: opened through the picker', null, { timeout: 20000 });
   report.opened = await page.title();
