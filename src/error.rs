@@ -97,6 +97,21 @@ pub enum SimError {
         /// The time step, s.
         dt_s: f64,
     },
+    /// A body outran every speed the model's forces can give it, without any value turning
+    /// non-finite (the runaway guard of MODEL.md section 6).
+    #[error("runaway: {body} moved at {speed_ft_s:.0} ft/s relative to the forebody at t = {time_s:.6} s (time step {dt_s:.3e} s), past the bound of {bound_ft_s:.0} ft/s that no force of the model can reach; the results would be nonsense. Lower lines.bending_stiffness_lb_ft2, solver.courant or solver.dt_s")]
+    Runaway {
+        /// Time at the end of the failing step, s.
+        time_s: f64,
+        /// The first body found too fast.
+        body: Body,
+        /// Its speed relative to the forebody, ft/s.
+        speed_ft_s: f64,
+        /// The bound it passed, ft/s.
+        bound_ft_s: f64,
+        /// The time step, s.
+        dt_s: f64,
+    },
 }
 
 /// Either kind, for callers that do both.

@@ -24,6 +24,7 @@
 pub mod app;
 pub mod atmosphere;
 pub mod case;
+pub mod charts;
 pub mod error;
 pub mod export;
 #[cfg(not(target_arch = "wasm32"))]

@@ -23,12 +23,13 @@ fn harness_stepping(step_dt: f32) -> Harness<'static, LinesailApp> {
     h
 }
 
-/// Steps frames until the run in flight has arrived.
+/// Steps frames until the run in flight and its resolution check have arrived.
 fn settle(h: &mut Harness<'static, LinesailApp>) {
     let start = Instant::now();
     loop {
         h.step();
-        if !h.state().live().running() {
+        let live = h.state().live();
+        if !live.running() && (live.check.is_some() || live.error.is_some()) {
             h.step();
             return;
         }
@@ -255,10 +256,13 @@ fn the_overlay_toggle_draws_several_instants() {
     h.get_by_label("Overlay").click();
     h.step();
     let scene = h.state().scene().unwrap();
-    // Every 0.05 s up to line stretch (0.318 s), and that instant: 0, 0.05, ..., 0.30, 0.318.
+    // Every 0.05 s before line stretch, and that instant: 0, 0.05, ..., line stretch.
+    let ls = line_stretch(&h);
+    let every = (0..).take_while(|k| f64::from(*k) * 0.05 < ls).count();
+    assert!(every >= 3, "line stretch {ls} s");
     assert_eq!(
         scene.instants.len(),
-        8,
+        every + 1,
         "{:?}",
         scene.instants.iter().map(|i| i.t_s).collect::<Vec<_>>()
     );
@@ -485,4 +489,88 @@ fn a_baseline_can_be_cleared() {
     h.get_by_label("Clear baseline").click();
     h.step();
     assert!(!h.state().has_baseline());
+}
+
+/// The resolution check's text for a figure, as the summary shows it.
+fn check_shown(
+    h: &Harness<'static, LinesailApp>,
+    get: fn(&linesail::Summary) -> Option<f64>,
+) -> (String, bool) {
+    let live = h.state().live();
+    let run = &live.outcome.as_ref().unwrap().summary;
+    let check = live.check.as_ref().unwrap().as_ref().unwrap();
+    linesail::app::summary::check_text(get(run), get(check))
+}
+
+#[test]
+fn the_summary_shows_the_resolution_check_at_twice_the_nodes() {
+    let h = harness();
+    let live = h.state().live();
+    let check = live.check.as_ref().unwrap().as_ref().unwrap();
+    let run = &live.outcome.as_ref().unwrap().summary;
+    assert_eq!(
+        (check.line_nodes, check.canopy_nodes),
+        (2 * run.line_nodes, 2 * run.canopy_nodes)
+    );
+    for get in [
+        (|s: &linesail::Summary| s.line_stretch_s) as fn(&linesail::Summary) -> Option<f64>,
+        |s| s.canopy_stretch_s,
+        |s| s.max_overshoot_ft,
+    ] {
+        let (text, _) = check_shown(&h, get);
+        assert!(text.starts_with("2x: "), "{text}");
+        assert!(
+            h.query_by_label(&text).is_some(),
+            "the summary does not show {text}"
+        );
+    }
+    // The resolved F-111 moves under 1 % in canopy stretch at 2x: not flagged.
+    assert!(!check_shown(&h, |s| s.canopy_stretch_s).1);
+}
+
+#[test]
+fn the_node_load_picker_reruns_with_the_paper_s_scheme_and_the_check_flags_it() {
+    let mut h = harness();
+    assert_eq!(
+        h.state().case().aero.node_load,
+        linesail::case::NodeLoad::Centred
+    );
+    h.get_by_label("node load").click();
+    h.step();
+    h.step();
+    h.get_by_label("paper").click();
+    h.step();
+    assert_eq!(
+        h.state().case().aero.node_load,
+        linesail::case::NodeLoad::Paper
+    );
+    settle(&mut h);
+    let out = h.state().live().outcome.as_ref().unwrap();
+    assert_eq!(out.case.aero.node_load, linesail::case::NodeLoad::Paper);
+    // The paper's scheme on the resolved F-111 inputs: the largest overshoot moves by more
+    // than 5 % at twice the nodes (7.4 %), and the summary shows it flagged.
+    let (text, flagged) = check_shown(&h, |s| s.max_overshoot_ft);
+    assert!(flagged, "{text}");
+    assert!(
+        h.query_by_label(&text).is_some(),
+        "the summary does not show {text}"
+    );
+    // Back to the resolved scheme.
+    h.get_by_label("node load").click();
+    h.step();
+    h.step();
+    h.get_by_label("centred").click();
+    h.step();
+    settle(&mut h);
+    assert_eq!(
+        h.state()
+            .live()
+            .outcome
+            .as_ref()
+            .unwrap()
+            .case
+            .aero
+            .node_load,
+        linesail::case::NodeLoad::Centred
+    );
 }

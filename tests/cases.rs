@@ -189,3 +189,74 @@ fn the_implicit_tension_step_takes_any_courant_number() {
     .unwrap();
     assert!(Model::new(&c).is_ok());
 }
+
+#[test]
+fn an_unknown_node_load_scheme_names_the_place_and_the_schemes() {
+    let text = "Case(\n  aero: (\n    node_load: bent,\n  ),\n)";
+    let msg = from_ron(text, "scheme.ron").unwrap_err().to_string();
+    assert!(msg.starts_with("scheme.ron:3:"), "{msg}");
+    for name in ["bent", "paper", "centred", "segment"] {
+        assert!(msg.contains(name), "{msg}");
+    }
+    let e = with_overrides(
+        &case::builtin("f111").unwrap(),
+        [("aero.node_load", "bent")],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.starts_with("aero.node_load=bent:") && e.contains("centred"),
+        "{e}"
+    );
+}
+
+#[test]
+fn bending_stiffness_and_the_sail_threshold_are_range_checked() {
+    let m = invalid(&[("lines.bending_stiffness_lb_ft2", "-1")]);
+    assert!(
+        m.starts_with("lines.bending_stiffness_lb_ft2: must be >= 0, got -1"),
+        "{m}"
+    );
+    let mut c = case::builtin("f111").unwrap();
+    c.lines.bending_stiffness_lb_ft2 = f64::INFINITY;
+    let e = validate(&c).unwrap_err().to_string();
+    assert!(
+        e.starts_with("lines.bending_stiffness_lb_ft2: must be a finite number"),
+        "{e}"
+    );
+    let m = invalid(&[("lines.line_sail_threshold_ft", "0")]);
+    assert!(
+        m.starts_with("lines.line_sail_threshold_ft: must be > 0"),
+        "{m}"
+    );
+}
+
+#[test]
+fn bending_stiffness_enters_the_time_step_and_its_stability_check() {
+    let f111 = case::builtin("f111").unwrap();
+    let plain = Model::new(&f111).unwrap();
+    // EI 1e7 lb ft^2: s0^2 / (2 sqrt(EI / lambda)) = 2.1e-5 s, under the lines' wave
+    // transit of 8.3e-5 s, so it sets the step.
+    let stiff_case = with_overrides(&f111, [("lines.bending_stiffness_lb_ft2", "1e7")]).unwrap();
+    let stiff = Model::new(&stiff_case).unwrap();
+    let lambda = 48.0 * 0.0064 / 32.174;
+    let s0 = 50.0 / 30.0;
+    let tau_b = s0 * s0 / (2.0 * (1e7_f64 / lambda).sqrt());
+    assert!(
+        (stiff.dt_s - 0.25 * tau_b).abs() < 1e-9 * tau_b,
+        "{} vs {}",
+        stiff.dt_s,
+        0.25 * tau_b
+    );
+    assert!(stiff.dt_s < plain.dt_s);
+    // A fixed step fine for the lines alone is refused once the bending mode is faster.
+    let fixed = [("solver.dt_s", "2e-5")];
+    assert!(Model::new(&with_overrides(&f111, fixed).unwrap()).is_ok());
+    let e = Model::new(&with_overrides(&stiff_case, fixed).unwrap())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("solver.dt_s:") && e.contains("bending"),
+        "{e}"
+    );
+}

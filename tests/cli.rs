@@ -9,7 +9,14 @@ use std::path::Path;
 fn cases_lists_the_builtin_cases() {
     let o = linesail(&["cases"]);
     assert!(o.status.success());
-    for name in ["f111", "f111_pilot_x4", "mach124", "ground"] {
+    for name in [
+        "f111",
+        "f111_paper",
+        "f111_pilot_x4",
+        "f111_pilot_x4_paper",
+        "mach124",
+        "ground",
+    ] {
         assert!(stdout(&o).lines().any(|l| l.starts_with(name)), "{name}");
     }
 }
@@ -130,16 +137,165 @@ fn case_prints_ron_that_loads_back_the_same() {
 }
 
 #[test]
-fn converge_compares_four_variants() {
-    let o = linesail(&["converge", "ground", "--json"]);
+fn converge_runs_the_levels_with_the_step_following_the_segments() {
+    let o = linesail(&[
+        "converge",
+        "ground",
+        "--levels",
+        "3",
+        "--compare",
+        "aero.node_load=paper",
+        "--json",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    let rows = v.as_array().unwrap();
-    assert_eq!(rows.len(), 4);
-    assert_eq!(rows[1]["line_nodes"], 60);
-    assert_eq!(rows[2]["canopy_nodes"], 80);
-    let dt0 = rows[0]["dt_s"].as_f64().unwrap();
-    assert!((rows[3]["dt_s"].as_f64().unwrap() - dt0 / 2.0).abs() < 1e-15);
+    let variants = v["variants"].as_array().unwrap();
+    assert_eq!(variants.len(), 2);
+    assert_eq!(variants[1]["variant"], "aero.node_load=paper");
+    let levels = variants[0]["levels"].as_array().unwrap();
+    assert_eq!(levels.len(), 3);
+    let dt0 = levels[0]["dt_s"].as_f64().unwrap();
+    for (i, l) in levels.iter().enumerate() {
+        let f = 1u64 << i;
+        assert_eq!(l["factor"], f);
+        assert_eq!(l["line_nodes"], 30 * f);
+        assert_eq!(l["canopy_nodes"], 20 * f);
+        let dt = l["dt_s"].as_f64().unwrap();
+        assert!((dt - dt0 / f as f64).abs() < 1e-12 * dt0, "{dt} at {f}x");
+    }
+    // The ground test converges: line stretch moves by well under 1 % between the finest
+    // two, and the analysis says so.
+    let a = &variants[0]["analysis"]["line_stretch_s"];
+    assert!(a["finest_change"].as_f64().unwrap().abs() < 0.01, "{a}");
+    let text = linesail(&["converge", "ground", "--levels", "3"]);
+    assert!(text.status.success());
+    for needle in [
+        "1x",
+        "2x",
+        "4x",
+        "finest chg",
+        "order",
+        "limit",
+        "line_stretch_s",
+    ] {
+        assert!(
+            stdout(&text).contains(needle),
+            "{needle}: {}",
+            stdout(&text)
+        );
+    }
+}
+
+#[test]
+fn converge_and_fit_refuse_bad_arguments() {
+    refused(&["converge", "ground", "--levels", "0"], "--levels");
+    refused(&["converge", "ground", "--levels", "7"], "1 to 6");
+    refused(
+        &["converge", "ground", "--compare", "aero.node_load=bent"],
+        "aero.node_load",
+    );
+    let fit = |vary: &str, target: &str, needle: &str| {
+        refused(
+            &["fit", "ground", "--vary", vary, "--target", target],
+            needle,
+        )
+    };
+    fit(
+        "bag.ejection_speed_ft_s=190:150",
+        "line_stretch_s=0.1",
+        "LO < HI",
+    );
+    fit(
+        "bag.ejection_speed_ft_s=150:150",
+        "line_stretch_s=0.1",
+        "LO < HI",
+    );
+    fit(
+        "bag.ejection_speed_ft_s=a:150",
+        "line_stretch_s=0.1",
+        "bad LO",
+    );
+    fit(
+        "bag.ejection_speed_ft_s=150:190",
+        "line_stretch=0.1",
+        "no such figure",
+    );
+    fit(
+        "bag.ejection_speed_ft_s=150:190",
+        "line_stretch=0.1",
+        "line_stretch_s",
+    );
+    fit(
+        "bag.ejection_speed_ft_s=150:190",
+        "line_stretch_s=0.1+--0.01",
+        ">= 0",
+    );
+    fit(
+        "bag.ejection_speed_ft_s=-10:190",
+        "line_stretch_s=0.1",
+        "bag.ejection_speed_ft_s",
+    );
+    fit(
+        "bag.no_such=1:2",
+        "line_stretch_s=0.1",
+        "unknown field path",
+    );
+}
+
+#[test]
+fn fit_finds_the_ejection_speed_of_a_ground_test_line_stretch() {
+    // Ground test: line stretch falls as the ejection speed rises (sweep_runs_each_value).
+    // Aim at the line stretch of 170 ft/s and the fit must find 170 ft/s again.
+    let at = |v: &str| {
+        let o = linesail(&[
+            "run",
+            "ground",
+            "--json",
+            "--set",
+            &format!("bag.ejection_speed_ft_s={v}"),
+        ]);
+        let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        s["line_stretch_s"].as_f64().unwrap()
+    };
+    let target = at("170");
+    let o = linesail(&[
+        "fit",
+        "ground",
+        "--vary",
+        "bag.ejection_speed_ft_s=150:190",
+        "--target",
+        &format!("line_stretch_s={target}+-0.0005"),
+        "--grid",
+        "5",
+        "--rounds",
+        "5",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let ranges = v["ranges"].as_array().unwrap();
+    assert_eq!(ranges.len(), 1, "{v}");
+    let (a, b) = (
+        ranges[0][0].as_f64().unwrap(),
+        ranges[0][1].as_f64().unwrap(),
+    );
+    assert!(a <= 170.0 && b >= 170.0 && b - a < 10.0, "{a}..{b}");
+    assert_eq!(v["best"][0].as_f64().unwrap(), 170.0);
+    let text = linesail(&[
+        "fit",
+        "ground",
+        "--vary",
+        "bag.ejection_speed_ft_s=150:190",
+        "--target",
+        &format!("line_stretch_s={target}+-0.0005"),
+        "--grid",
+        "5",
+    ]);
+    assert!(
+        stdout(&text).contains("in the band: bag.ejection_speed_ft_s from"),
+        "{}",
+        stdout(&text)
+    );
 }
 
 #[test]
@@ -166,7 +322,7 @@ fn sweep_runs_each_value() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["cases", "case", "run", "converge", "sweep"] {
+    for sub in ["cases", "case", "run", "converge", "fit", "sweep", "render"] {
         let o = linesail(&[sub, "--help"]);
         assert!(o.status.success(), "{sub}");
         assert!(stdout(&o).contains("Usage"), "{sub}");

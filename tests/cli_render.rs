@@ -11,7 +11,7 @@ fn renders_one_instant_and_an_overlay() {
     let one = dir.path().join("one.png");
     let o = linesail(&[
         "render",
-        "f111",
+        "f111_paper",
         "--time",
         "0.3",
         "--out",
@@ -26,7 +26,7 @@ fn renders_one_instant_and_an_overlay() {
     let many = dir.path().join("many.png");
     let o = linesail(&[
         "render",
-        "f111",
+        "f111_paper",
         "--every",
         "0.1",
         "--time",

@@ -181,7 +181,8 @@ fn the_implicit_tension_step_keeps_momentum_and_stays_stable_past_the_explicit_l
 
 #[test]
 fn the_implicit_tension_step_matches_the_explicit_one_at_the_same_step() {
-    for name in ["ground", "f111"] {
+    // The README's figures for this are on the paper's F-111 case.
+    for name in ["ground", "f111_paper"] {
         let explicit = run(&case::builtin(name).unwrap()).unwrap().summary;
         let implicit = run(&case_with(
             name,

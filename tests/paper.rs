@@ -1,4 +1,5 @@
-//! The paper's findings, case by case. Each assertion says which figure it checks and what
+//! The paper's findings, case by case, on the paper's own model at its resolution (the `_paper`
+//! cases: `node_load: paper` on 30 + 20 nodes). Each assertion says which figure it checks and what
 //! linesail reaches; the README tabulates the same numbers.
 
 use linesail::case::{self, with_overrides, Case};
@@ -81,7 +82,7 @@ fn ground_test_ties_make_no_difference_but_very_strong_ties_do() {
 #[test]
 fn f111_line_stretch_is_the_fitted_figure() {
     // Fitted: the pilot table's factor (cases/f111.ron) puts line stretch in 0.33 +- 0.02 s.
-    let s = run(&builtin("f111")).unwrap().summary;
+    let s = run(&builtin("f111_paper")).unwrap().summary;
     let ls = s.line_stretch_s.unwrap();
     assert!((0.31..=0.35).contains(&ls), "line stretch {ls} s");
 }
@@ -90,7 +91,7 @@ fn f111_line_stretch_is_the_fitted_figure() {
 fn f111_canopy_stretch_and_phase_are_predictions() {
     // Not fitted. Measured 0.41 +- 0.02 s; the paper's model gave 0.40 s. linesail reaches
     // 0.436 s, 0.006 s past the measured band: the test allows 0.41 +- 0.03 s.
-    let s = run(&builtin("f111")).unwrap().summary;
+    let s = run(&builtin("f111_paper")).unwrap().summary;
     let cs = s.canopy_stretch_s.unwrap();
     assert!((0.38..=0.44).contains(&cs), "canopy stretch {cs} s");
     // Canopy phase: measured 0.08 s, the paper's model 0.11 s; linesail 0.119 s.
@@ -100,7 +101,7 @@ fn f111_canopy_stretch_and_phase_are_predictions() {
 
 #[test]
 fn f111_lines_loop_past_the_bag_around_0_3_s() {
-    let out = run(&builtin("f111")).unwrap();
+    let out = run(&builtin("f111_paper")).unwrap();
     let s0 = out.summary.line_segment_ft;
     assert!(out.summary.line_sail);
     // Around 0.30 s (the paper's Fig. 1 and 11), lines lie past the bag by more than one
@@ -124,8 +125,8 @@ fn f111_lines_loop_past_the_bag_around_0_3_s() {
 
 #[test]
 fn pilot_drag_area_x4_shortens_line_stretch_and_removes_the_sail() {
-    let x1 = run(&builtin("f111")).unwrap().summary;
-    let x4 = run(&builtin("f111_pilot_x4")).unwrap().summary;
+    let x1 = run(&builtin("f111_paper")).unwrap().summary;
+    let x4 = run(&builtin("f111_pilot_x4_paper")).unwrap().summary;
     let (a, b) = (x1.line_stretch_s.unwrap(), x4.line_stretch_s.unwrap());
     let shorter = 1.0 - b / a;
     // The paper: 40 % shorter. linesail: 45 %.
@@ -145,7 +146,7 @@ fn pilot_drag_area_x4_shortens_line_stretch_and_removes_the_sail() {
 #[test]
 fn practical_tie_strengths_do_not_remove_the_sail() {
     for strength in ["0", "500", "1000", "2000"] {
-        let s = run_with("f111", &[("ties.strength_lb", strength)]).summary;
+        let s = run_with("f111_paper", &[("ties.strength_lb", strength)]).summary;
         assert!(
             s.line_sail,
             "{strength} lb ties: max overshoot {:?} ft",

@@ -15,9 +15,11 @@ use std::sync::{Mutex, OnceLock};
 
 const SIZE: [u32; 2] = [960, 540];
 
+/// The paper's F-111 run: its look (the paper's Fig. 11) and its timing stay put when the
+/// resolved model's numbers move, so the pictures test the drawing alone.
 fn f111() -> &'static Outcome {
     static OUT: OnceLock<Outcome> = OnceLock::new();
-    OUT.get_or_init(|| run(&case::builtin("f111").unwrap()).unwrap())
+    OUT.get_or_init(|| run(&case::builtin("f111_paper").unwrap()).unwrap())
 }
 
 /// One renderer for the whole test binary (adapters are slow to open).
@@ -75,14 +77,14 @@ fn golden(name: &str, img: &RgbaImage) {
 #[test]
 fn golden_f111_at_0_30_s() {
     let scene = Scene::at_times(f111(), &[0.30]).unwrap();
-    golden("f111_t0300", &picture(&scene));
+    golden("f111_paper_t0300", &picture(&scene));
 }
 
 #[test]
 fn golden_f111_overlay_every_0_05_s() {
     let scene = Scene::every(f111(), 0.05).unwrap();
     assert_eq!(scene.instants.len(), 10);
-    golden("f111_every0050", &picture(&scene));
+    golden("f111_paper_every0050", &picture(&scene));
 }
 
 #[test]

@@ -2,7 +2,7 @@
 
 use super::runner::RunUpdate;
 use crate::case::Case;
-use crate::sim::{Outcome, Timeline};
+use crate::sim::{Outcome, Summary, Timeline};
 use web_time::Duration;
 
 /// The newest run and what has arrived of it.
@@ -24,6 +24,8 @@ pub struct LiveRun {
     pub elapsed: Option<Duration>,
     /// Sample times, for the time control.
     pub times: Vec<f64>,
+    /// The resolution check: the same case at twice the nodes (`None` until it is back).
+    pub check: Option<Result<Summary, String>>,
 }
 
 impl LiveRun {
@@ -38,6 +40,7 @@ impl LiveRun {
             fraction: 0.0,
             elapsed: None,
             times: Vec::new(),
+            check: None,
         }
     }
 
@@ -66,6 +69,10 @@ impl LiveRun {
                 self.outcome = Some(*outcome);
                 self.elapsed = Some(elapsed);
                 self.fraction = 1.0;
+                true
+            }
+            RunUpdate::Checked { generation, result } if generation == self.generation => {
+                self.check = Some(result.map(|s| *s));
                 true
             }
             RunUpdate::Failed {

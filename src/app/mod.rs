@@ -14,7 +14,7 @@ pub mod timeline_bar;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
-use crate::case::{self, Case};
+use crate::case::{self, Case, NodeLoad};
 use crate::sim::Outcome;
 use crate::view::gpu::DeploymentPipeline;
 use crate::view::scene::timeline_every;
@@ -400,6 +400,20 @@ impl LinesailApp {
                 changed = true;
             }
         }
+        let scheme = edited.aero.node_load;
+        egui::ComboBox::from_label("node load")
+            .selected_text(scheme.name())
+            .show_ui(ui, |ui| {
+                for option in NodeLoad::ALL {
+                    ui.selectable_value(&mut edited.aero.node_load, option, option.name());
+                }
+            })
+            .response
+            .on_hover_text(
+                "aero.node_load: how the lines' aerodynamic load is lumped onto nodes. \
+                 centred and segment converge with node count; paper is the paper's own scheme",
+            );
+        changed |= edited.aero.node_load != scheme;
         if changed {
             match case::validate(&edited) {
                 Ok(()) => self.set_case(edited),
@@ -428,6 +442,7 @@ impl LinesailApp {
         summary::show(
             ui,
             self.live.outcome.as_ref().map(|o| &o.summary),
+            self.live.check.as_ref(),
             self.baseline.as_ref().map(|o| &o.summary),
         );
         ui.separator();

@@ -3,7 +3,8 @@
 //! rest of the app sees only [`Stepper`] and [`RunUpdate`].
 
 use crate::case::Case;
-use crate::sim::{Event, Outcome, Run, Sample};
+use crate::sim::{Event, Outcome, Run, Sample, Summary};
+use crate::study;
 use web_time::{Duration, Instant};
 
 /// Steps per chunk between checks for cancellation and progress reports.
@@ -32,6 +33,14 @@ pub enum RunUpdate {
         /// Wall time it took.
         elapsed: Duration,
     },
+    /// The resolution check of the run: the same case at twice the nodes (it runs after
+    /// the run itself is done, so it never delays it).
+    Checked {
+        /// The run this belongs to.
+        generation: u64,
+        /// The refined run's summary, or why it failed.
+        result: Result<Box<Summary>, String>,
+    },
     /// The case could not be run, or its state went non-finite.
     Failed {
         /// The run this belongs to.
@@ -49,13 +58,20 @@ pub trait Stepper {
     fn poll(&mut self) -> Vec<RunUpdate>;
 }
 
-/// A run being stepped, with what of it has been reported.
+/// Node-count factor of the resolution check.
+pub const CHECK_FACTOR: u32 = 2;
+
+/// A run being stepped, with what of it has been reported, then its resolution check.
 struct Job {
     generation: u64,
     run: Run,
     sent_samples: usize,
     sent_events: usize,
     started: Instant,
+    /// The case at [`CHECK_FACTOR`] times the nodes, started once the run is done.
+    check: Option<Run>,
+    /// The run itself is done and reported.
+    reported: bool,
 }
 
 impl Job {
@@ -67,6 +83,8 @@ impl Job {
                 sent_samples: 0,
                 sent_events: 0,
                 started: Instant::now(),
+                check: None,
+                reported: false,
             }),
             Err(e) => Err(RunUpdate::Failed {
                 generation,
@@ -77,6 +95,9 @@ impl Job {
 
     /// Steps one chunk; returns the updates it makes and whether the job is over.
     fn chunk(&mut self) -> (Vec<RunUpdate>, bool) {
+        if self.reported {
+            return self.check_chunk();
+        }
         if let Err(e) = self.run.advance(CHUNK) {
             return (
                 vec![RunUpdate::Failed {
@@ -95,15 +116,47 @@ impl Job {
         }];
         self.sent_samples = tl.samples.len();
         self.sent_events = tl.events.len();
-        let done = self.run.is_finished();
-        if done {
-            out.push(RunUpdate::Done {
-                generation: self.generation,
-                outcome: Box::new(self.run.outcome()),
-                elapsed: self.started.elapsed(),
-            });
+        if !self.run.is_finished() {
+            return (out, false);
         }
-        (out, done)
+        out.push(RunUpdate::Done {
+            generation: self.generation,
+            outcome: Box::new(self.run.outcome()),
+            elapsed: self.started.elapsed(),
+        });
+        self.reported = true;
+        match study::refined(self.run.case(), CHECK_FACTOR).and_then(|c| Run::new(&c)) {
+            Ok(check) => {
+                self.check = Some(check);
+                (out, false)
+            }
+            Err(e) => {
+                out.push(self.checked(Err(e.to_string())));
+                (out, true)
+            }
+        }
+    }
+
+    fn checked(&self, result: Result<Box<Summary>, String>) -> RunUpdate {
+        RunUpdate::Checked {
+            generation: self.generation,
+            result,
+        }
+    }
+
+    /// Steps the resolution check one chunk.
+    fn check_chunk(&mut self) -> (Vec<RunUpdate>, bool) {
+        let Some(check) = &mut self.check else {
+            return (Vec::new(), true);
+        };
+        if let Err(e) = check.advance(CHUNK) {
+            return (vec![self.checked(Err(e.to_string()))], true);
+        }
+        if !check.is_finished() {
+            return (Vec::new(), false);
+        }
+        let summary = Box::new(check.summary());
+        (vec![self.checked(Ok(summary))], true)
     }
 }
 
@@ -295,6 +348,7 @@ mod tests {
                         samples.extend(new);
                     }
                     RunUpdate::Done { outcome, .. } => done = Some(outcome),
+                    RunUpdate::Checked { .. } => {}
                     RunUpdate::Failed { message, .. } => panic!("{message}"),
                 }
             }
@@ -315,6 +369,38 @@ mod tests {
         s.start(2, ground.clone());
         let out = drain(&mut s, 2);
         assert_eq!(out.case, ground);
+    }
+
+    #[test]
+    fn the_resolution_check_follows_the_run_at_twice_the_nodes() {
+        let case = crate::case::builtin("ground").unwrap();
+        let fine = crate::run(&study::refined(&case, CHECK_FACTOR).unwrap()).unwrap();
+        let mut s = FrameStepper::new(Duration::from_millis(2));
+        s.start(5, case);
+        let mut order = Vec::new();
+        let checked = loop {
+            let mut got = None;
+            for u in s.poll() {
+                match u {
+                    RunUpdate::Done { .. } => order.push("done"),
+                    RunUpdate::Checked {
+                        generation: 5,
+                        result,
+                    } => {
+                        order.push("checked");
+                        got = Some(result.unwrap());
+                    }
+                    RunUpdate::Failed { message, .. } => panic!("{message}"),
+                    _ => {}
+                }
+            }
+            if let Some(c) = got {
+                break c;
+            }
+        };
+        assert_eq!(order, ["done", "checked"]);
+        assert_eq!(*checked, fine.summary);
+        assert_eq!(checked.line_nodes, 60);
     }
 
     #[test]

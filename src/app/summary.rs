@@ -1,4 +1,5 @@
-//! The summary panel: the run's figures, and their difference from a pinned baseline.
+//! The summary panel: the run's figures, how far each moves at twice the nodes (the
+//! resolution check), and their difference from a pinned baseline.
 
 use crate::sim::Summary;
 use eframe::egui::{self, Ui};
@@ -30,18 +31,64 @@ fn fmt(v: Option<f64>, unit: &str) -> String {
     }
 }
 
-/// Draws the summary of `current` (and of `baseline` with the difference, if pinned).
-pub fn show(ui: &mut Ui, current: Option<&Summary>, baseline: Option<&Summary>) {
+/// A figure that moves more than this fraction at twice the nodes is flagged.
+pub const FLAG_CHANGE: f64 = 0.05;
+
+/// Colour of a flagged resolution change.
+pub const FLAG_COLOR: egui::Color32 = egui::Color32::from_rgb(200, 40, 30);
+
+/// The resolution check's text for one figure: its change at twice the nodes, and whether
+/// that is more than [`FLAG_CHANGE`].
+pub fn check_text(value: Option<f64>, refined: Option<f64>) -> (String, bool) {
+    match (value, refined) {
+        (Some(a), Some(b)) if a != 0.0 => {
+            let rel = (b - a) / a.abs();
+            (
+                format!("2x: {:+.1} %", rel * 100.0),
+                rel.abs() > FLAG_CHANGE,
+            )
+        }
+        (Some(a), Some(b)) => (format!("2x: {:+.3}", b - a), b != a),
+        (None, None) => ("-".into(), false),
+        // Reached at one resolution and not the other: as bad as a resolution check gets.
+        _ => ("2x: not reached".into(), true),
+    }
+}
+
+/// Draws the summary of `current`, the resolution check `check` (the same case at twice the
+/// nodes: `None` while it runs), and `baseline` with the difference, if pinned.
+pub fn show(
+    ui: &mut Ui,
+    current: Option<&Summary>,
+    check: Option<&Result<Summary, String>>,
+    baseline: Option<&Summary>,
+) {
     let Some(s) = current else {
         ui.label("running...");
         return;
     };
+    match check {
+        None => {
+            ui.label("resolution check: running the case at 2x nodes...");
+        }
+        Some(Err(e)) => {
+            ui.colored_label(FLAG_COLOR, format!("resolution check failed: {e}"));
+        }
+        Some(Ok(_)) => {
+            ui.label(format!(
+                "resolution check: change at 2x nodes; over {:.0} % in red",
+                FLAG_CHANGE * 100.0
+            ));
+        }
+    }
+    let refined = check.and_then(|c| c.as_ref().ok());
     egui::Grid::new("summary")
         .striped(true)
-        .num_columns(if baseline.is_some() { 4 } else { 2 })
+        .num_columns(if baseline.is_some() { 5 } else { 3 })
         .show(ui, |ui| {
             ui.strong("figure");
             ui.strong("value");
+            ui.strong("resolution");
             if baseline.is_some() {
                 ui.strong("baseline");
                 ui.strong("change");
@@ -50,6 +97,20 @@ pub fn show(ui: &mut Ui, current: Option<&Summary>, baseline: Option<&Summary>) 
             for (label, unit, get) in ROWS {
                 ui.label(format!("{label}, {unit}"));
                 ui.monospace(fmt(get(s), unit));
+                match refined {
+                    Some(r) => {
+                        let (text, flagged) = check_text(get(s), get(r));
+                        let text = egui::RichText::new(text).monospace();
+                        ui.label(if flagged {
+                            text.color(FLAG_COLOR)
+                        } else {
+                            text
+                        });
+                    }
+                    None => {
+                        ui.label("");
+                    }
+                }
                 if let Some(b) = baseline {
                     ui.monospace(fmt(get(b), unit));
                     let d = get(s).zip(get(b)).map(|(a, b)| a - b);
@@ -59,10 +120,46 @@ pub fn show(ui: &mut Ui, current: Option<&Summary>, baseline: Option<&Summary>) 
             }
             ui.label("line sail");
             ui.monospace(if s.line_sail { "yes" } else { "no" });
+            match refined {
+                Some(r) if r.line_sail != s.line_sail => {
+                    ui.colored_label(
+                        FLAG_COLOR,
+                        format!("2x: {}", if r.line_sail { "yes" } else { "no" }),
+                    );
+                }
+                Some(_) => {
+                    ui.monospace("2x: same");
+                }
+                None => {
+                    ui.label("");
+                }
+            }
             if let Some(b) = baseline {
                 ui.monospace(if b.line_sail { "yes" } else { "no" });
                 ui.label("");
             }
             ui.end_row();
         });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_check_text_gives_the_change_and_flags_past_five_percent() {
+        assert_eq!(
+            check_text(Some(0.175), Some(0.175 * 0.988)),
+            ("2x: -1.2 %".into(), false)
+        );
+        assert_eq!(
+            check_text(Some(2.0), Some(2.2)),
+            ("2x: +10.0 %".into(), true)
+        );
+        assert_eq!(
+            check_text(Some(0.1), None),
+            ("2x: not reached".into(), true)
+        );
+        assert_eq!(check_text(None, None), ("-".into(), false));
+    }
 }

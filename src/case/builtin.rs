@@ -15,16 +15,28 @@ pub struct BuiltinCase {
 }
 
 /// Every built-in case; the first is the default.
-pub const BUILTIN: [BuiltinCase; 4] = [
+pub const BUILTIN: [BuiltinCase; 6] = [
     BuiltinCase {
         name: "f111",
-        title: "F-111 release, Mach 1.28, 20 deg: severe line sail (paper Fig. 1, 11)",
+        title:
+            "F-111 release, Mach 1.28, 20 deg, resolved model: severe line sail (paper Fig. 1, 11)",
         ron: include_str!("../../cases/f111.ron"),
     },
     BuiltinCase {
+        name: "f111_paper",
+        title:
+            "F-111 release, the paper's model at its 30 + 20 nodes, pilot fitted (paper Fig. 1, 11)",
+        ron: include_str!("../../cases/f111_paper.ron"),
+    },
+    BuiltinCase {
         name: "f111_pilot_x4",
-        title: "F-111 release with the pilot drag area x4: no line sail (paper Fig. 12)",
+        title: "F-111 release with the pilot drag area x4, resolved model (paper Fig. 12)",
         ron: include_str!("../../cases/f111_pilot_x4.ron"),
+    },
+    BuiltinCase {
+        name: "f111_pilot_x4_paper",
+        title: "F-111 release with the pilot drag area x4, the paper's model (paper Fig. 12)",
+        ron: include_str!("../../cases/f111_pilot_x4_paper.ron"),
     },
     BuiltinCase {
         name: "mach124",

@@ -16,6 +16,9 @@ pub use validate::validate;
 
 use serde::{Deserialize, Serialize};
 
+/// Tie positions within this distance of a node count as on it, ft.
+pub const ON_NODE_FT: f64 = 1e-9;
+
 /// One deployment case. Sections follow the physical system.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -136,6 +139,13 @@ pub struct Lines {
     pub width_ft: f64,
     /// Bag friction while a line segment pays out, lb. Default 0 (the paper's).
     pub bag_friction_lb: f64,
+    /// Bending stiffness EI of the whole line bundle, lb ft^2 (MoorDyn's joint form,
+    /// MODEL.md section 3). Default 0 (the paper has none).
+    pub bending_stiffness_lb_ft2: f64,
+    /// How far a line node must lie past the bag, along the chord, for the run to count as
+    /// line sail, ft. Default `None`: s_L / 30, the paper's segment at its 30 line nodes, so
+    /// the flag does not shrink as nodes are added (1.67 ft for F-111).
+    pub line_sail_threshold_ft: Option<f64>,
 }
 
 impl Default for Lines {
@@ -149,6 +159,8 @@ impl Default for Lines {
             weight_lb_per_ft: 0.0064,
             width_ft: 0.0625,
             bag_friction_lb: 0.0,
+            bending_stiffness_lb_ft2: 0.0,
+            line_sail_threshold_ft: None,
         }
     }
 }
@@ -302,6 +314,37 @@ impl SkinFriction {
     }
 }
 
+/// How the chain's distributed aerodynamic load is lumped onto its nodes (MODEL.md
+/// section 3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NodeLoad {
+    /// The paper's: node i takes segment i's load, along segment i's direction alone. A
+    /// one-sided tangent: under cross flow the result moves with the node count.
+    Paper,
+    /// Node i takes segment i's load along the centred tangent unit(t_(i-1) + t_i): the
+    /// line's direction at the node to second order (default: converges with node count).
+    Centred,
+    /// Each segment is a strip with its own direction and the mean velocity of its ends;
+    /// half its load goes to each end (the paying-out segment's all to node k). The
+    /// consistent lumping of a cable finite element.
+    Segment,
+}
+
+impl NodeLoad {
+    /// Every scheme, in the order the app lists them.
+    pub const ALL: [NodeLoad; 3] = [NodeLoad::Centred, NodeLoad::Segment, NodeLoad::Paper];
+
+    /// The name used in case files.
+    pub fn name(self) -> &'static str {
+        match self {
+            NodeLoad::Paper => "paper",
+            NodeLoad::Centred => "centred",
+            NodeLoad::Segment => "segment",
+        }
+    }
+}
+
 /// Aerodynamic laws and their switches.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -326,6 +369,9 @@ pub struct Aero {
     pub cylinder_cd_vs_reynolds: Vec<(f64, f64)>,
     /// Skin-friction constant. Default `paper` (0.37).
     pub skin_friction: SkinFriction,
+    /// How the chain's load is lumped onto nodes. Default `centred` (the resolved model;
+    /// `paper` is the paper's own scheme).
+    pub node_load: NodeLoad,
 }
 
 impl Default for Aero {
@@ -373,6 +419,7 @@ impl Default for Aero {
                 (1e7, 0.65),
             ],
             skin_friction: SkinFriction::Paper,
+            node_load: NodeLoad::Centred,
         }
     }
 }

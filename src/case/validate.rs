@@ -98,6 +98,10 @@ pub fn validate(c: &Case) -> Result<(), CaseError> {
     positive("lines.weight_lb_per_ft", l.weight_lb_per_ft)?;
     non_negative("lines.width_ft", l.width_ft)?;
     non_negative("lines.bag_friction_lb", l.bag_friction_lb)?;
+    non_negative("lines.bending_stiffness_lb_ft2", l.bending_stiffness_lb_ft2)?;
+    if let Some(t) = l.line_sail_threshold_ft {
+        positive("lines.line_sail_threshold_ft", t)?;
+    }
 
     let k = &c.canopy;
     positive("canopy.length_ft", k.length_ft)?;
@@ -133,7 +137,7 @@ pub fn validate(c: &Case) -> Result<(), CaseError> {
         for (i, &s) in positions.iter().enumerate() {
             let field = format!("ties.positions_ft[{i}]");
             finite(&field, s)?;
-            if s <= 0.0 || s > l.length_ft + crate::model::ON_NODE_FT {
+            if s <= 0.0 || s > l.length_ft + super::ON_NODE_FT {
                 return Err(CaseError::invalid(
                     field,
                     format!(

@@ -58,15 +58,13 @@ pub enum Command {
         #[arg(long, value_name = "FILE")]
         csv: Option<PathBuf>,
     },
-    /// Rerun a case with the node counts doubled and quadrupled and the time step halved,
-    /// and show how each summary figure moves.
-    Converge {
-        #[command(flatten)]
-        case: CaseArgs,
-        /// Print the study as JSON.
-        #[arg(long)]
-        json: bool,
-    },
+    /// Rerun a case at 1x, 2x, 4x, ... its node counts (the time step following the
+    /// segments) and show how each figure moves: the change between the two finest levels,
+    /// the observed order of convergence and Richardson's estimate of the limit.
+    Converge(study::ConvergeArgs),
+    /// Find the values of one input that put a figure in a target band (a grid refined
+    /// around every crossing and band edge; the response may jump).
+    Fit(study::FitArgs),
     /// Render the deployment view to PNG: one instant, several overlaid, or the whole run
     /// as a numbered frame sequence.
     Render(render::RenderArgs),
@@ -149,7 +147,8 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
             events,
             csv,
         } => run(&case, json, events, csv),
-        Command::Converge { case, json } => study::converge(&case, json),
+        Command::Converge(args) => study::converge(&args),
+        Command::Fit(args) => study::fit(&args),
         Command::Sweep { case, vary, json } => study::sweep(&case, &vary, json),
         Command::Render(args) => render::render(&args),
     }

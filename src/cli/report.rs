@@ -26,8 +26,14 @@ pub fn summary_table(case: &Case, s: &Summary) -> String {
     let _ = writeln!(o, "{}", case.name);
     let _ = writeln!(
         o,
-        "  {} line + {} canopy nodes, dt {:.3e} s (courant {:.3}), {} steps, {:?} integration",
-        s.line_nodes, s.canopy_nodes, s.dt_s, s.courant, s.steps, case.solver.integrator
+        "  {} line + {} canopy nodes, dt {:.3e} s (courant {:.3}), {} steps, {:?} integration, {} node load",
+        s.line_nodes,
+        s.canopy_nodes,
+        s.dt_s,
+        s.courant,
+        s.steps,
+        case.solver.integrator,
+        case.aero.node_load.name()
     );
     let row = |o: &mut String, k: &str, v: String| {
         let _ = writeln!(o, "  {k:<24} {v}");
@@ -87,15 +93,28 @@ pub fn summary_table(case: &Case, s: &Summary) -> String {
                 at(s.max_overshoot_t_s),
                 if s.line_sail {
                     format!(
-                        "LINE SAIL: past the bag by more than one segment ({:.2} ft)",
-                        s.line_segment_ft
+                        "LINE SAIL: past the bag by more than {:.2} ft",
+                        s.line_sail_threshold_ft
                     )
                 } else {
                     format!(
-                        "no line sail (threshold one segment, {:.2} ft)",
-                        s.line_segment_ft
+                        "no line sail (threshold {:.2} ft)",
+                        s.line_sail_threshold_ft
                     )
                 }
+            )
+        }),
+    );
+    row(
+        &mut o,
+        "lines at line stretch",
+        s.shape_at_line_stretch.map_or("-".into(), |x| {
+            format!(
+                "tortuosity {:.3}, zigzag rms {:.1} deg (largest {:.1} deg), {:.0} % of segments slack",
+                x.tortuosity,
+                x.zigzag_rms_deg,
+                x.zigzag_max_deg,
+                x.slack_fraction * 100.0
             )
         }),
     );

@@ -1,23 +1,15 @@
 //! `linesail converge` and `linesail sweep`: several runs of one case, in parallel.
 
-use super::{classify, load, CaseArgs, Failure};
-use linesail::study::{self, Variant, FIGURES};
+use super::{check_writable, classify, load, CaseArgs, Failure};
+use indicatif::{ProgressBar, ProgressStyle};
+use linesail::study::{self, Figure, FitSpec, Level, LevelStudy, Variant, FIGURES};
 use linesail::{Case, Summary};
 use rayon::prelude::*;
 use serde_json::json;
+use std::path::PathBuf;
 
 fn run_all(variants: &[Variant]) -> Result<Vec<Summary>, Failure> {
-    variants
-        .par_iter()
-        .map(|v| {
-            linesail::run(&v.case)
-                .map(|o| o.summary)
-                .map_err(|e| match classify(e) {
-                    Failure::Run(e) => Failure::Run(e.context(v.label.clone())),
-                    other => other,
-                })
-        })
-        .collect()
+    variants.par_iter().map(run_one).collect()
 }
 
 fn fmt(v: Option<f64>) -> String {
@@ -30,59 +22,352 @@ fn fmt(v: Option<f64>) -> String {
     })
 }
 
-pub fn converge(args: &CaseArgs, as_json: bool) -> Result<(), Failure> {
-    let case: Case = load::load_case(&args.case, &args.set).map_err(Failure::input)?;
-    let base_dt = linesail::model::Model::new(&case)
-        .map_err(Failure::input)?
-        .dt_s;
-    let variants = study::refinement_variants(&case, base_dt).map_err(Failure::input)?;
-    let sums = run_all(&variants)?;
-    if as_json {
-        let rows: Vec<_> = variants
+/// Arguments of `linesail converge`.
+#[derive(clap::Args, Debug)]
+pub struct ConvergeArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Refinement levels: node counts 1x, 2x, ..., 2^(N-1)x, the time step following the
+    /// segments (1 to 6; 5 reaches 16x).
+    #[arg(long, default_value_t = 4, value_name = "N")]
+    pub levels: u32,
+    /// A second variant on the same table and chart: PATH=VALUE applied to the case, for
+    /// example aero.node_load=paper. Repeatable: one variant each.
+    #[arg(long = "compare", value_name = "PATH=VALUE", value_parser = load::parse_set)]
+    pub compare: Vec<(String, String)>,
+    /// Draw each figure against node spacing into this PNG file (needs a graphics adapter;
+    /// Mesa's lavapipe will do).
+    #[arg(long, value_name = "FILE.png")]
+    pub plot: Option<PathBuf>,
+    /// Chart size in pixels.
+    #[arg(long, default_value = "1800x1100", value_name = "WxH", value_parser = linesail::render::parse_size)]
+    pub size: [u32; 2],
+    /// Print the study as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// A progress bar on stderr sized in node-steps (a level's cost grows as its factor squared);
+/// hidden when stderr is not a terminal.
+fn progress(total: u64, what: &str) -> ProgressBar {
+    let bar = ProgressBar::new(total);
+    bar.set_style(
+        ProgressStyle::with_template("{msg} [{bar:30}] {percent}% {elapsed} (eta {eta})")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_message(what.to_string());
+    bar
+}
+
+/// Runs every level of every study in parallel, with one progress bar.
+pub fn run_levels(studies: Vec<(String, Vec<Level>)>) -> Result<Vec<LevelStudy>, Failure> {
+    let jobs: Vec<(usize, &Level)> = studies
+        .iter()
+        .enumerate()
+        .flat_map(|(i, (_, levels))| levels.iter().map(move |l| (i, l)))
+        .collect();
+    let cost = |l: &Level| u64::from(l.factor) * u64::from(l.factor);
+    let bar = progress(jobs.iter().map(|(_, l)| cost(l)).sum(), "refining");
+    // The most expensive first, so that the finest level does not start last.
+    let mut order: Vec<usize> = (0..jobs.len()).collect();
+    order.sort_by_key(|&j| std::cmp::Reverse(cost(jobs[j].1)));
+    let mut results: Vec<(usize, Result<Summary, Failure>)> = order
+        .par_iter()
+        .map(|&j| {
+            let level = jobs[j].1;
+            let r = run_one(&level.variant);
+            bar.inc(cost(level));
+            (j, r)
+        })
+        .collect();
+    bar.finish_and_clear();
+    results.sort_by_key(|r| r.0);
+    let mut sums = results.into_iter().map(|r| r.1);
+    let mut out = Vec::new();
+    for (label, levels) in studies {
+        let summaries = sums
+            .by_ref()
+            .take(levels.len())
+            .collect::<Result<Vec<_>, _>>()?;
+        out.push(LevelStudy {
+            label,
+            levels,
+            summaries,
+        });
+    }
+    Ok(out)
+}
+
+fn run_one(v: &Variant) -> Result<Summary, Failure> {
+    linesail::run(&v.case)
+        .map(|o| o.summary)
+        .map_err(|e| match classify(e) {
+            Failure::Run(e) => Failure::Run(e.context(v.label.clone())),
+            other => other,
+        })
+}
+
+fn pct(x: Option<f64>) -> String {
+    x.map_or("-".into(), |x| format!("{:+.2} %", x * 100.0))
+}
+
+pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
+    let case: Case = load::load_case(&a.case.case, &a.case.set).map_err(Failure::input)?;
+    if let Some(path) = &a.plot {
+        check_writable(path).map_err(Failure::Input)?;
+    }
+    let mut variants = vec![(
+        format!("{} node load", case.aero.node_load.name()),
+        case.clone(),
+    )];
+    for (path, value) in &a.compare {
+        let c = linesail::case::with_overrides(&case, [(path.as_str(), value.as_str())])
+            .map_err(|e| Failure::input(anyhow::anyhow!("--compare {path}={value}: {e}")))?;
+        variants.push((format!("{path}={value}"), c));
+    }
+    let mut studies = Vec::new();
+    for (label, c) in variants {
+        let levels = study::refinement_levels(&c, a.levels).map_err(Failure::input)?;
+        studies.push((label, levels));
+    }
+    let studies = run_levels(studies)?;
+    if let Some(path) = &a.plot {
+        let title = format!("{}: refinement study, {} levels", case.name, a.levels);
+        let mut gpu = linesail::render::Headless::new().map_err(|e| Failure::Run(e.into()))?;
+        let img = gpu
+            .render(a.size, |ui| {
+                *ui.visuals_mut() = eframe::egui::Visuals::light();
+                eframe::egui::Frame::central_panel(ui.style())
+                    .fill(eframe::egui::Color32::WHITE)
+                    .show(ui, |ui| {
+                        linesail::charts::convergence::show(ui, &title, &studies)
+                    });
+            })
+            .map_err(|e| Failure::Run(e.into()))?;
+        linesail::files::write_atomic_with(path, |w| {
+            std::io::Write::write_all(w, &linesail::export::encode_png(&img))
+        })
+        .map_err(Failure::Input)?;
+    }
+    if a.json {
+        let rows: Vec<_> = studies
             .iter()
-            .zip(&sums)
-            .map(|(v, s)| {
-                let mut o = serde_json::Map::new();
-                o.insert("variant".into(), json!(v.label));
-                o.insert("line_nodes".into(), json!(s.line_nodes));
-                o.insert("canopy_nodes".into(), json!(s.canopy_nodes));
-                o.insert("dt_s".into(), json!(s.dt_s));
-                for f in FIGURES {
-                    o.insert(f.key.into(), json!((f.get)(s)));
-                }
-                serde_json::Value::Object(o)
+            .map(|st| {
+                let levels: Vec<_> = st
+                    .levels
+                    .iter()
+                    .zip(&st.summaries)
+                    .map(|(l, s)| {
+                        let mut o = serde_json::Map::new();
+                        o.insert("factor".into(), json!(l.factor));
+                        o.insert("line_nodes".into(), json!(s.line_nodes));
+                        o.insert("canopy_nodes".into(), json!(s.canopy_nodes));
+                        o.insert("spacing_ft".into(), json!(l.spacing_ft));
+                        o.insert("dt_s".into(), json!(s.dt_s));
+                        o.insert("line_sail".into(), json!(s.line_sail));
+                        for f in FIGURES {
+                            o.insert(f.key.into(), json!((f.get)(s)));
+                        }
+                        serde_json::Value::Object(o)
+                    })
+                    .collect();
+                let analysis: serde_json::Map<_, _> = FIGURES
+                    .iter()
+                    .map(|f| (f.key.to_string(), json!(st.analyse(f))))
+                    .collect();
+                json!({"variant": st.label, "levels": levels, "analysis": analysis})
             })
             .collect();
-        println!("{}", serde_json::to_string_pretty(&rows).expect("json"));
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&json!({"case": case.name, "variants": rows}))
+                .expect("json")
+        );
         return Ok(());
     }
-    println!("{}: refinement study", case.name);
-    print!("  {:<34}", "figure");
-    for v in &variants {
-        print!(" {:>14}", v.label);
-    }
-    println!("   largest change");
-    print!("  {:<34}", "dt, s");
-    for s in &sums {
-        print!(" {:>14.3e}", s.dt_s);
-    }
-    println!();
-    for f in FIGURES {
-        print!("  {:<34}", format!("{} ({})", f.key, f.unit));
-        let base = (f.get)(&sums[0]);
-        let mut worst: Option<f64> = None;
-        for s in &sums {
-            let v = (f.get)(s);
-            print!(" {:>14}", fmt(v));
-            if let (Some(b), Some(x)) = (base, v) {
-                if b != 0.0 {
-                    let rel = (x - b) / b.abs() * 100.0;
-                    worst =
-                        Some(worst.map_or(rel, |w: f64| if rel.abs() > w.abs() { rel } else { w }));
-                }
-            }
+    for st in &studies {
+        println!("{}: refinement study, {}", case.name, st.label);
+        print!("  {:<34}", "level");
+        for l in &st.levels {
+            print!(" {:>10}", l.variant.label);
         }
-        println!("   {}", worst.map_or("-".into(), |w| format!("{w:+.1} %")));
+        println!(
+            " {:>12} {:>7} {:>11}  behaviour",
+            "finest chg", "order", "limit"
+        );
+        print!("  {:<34}", "line + canopy nodes");
+        for s in &st.summaries {
+            print!(" {:>10}", format!("{}+{}", s.line_nodes, s.canopy_nodes));
+        }
+        println!();
+        print!("  {:<34}", "dt, s");
+        for s in &st.summaries {
+            print!(" {:>10.3e}", s.dt_s);
+        }
+        println!();
+        for f in FIGURES {
+            print!("  {:<34}", format!("{} ({})", f.key, f.unit));
+            for v in st.values(&f) {
+                print!(" {:>10}", fmt(v));
+            }
+            let an = st.analyse(&f);
+            println!(
+                " {:>12} {:>7} {:>11}  {}",
+                pct(an.finest_change),
+                an.order.map_or("-".into(), |p| format!("{p:.2}")),
+                fmt(an.limit),
+                an.behaviour.describe()
+            );
+        }
+        print!("  {:<34}", "line sail");
+        for s in &st.summaries {
+            print!(" {:>10}", if s.line_sail { "yes" } else { "no" });
+        }
+        println!();
+    }
+    Ok(())
+}
+
+/// Arguments of `linesail fit`.
+#[derive(clap::Args, Debug)]
+pub struct FitArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// The input to vary and its range: PATH=LO:HI, for example pilot.cds_scale=0.4:0.7.
+    #[arg(long, value_name = "PATH=LO:HI", value_parser = load::parse_set)]
+    pub vary: (String, String),
+    /// The figure and its target: FIGURE=VALUE or FIGURE=VALUE+-BAND, for example
+    /// line_stretch_s=0.33+-0.02.
+    #[arg(long, value_name = "FIGURE=VALUE[+-BAND]", value_parser = load::parse_set)]
+    pub target: (String, String),
+    /// Points of the first grid, ends included (3 to 1000).
+    #[arg(long, default_value_t = 21)]
+    pub grid: usize,
+    /// Bisection rounds around every crossing and band edge (0 to 30).
+    #[arg(long, default_value_t = 8)]
+    pub rounds: usize,
+    /// Print the result as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn fit(a: &FitArgs) -> Result<(), Failure> {
+    let case: Case = load::load_case(&a.case.case, &a.case.set).map_err(Failure::input)?;
+    let (path, range) = &a.vary;
+    let (lo, hi) = study::parse_range(range)
+        .map_err(|e| Failure::input(anyhow::anyhow!("--vary {path}={range}: {e}")))?;
+    let (key, spec) = &a.target;
+    let figure = Figure::by_key(key).ok_or_else(|| {
+        Failure::input(anyhow::anyhow!(
+            "--target {key}: no such figure; the figures are {}",
+            Figure::keys().join(", ")
+        ))
+    })?;
+    let target = study::parse_target(spec)
+        .map_err(|e| Failure::input(anyhow::anyhow!("--target {key}={spec}: {e}")))?;
+    if !(3..=1000).contains(&a.grid) {
+        return Err(Failure::input(anyhow::anyhow!(
+            "--grid must be from 3 to 1000, got {}",
+            a.grid
+        )));
+    }
+    if a.rounds > 30 {
+        return Err(Failure::input(anyhow::anyhow!(
+            "--rounds must be from 0 to 30, got {}",
+            a.rounds
+        )));
+    }
+    // Both ends must make a valid case before any run is spent.
+    for v in [lo, hi] {
+        linesail::case::with_overrides(&case, [(path.as_str(), v.to_string().as_str())])
+            .map_err(|e| Failure::input(anyhow::anyhow!("--vary {path}={range}: {e}")))?;
+    }
+    let spec = FitSpec {
+        lo,
+        hi,
+        target,
+        grid: a.grid,
+        rounds: a.rounds,
+    };
+    let bar = ProgressBar::new_spinner();
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} fitting: {pos} runs {elapsed}")
+            .expect("a valid template"),
+    );
+    let mut failure = None;
+    let result = study::fit(&spec, |xs| {
+        let runs: Vec<Result<Option<f64>, Failure>> = xs
+            .par_iter()
+            .map(|x| {
+                let c = linesail::case::with_overrides(
+                    &case,
+                    [(path.as_str(), x.to_string().as_str())],
+                )
+                .map_err(Failure::input)?;
+                let s = run_one(&Variant {
+                    label: format!("{path}={x}"),
+                    case: c,
+                })?;
+                bar.inc(1);
+                Ok((figure.get)(&s))
+            })
+            .collect();
+        runs.into_iter()
+            .map(|r| match r {
+                Ok(v) => v,
+                Err(e) => {
+                    failure.get_or_insert(e);
+                    None
+                }
+            })
+            .collect()
+    });
+    bar.finish_and_clear();
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&json!({
+                "case": case.name,
+                "vary": path,
+                "figure": figure.key,
+                "target": target.value,
+                "band": target.band,
+                "ranges": result.ranges,
+                "jumps": result.jumps,
+                "best": result.best,
+                "resolution": result.resolution,
+                "points": result.points,
+            }))
+            .expect("json")
+        );
+        return Ok(());
+    }
+    println!(
+        "{}: {} in {} +- {} {} by {path} in {lo}..{hi} ({} runs, resolution {:.3e})",
+        case.name,
+        figure.key,
+        target.value,
+        target.band,
+        figure.unit,
+        result.points.len(),
+        result.resolution
+    );
+    if result.ranges.is_empty() {
+        println!("  no value lands in the band");
+    }
+    for (a, b) in &result.ranges {
+        println!("  in the band: {path} from {a:.6} to {b:.6}");
+    }
+    for (a, b) in &result.jumps {
+        println!("  jumps across the target between {a:.6} and {b:.6}");
+    }
+    match result.best {
+        Some((x, f)) => println!("  best: {path} = {x:.6} gives {} = {f:.6}", figure.key),
+        None => println!("  no run reached {}", figure.key),
     }
     Ok(())
 }

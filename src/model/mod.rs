@@ -2,11 +2,12 @@
 //! damping, aerodynamic factors, the air, tie thresholds and the time step.
 
 pub mod aero;
+pub mod bending;
 pub mod tension;
 pub mod ties;
 
 use crate::atmosphere::{self, Air};
-use crate::case::{validate, Case};
+use crate::case::{validate, Case, NodeLoad};
 use crate::error::CaseError;
 use crate::table::{Axis, Table};
 use crate::units::{rad, slug_from_lb, G0_FT_S2};
@@ -14,8 +15,9 @@ use aero::Crossflow;
 use glam::DVec2;
 use tension::Elastic;
 
-/// Tie positions within this distance of a node count as on it, ft.
-pub const ON_NODE_FT: f64 = 1e-9;
+pub use crate::case::ON_NODE_FT;
+/// The default line-sail threshold is s_L over this: the paper's segment at its 30 nodes.
+pub const DEFAULT_SAIL_THRESHOLD_SEGMENTS: f64 = 30.0;
 /// A segment shorter than this takes the direction of the one before it, ft.
 pub const SHORT_SEGMENT_FT: f64 = 1e-9;
 /// Most time steps one run may take.
@@ -112,6 +114,37 @@ pub struct Model {
     pub sample_interval_s: f64,
     /// Integration scheme.
     pub integrator: crate::case::Integrator,
+    /// How the chain's aerodynamic load is lumped onto nodes.
+    pub node_load: NodeLoad,
+    /// Bending stiffness of the line bundle EI, lb ft^2 (0: none).
+    pub bending_ei_lb_ft2: f64,
+    /// Overshoot past the bag that counts as line sail, ft.
+    pub line_sail_threshold_ft: f64,
+    /// Runaway guard: the speed relative to the forebody no body may exceed, ft/s (see
+    /// [`runaway_speed_ft_s`]).
+    pub runaway_speed_ft_s: f64,
+}
+
+/// Factor of the runaway bound over the fastest credible relative speed.
+pub const RUNAWAY_FACTOR: f64 = 2.0;
+
+/// The runaway guard's bound on any body's speed relative to the forebody, ft/s:
+/// [`RUNAWAY_FACTOR`] times `V0 + v_e + max(c eps_break)`. Relative to the forebody the air
+/// streams aft at V0, and drag can only bring a body toward the air's speed; the bag was
+/// thrown at v_e; and a segment snapping taut gives its end at most the particle speed of a
+/// strain wave at the breaking strain, c eps_break. A body past twice their sum is moved by
+/// no force of the model, only by a numerical runaway (MODEL.md section 6). Healthy runs of
+/// the built-in cases at 1x to 16x nodes reach at most 0.86 of the sum, 43 % of the bound
+/// (README, "The runaway guard").
+pub fn runaway_speed_ft_s(v0_ft_s: f64, ejection_ft_s: f64, snap_ft_s: f64) -> f64 {
+    RUNAWAY_FACTOR * (v0_ft_s + ejection_ft_s + snap_ft_s)
+}
+
+/// The time scale of the bending stiffness's highest mode on a chain of segment `s0_ft`,
+/// s: s0^2 / (2 sqrt(EI / lambda)), so that its frequency is 2 / (this), like an axial
+/// mode's 2 c / s0. `None` without bending stiffness.
+pub fn bending_transit_s(ei_lb_ft2: f64, lambda_slug_ft: f64, s0_ft: f64) -> Option<f64> {
+    (ei_lb_ft2 > 0.0).then(|| s0_ft * s0_ft / (2.0 * (ei_lb_ft2 / lambda_slug_ft).sqrt()))
 }
 
 impl Model {
@@ -169,7 +202,11 @@ impl Model {
         node_mass_slug[1] += seg_mass(0);
         let chain_mass_slug = (0..m).map(seg_mass).sum();
 
-        let min_transit = line.elastic.transit_s().min(canopy.elastic.transit_s());
+        let ei = l.bending_stiffness_lb_ft2;
+        let min_transit = bending_transit_s(ei, lambda_l, s0_l).into_iter().fold(
+            line.elastic.transit_s().min(canopy.elastic.transit_s()),
+            f64::min,
+        );
         let limit = case
             .solver
             .integrator
@@ -183,7 +220,7 @@ impl Model {
                     return Err(CaseError::invalid(
                         "solver.dt_s",
                         format!(
-                            "{dt:e} s is courant {courant:.4} for this chain (wave transit {min_transit:.3e} s); {:?} integration at damping_b0 = {b0} is stable up to courant {limit:.4}, so dt_s <= {:.3e}",
+                            "{dt:e} s is courant {courant:.4} for this chain (fastest wave or bending transit {min_transit:.3e} s); {:?} integration at damping_b0 = {b0} is stable up to courant {limit:.4}, so dt_s <= {:.3e}",
                             case.solver.integrator,
                             limit * min_transit
                         ),
@@ -213,6 +250,10 @@ impl Model {
                 case.pilot.cds_scale,
             )
         });
+
+        let snap_ft_s = (line.elastic.wave_speed_ft_s * l.break_strain)
+            .max(canopy.elastic.wave_speed_ft_s * c.break_strain);
+        let runaway = runaway_speed_ft_s(speed, case.bag.ejection_speed_ft_s, snap_ft_s);
 
         Ok(Self {
             n_lines,
@@ -258,6 +299,12 @@ impl Model {
             max_steps: steps as u64,
             sample_interval_s: case.solver.sample_interval_s,
             integrator: case.solver.integrator,
+            node_load: case.aero.node_load,
+            bending_ei_lb_ft2: ei,
+            line_sail_threshold_ft: l
+                .line_sail_threshold_ft
+                .unwrap_or(l.length_ft / DEFAULT_SAIL_THRESHOLD_SEGMENTS),
+            runaway_speed_ft_s: runaway,
         })
     }
 

@@ -62,9 +62,95 @@ pub fn measure(
     }
 }
 
+/// The shape of the deployed lines: how finely the chain resolves it. A figure that moves
+/// with node count usually shows here first (MODEL.md section 3, "The shape of a resolved
+/// chain").
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Shape {
+    /// Path length of the deployed line segments over the straight distance from the
+    /// forebody to the last of their nodes (1: straight).
+    pub tortuosity: f64,
+    /// Root mean square of the angles between consecutive line segments, deg (the zigzag).
+    pub zigzag_rms_deg: f64,
+    /// Largest angle between consecutive line segments, deg (180: folded back).
+    pub zigzag_max_deg: f64,
+    /// Fraction of the deployed line segments that are slack (no longer than s0_L).
+    pub slack_fraction: f64,
+}
+
+/// The shape of the deployed line segments: segments 0..min(k, n_L)-1, each joining two
+/// deployed nodes (node 0 is the forebody at `forebody`, node j is `nodes[j - 1]`). `None`
+/// before two line segments are out, or while the lines end where they start.
+pub fn shape(
+    forebody: DVec2,
+    nodes: &[DVec2],
+    n_lines: usize,
+    line_segment_ft: f64,
+) -> Option<Shape> {
+    let count = nodes.len().min(n_lines);
+    if count < 2 {
+        return None;
+    }
+    let at = |j: usize| if j == 0 { forebody } else { nodes[j - 1] };
+    let mut path = 0.0;
+    let mut slack = 0usize;
+    let mut prev: Option<DVec2> = None;
+    let (mut sum_sq, mut max_angle, mut joints) = (0.0_f64, 0.0_f64, 0usize);
+    for j in 0..count {
+        let d = at(j + 1) - at(j);
+        let len = d.length();
+        path += len;
+        if len <= line_segment_ft {
+            slack += 1;
+        }
+        if len > 0.0 {
+            if let Some(p) = prev {
+                let angle = p.perp_dot(d).abs().atan2(p.dot(d)).to_degrees();
+                sum_sq += angle * angle;
+                max_angle = max_angle.max(angle);
+                joints += 1;
+            }
+            prev = Some(d);
+        }
+    }
+    let chord = (at(count) - forebody).length();
+    (chord > 0.0).then(|| Shape {
+        tortuosity: path / chord,
+        zigzag_rms_deg: if joints == 0 {
+            0.0
+        } else {
+            (sum_sq / joints as f64).sqrt()
+        },
+        zigzag_max_deg: max_angle,
+        slack_fraction: slack as f64 / count as f64,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn shape_of_a_right_angle_and_a_slack_segment() {
+        // Forebody at 0, nodes (1,0), (1,1), (1,1.5): segments of 1, 1 and 0.5 ft with s0 = 1.
+        let nodes = [
+            DVec2::new(1.0, 0.0),
+            DVec2::new(1.0, 1.0),
+            DVec2::new(1.0, 1.5),
+        ];
+        let s = shape(DVec2::ZERO, &nodes, 30, 1.0).unwrap();
+        assert!((s.tortuosity - 2.5 / 1.5f64.hypot(1.0)).abs() < 1e-12);
+        // Joints: 90 deg, then 0 deg.
+        assert!((s.zigzag_max_deg - 90.0).abs() < 1e-12);
+        assert!((s.zigzag_rms_deg - (90.0f64 * 90.0 / 2.0).sqrt()).abs() < 1e-9);
+        // Every segment is at or under s0 = 1 ft.
+        assert_eq!(s.slack_fraction, 1.0);
+        // Only line segments count: with n_L = 2 the third segment is canopy.
+        let two = shape(DVec2::ZERO, &nodes, 2, 0.9).unwrap();
+        assert_eq!(two.zigzag_rms_deg, 90.0);
+        assert_eq!(two.slack_fraction, 0.0);
+        assert!(shape(DVec2::ZERO, &nodes[..1], 30, 1.0).is_none());
+    }
 
     #[test]
     fn straight_lines_have_no_bow_or_overshoot() {

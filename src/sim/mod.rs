@@ -6,7 +6,7 @@ pub mod simulation;
 pub mod state;
 pub mod timeline;
 
-pub use measures::Measures;
+pub use measures::{Measures, Shape};
 pub use run::{run, End, Outcome, Run, Summary};
 pub use simulation::{Deployment, Simulation};
 pub use state::State;

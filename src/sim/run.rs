@@ -1,7 +1,7 @@
 //! A recorded run: steps a [`Simulation`] to its end, samples it into a [`Timeline`] and
 //! keeps the figures a report needs.
 
-use super::measures::{measure, Measures};
+use super::measures::{measure, shape, Measures, Shape};
 use super::simulation::{Deployment, Simulation};
 use super::timeline::{Event, EventKind, Sample, Timeline};
 use crate::case::Case;
@@ -47,10 +47,15 @@ pub struct Summary {
     pub max_overshoot_ft: Option<f64>,
     /// When the overshoot was largest, s.
     pub max_overshoot_t_s: Option<f64>,
-    /// The overshoot exceeded one line segment: the lines looped past the bag.
+    /// The overshoot exceeded `line_sail_threshold_ft`: the lines looped past the bag.
     pub line_sail: bool,
-    /// One line segment s0_L, ft: the line-sail threshold.
+    /// The overshoot that counts as line sail, ft (default s_L / 30).
+    pub line_sail_threshold_ft: f64,
+    /// One line segment s0_L, ft.
     pub line_segment_ft: f64,
+    /// Shape of the lines at line stretch: tortuosity, zigzag and slack (the resolution
+    /// diagnostics).
+    pub shape_at_line_stretch: Option<Shape>,
     /// Bag speed relative to the forebody at line stretch, ft/s.
     pub bag_speed_at_line_stretch_ft_s: Option<f64>,
     /// Bag speed relative to the forebody at canopy stretch, ft/s.
@@ -59,6 +64,10 @@ pub struct Summary {
     pub separation_speed_at_line_stretch_ft_s: Option<f64>,
     /// Separation speed along the chord at canopy stretch, ft/s.
     pub separation_speed_at_canopy_stretch_ft_s: Option<f64>,
+    /// Largest speed of any body relative to the forebody during the run, ft/s.
+    pub max_relative_speed_ft_s: f64,
+    /// The runaway guard's bound on that speed, ft/s.
+    pub runaway_bound_ft_s: f64,
     /// Time step, s.
     pub dt_s: f64,
     /// The time step over the fastest segment's wave transit time.
@@ -85,6 +94,7 @@ struct Tracker {
     line_stretch: Option<(f64, f64, f64)>,
     lines_taut: Option<f64>,
     canopy_stretch: Option<(f64, f64, f64)>,
+    shape_at_line_stretch: Option<Shape>,
     next_mark: u64,
 }
 
@@ -142,6 +152,7 @@ impl Run {
                 line_stretch: None,
                 lines_taut: None,
                 canopy_stretch: None,
+                shape_at_line_stretch: None,
                 next_mark: 1,
             },
         };
@@ -275,11 +286,16 @@ impl Run {
                 tr.next_mark = (t / interval + 1e-9).floor() as u64 + 1;
             }
             self.record(&ms);
+            if dep.is_some_and(|d| d.node == n_lines) {
+                let sample = self.timeline.samples.last().expect("just recorded");
+                self.tracker.shape_at_line_stretch = sample.shape;
+            }
         }
     }
 
     fn record(&mut self, ms: &Measures) {
         let st = self.sim.state();
+        let model = self.sim.model();
         self.timeline.samples.push(Sample {
             t_s: st.t_s,
             deployed: st.deployed,
@@ -294,6 +310,12 @@ impl Run {
             separation_speed_ft_s: ms.separation_speed_ft_s,
             bow: ms.bow,
             overshoot_ft: ms.overshoot_ft,
+            shape: shape(
+                st.forebody_pos(),
+                st.deployed_nodes(),
+                model.n_lines,
+                model.line_segment_ft(),
+            ),
         });
     }
 
@@ -321,12 +343,18 @@ impl Run {
             max_bow_t_s: tr.max_bow.map(|x| x.1),
             max_overshoot_ft: tr.max_overshoot.map(|x| x.0),
             max_overshoot_t_s: tr.max_overshoot.map(|x| x.1),
-            line_sail: tr.max_overshoot.is_some_and(|x| x.0 > s0),
+            line_sail: tr
+                .max_overshoot
+                .is_some_and(|x| x.0 > model.line_sail_threshold_ft),
+            line_sail_threshold_ft: model.line_sail_threshold_ft,
             line_segment_ft: s0,
+            shape_at_line_stretch: tr.shape_at_line_stretch,
             bag_speed_at_line_stretch_ft_s: line.map(|x| x.1),
             bag_speed_at_canopy_stretch_ft_s: canopy.map(|x| x.1),
             separation_speed_at_line_stretch_ft_s: line.map(|x| x.2),
             separation_speed_at_canopy_stretch_ft_s: canopy.map(|x| x.2),
+            max_relative_speed_ft_s: self.sim.max_relative_speed_ft_s(),
+            runaway_bound_ft_s: model.runaway_speed_ft_s,
             dt_s: model.dt_s,
             courant: model.courant,
             steps: self.sim.state().step,

@@ -2,9 +2,9 @@
 //! start-of-step state, then the integrator, then at most one node out of the bag.
 
 use super::state::State;
-use crate::case::{Case, Integrator};
+use crate::case::{Case, Integrator, NodeLoad};
 use crate::error::{Body, CaseError, SimError};
-use crate::model::{aero, Model, SHORT_SEGMENT_FT};
+use crate::model::{aero, bending, Model, SHORT_SEGMENT_FT};
 use glam::DVec2;
 
 mod implicit;
@@ -36,6 +36,8 @@ pub struct Simulation {
     tension: Vec<f64>,
     /// Accelerations of nodes 0..=k, ft/s^2.
     acc: Vec<DVec2>,
+    /// Largest squared speed of any body relative to the forebody so far, ft^2/s^2.
+    max_rel_speed2: f64,
 }
 
 impl Simulation {
@@ -56,6 +58,7 @@ impl Simulation {
             sdot: vec![0.0; n],
             tension: vec![0.0; n],
             acc: vec![DVec2::ZERO; n],
+            max_rel_speed2: 0.0,
         }
     }
 
@@ -77,6 +80,12 @@ impl Simulation {
         } else {
             &self.tension[..=self.last_k]
         }
+    }
+
+    /// The largest speed any body has had relative to the forebody so far, ft/s: how far
+    /// the run stayed from the runaway bound.
+    pub fn max_relative_speed_ft_s(&self) -> f64 {
+        self.max_rel_speed2.sqrt()
     }
 
     /// Whether the run is over: canopy stretch reached, or t_end.
@@ -138,22 +147,20 @@ impl Simulation {
         }
     }
 
-    /// Aerodynamic force on chain node i (1..=k) from its segment's orientation and its own
-    /// velocity, lb.
+    /// Aerodynamic force on a strip of segment `seg`'s class moving at `v` along unit
+    /// direction `t` (Eq. 8-14), lb. The paying-out segment (seg = k) exposes only the part
+    /// that is out of the bag.
     #[inline]
-    fn chain_aero(&self, i: usize, k: usize) -> DVec2 {
+    fn strip_aero(&self, seg: usize, k: usize, v: DVec2, t: DVec2) -> DVec2 {
         let model = &self.model;
-        let class = model.constants(i);
-        let v = self.state.vel[i];
+        let class = model.constants(seg);
         let speed2 = v.length_squared();
         if speed2 == 0.0 {
             return DVec2::ZERO;
         }
         let air = &model.air;
-        let t = self.dir[i];
         let s0 = class.elastic.s0_ft;
-        // Only the part of the paying-out segment that is out of the bag is exposed.
-        let exposed = if i == k { self.len[k].min(s0) } else { s0 };
+        let exposed = if seg == k { self.len[k].min(s0) } else { s0 };
         let area = class.width_ft * exposed;
         let half_rho = 0.5 * air.rho_slug_ft3;
         let vt = v.dot(t);
@@ -178,22 +185,88 @@ impl Simulation {
         f
     }
 
+    /// Adds the chain's aerodynamic load on nodes 1..=k to the forces in `self.acc`, lumped
+    /// by the case's scheme (MODEL.md section 3). Segment 0 carries none.
+    fn add_chain_aero(&mut self, k: usize) {
+        match self.model.node_load {
+            NodeLoad::Paper => {
+                for i in 1..=k {
+                    let f = self.strip_aero(i, k, self.state.vel[i], self.dir[i]);
+                    self.acc[i] += f;
+                }
+            }
+            NodeLoad::Centred => {
+                for i in 1..=k {
+                    let sum = self.dir[i - 1] + self.dir[i];
+                    let len = sum.length();
+                    let t = if len < 1e-9 { self.dir[i] } else { sum / len };
+                    let f = self.strip_aero(i, k, self.state.vel[i], t);
+                    self.acc[i] += f;
+                }
+            }
+            NodeLoad::Segment => {
+                for j in 1..k {
+                    let v = 0.5 * (self.state.vel[j] + self.state.vel[j + 1]);
+                    let half = 0.5 * self.strip_aero(j, k, v, self.dir[j]);
+                    self.acc[j] += half;
+                    self.acc[j + 1] += half;
+                }
+                if k >= 1 {
+                    // The paying-out segment: its whole load on node k (the bag has its own).
+                    let f = self.strip_aero(k, k, self.state.vel[k], self.dir[k]);
+                    self.acc[k] += f;
+                }
+            }
+        }
+    }
+
+    /// Adds the line bundle's bending forces (MoorDyn's joint form, MODEL.md section 3) to
+    /// the forces in `self.acc[0..=k]`: at every joint i between two line segments that are
+    /// both out of the bag, a moment EI kappa that opens the angle, as three forces with no
+    /// net force or torque.
+    fn add_bending(&mut self, k: usize) {
+        let ei = self.model.bending_ei_lb_ft2;
+        // Joint i joins segments i-1 and i; segment i is out of the bag while i < k, and a
+        // line segment while i < n_L.
+        let last = k.min(self.model.n_lines).saturating_sub(1);
+        for i in 1..=last {
+            if self.len[i - 1] <= SHORT_SEGMENT_FT || self.len[i] <= SHORT_SEGMENT_FT {
+                continue;
+            }
+            if let Some([before, joint, after]) = bending::joint_forces(
+                self.dir[i - 1],
+                self.len[i - 1],
+                self.dir[i],
+                self.len[i],
+                ei,
+            ) {
+                self.acc[i - 1] += before;
+                self.acc[i] += joint;
+                self.acc[i + 1] += after;
+            }
+        }
+    }
+
     /// Accelerations of nodes 0..=k into `self.acc`; returns the bag's.
     fn accelerations(&mut self, k: usize) -> DVec2 {
         let model = &self.model;
         let g = model.gravity;
         let rho = model.air.rho_slug_ft3;
 
-        // Forebody: riser tension, drag, gravity.
-        let mut f0 = self.tension[0] * self.dir[0]
+        // Forces first, in `self.acc`: the forebody's riser tension and drag, each node's
+        // two tensions, the chain's aerodynamics and bending.
+        self.acc[0] = self.tension[0] * self.dir[0]
             + aero::drag(rho, self.state.vel[0], model.forebody_cds_ft2);
         for i in 1..=k {
-            let mut f = self.tension[i] * self.dir[i] - self.tension[i - 1] * self.dir[i - 1];
-            if model.chain_aero {
-                f += self.chain_aero(i, k);
-            }
-            self.acc[i] = f;
+            self.acc[i] = self.tension[i] * self.dir[i] - self.tension[i - 1] * self.dir[i - 1];
         }
+        if model.chain_aero {
+            self.add_chain_aero(k);
+        }
+        if self.model.bending_ei_lb_ft2 > 0.0 {
+            self.add_bending(k);
+        }
+        let model = &self.model;
 
         // Bag: tension of the paying-out segment, pilot drag, gravity.
         let st = &self.state;
@@ -206,11 +279,7 @@ impl Simulation {
         // Bag friction on the paying-out node, and its reaction on the bag.
         if self.sdot[k] > 0.0 {
             let ff = model.constants(k).bag_friction_lb * self.dir[k];
-            if k == 0 {
-                f0 += ff;
-            } else {
-                self.acc[k] += ff;
-            }
+            self.acc[k] += ff;
             fb -= ff;
         }
 
@@ -220,7 +289,7 @@ impl Simulation {
         self.acc[0] = if model.forebody_fixed {
             DVec2::ZERO
         } else {
-            f0 / model.forebody_mass_slug + g
+            self.acc[0] / model.forebody_mass_slug + g
         };
         let mut bag_acc = fb / st.bag_mass_slug + g;
 
@@ -308,27 +377,57 @@ impl Simulation {
         })
     }
 
-    fn check_finite(&self) -> Result<(), SimError> {
+    /// The state is finite and no body outruns the runaway bound relative to the forebody.
+    fn check_finite(&mut self) -> Result<(), SimError> {
         let st = &self.state;
+        let model = &self.model;
         let bad = |body| {
             Err(SimError::NonFinite {
                 time_s: st.t_s,
                 body,
-                dt_s: self.model.dt_s,
+                dt_s: model.dt_s,
             })
         };
+        let bound2 = model.runaway_speed_ft_s * model.runaway_speed_ft_s;
+        let runaway = |body, rel: DVec2| {
+            Err(SimError::Runaway {
+                time_s: st.t_s,
+                body,
+                speed_ft_s: rel.length(),
+                bound_ft_s: model.runaway_speed_ft_s,
+                dt_s: model.dt_s,
+            })
+        };
+        let v0 = st.vel[0];
         if !(st.bag_pos.is_finite() && st.bag_vel.is_finite()) {
             return bad(Body::Bag);
         }
-        for j in 0..=st.deployed {
-            if !(st.pos[j].is_finite() && st.vel[j].is_finite()) {
-                return bad(if j == 0 {
-                    Body::Forebody
-                } else {
-                    Body::Node(j)
-                });
-            }
+        let mut fastest = (st.bag_vel - v0).length_squared();
+        if !fastest.is_finite() {
+            return bad(Body::Bag);
         }
+        for j in 0..=st.deployed {
+            let body = if j == 0 {
+                Body::Forebody
+            } else {
+                Body::Node(j)
+            };
+            if !(st.pos[j].is_finite() && st.vel[j].is_finite()) {
+                return bad(body);
+            }
+            let rel2 = (st.vel[j] - v0).length_squared();
+            if !rel2.is_finite() {
+                return bad(body); // a speed too large to represent
+            }
+            if rel2 > bound2 {
+                return runaway(body, st.vel[j] - v0);
+            }
+            fastest = fastest.max(rel2);
+        }
+        if fastest > bound2 {
+            return runaway(Body::Bag, st.bag_vel - v0);
+        }
+        self.max_rel_speed2 = self.max_rel_speed2.max(fastest);
         Ok(())
     }
 }

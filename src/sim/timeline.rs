@@ -64,6 +64,8 @@ pub struct Sample {
     pub bow: Option<f64>,
     /// Overshoot past the bag, ft (`None` before two line nodes are out).
     pub overshoot_ft: Option<f64>,
+    /// Shape of the deployed lines (`None` before two line segments are out).
+    pub shape: Option<super::measures::Shape>,
 }
 
 impl Sample {

@@ -2,6 +2,15 @@
 //! step?) and parameter sweeps. They only build the cases and read the summaries; who runs
 //! them, and on how many threads, is the caller's business.
 
+mod convergence;
+mod fit;
+
+pub use convergence::{
+    analyse, refined, refinement_levels, Analysis, Behaviour, Level, LevelStudy, MAX_LEVELS,
+    REFINEMENT_RATIO,
+};
+pub use fit::{fit, parse_range, parse_target, FitResult, FitSpec, Target};
+
 use crate::case::{with_overrides, Case};
 use crate::error::CaseError;
 use crate::sim::Summary;
@@ -17,8 +26,20 @@ pub struct Figure {
     pub get: fn(&Summary) -> Option<f64>,
 }
 
-/// The figures a refinement study and a sweep report.
-pub const FIGURES: [Figure; 9] = [
+impl Figure {
+    /// The figure with this key.
+    pub fn by_key(key: &str) -> Option<Figure> {
+        FIGURES.iter().copied().find(|f| f.key == key)
+    }
+
+    /// Every key, for error messages.
+    pub fn keys() -> Vec<&'static str> {
+        FIGURES.iter().map(|f| f.key).collect()
+    }
+}
+
+/// The figures a refinement study, a sweep and a fit report.
+pub const FIGURES: [Figure; 11] = [
     Figure {
         key: "line_stretch_s",
         unit: "s",
@@ -64,6 +85,16 @@ pub const FIGURES: [Figure; 9] = [
         unit: "ft/s",
         get: |s| s.bag_speed_at_canopy_stretch_ft_s,
     },
+    Figure {
+        key: "tortuosity_at_line_stretch",
+        unit: "-",
+        get: |s| s.shape_at_line_stretch.map(|x| x.tortuosity),
+    },
+    Figure {
+        key: "zigzag_rms_deg_at_line_stretch",
+        unit: "deg",
+        get: |s| s.shape_at_line_stretch.map(|x| x.zigzag_rms_deg),
+    },
 ];
 
 /// A case of a study with its label.
@@ -73,38 +104,6 @@ pub struct Variant {
     pub label: String,
     /// The case to run.
     pub case: Case,
-}
-
-/// The refinement study of a case: as given, node counts x2 and x4 (the automatic time step
-/// shrinks with the segments), and the time step halved at the given node counts.
-pub fn refinement_variants(case: &Case, base_dt_s: f64) -> Result<Vec<Variant>, CaseError> {
-    let nodes = |f: u32| {
-        let l = (case.lines.nodes * f).to_string();
-        let c = (case.canopy.nodes * f).to_string();
-        with_overrides(
-            case,
-            [("lines.nodes", l.as_str()), ("canopy.nodes", c.as_str())],
-        )
-    };
-    let half = (base_dt_s / 2.0).to_string();
-    Ok(vec![
-        Variant {
-            label: format!("{}+{} nodes", case.lines.nodes, case.canopy.nodes),
-            case: case.clone(),
-        },
-        Variant {
-            label: "nodes x2".into(),
-            case: nodes(2)?,
-        },
-        Variant {
-            label: "nodes x4".into(),
-            case: nodes(4)?,
-        },
-        Variant {
-            label: "dt / 2".into(),
-            case: with_overrides(case, [("solver.dt_s", half.as_str())])?,
-        },
-    ])
 }
 
 /// Most runs one sweep makes.

@@ -1,0 +1,4 @@
+//! Charts of studies, drawn with egui_plot, so that the app and the headless renderer draw
+//! them with the same code.
+
+pub mod convergence;
