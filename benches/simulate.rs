@@ -1,4 +1,5 @@
-//! Speed of the simulation core: the whole F-111 deployment, and one step of it.
+//! Speed of the simulation core: whole deployments, and one step of each node-load scheme
+//! at the same state of the chain.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use linesail::{case, run, Simulation};
@@ -6,13 +7,13 @@ use std::hint::black_box;
 
 fn full_runs(c: &mut Criterion) {
     let mut g = c.benchmark_group("run");
-    for name in ["f111", "f111_pilot_x4", "ground"] {
+    for name in ["f111", "f111_paper", "f111_pilot_x4", "ground"] {
         let case = case::builtin(name).unwrap();
         g.bench_function(name, |b| b.iter(|| run(black_box(&case)).unwrap()));
     }
     // The implicit-tension step at courant 1 (4x the explicit step).
     let implicit = case::with_overrides(
-        &case::builtin("f111").unwrap(),
+        &case::builtin("f111_paper").unwrap(),
         [
             ("solver.integrator", "implicit_tension"),
             ("solver.courant", "1"),
@@ -23,7 +24,7 @@ fn full_runs(c: &mut Criterion) {
         b.iter(|| run(black_box(&implicit)).unwrap())
     });
     // The bare model, without the recording (samples, measures, peaks).
-    let case = case::builtin("f111").unwrap();
+    let case = case::builtin("f111_paper").unwrap();
     g.bench_function("f111_steps_only", |b| {
         b.iter(|| {
             let mut sim = Simulation::new(black_box(&case)).unwrap();
@@ -37,17 +38,30 @@ fn full_runs(c: &mut Criterion) {
 }
 
 fn one_step(c: &mut Criterion) {
-    // Mid-deployment, lines and part of the canopy out: 0.36 s into the F-111 run.
-    let case = case::builtin("f111").unwrap();
-    let mut sim = Simulation::new(&case).unwrap();
-    while sim.state().t_s < 0.36 {
-        sim.step().unwrap();
+    // Each scheme on the paper's F-111 inputs, stepped until 40 chain nodes are out (all 30
+    // line nodes and 10 canopy nodes): the same number of bodies for each, so the times
+    // compare the cost per node-step.
+    let mut g = c.benchmark_group("step");
+    for scheme in ["paper", "centred", "segment"] {
+        let case = case::with_overrides(
+            &case::builtin("f111_paper").unwrap(),
+            [("aero.node_load", scheme)],
+        )
+        .unwrap();
+        let mut sim = Simulation::new(&case).unwrap();
+        while sim.state().deployed < 40 {
+            sim.step().unwrap();
+        }
+        let bodies = sim.state().deployed + 2;
+        eprintln!(
+            "{scheme}: one step at t = {:.3} s moves {bodies} bodies",
+            sim.state().t_s
+        );
+        g.bench_function(format!("f111_{scheme}_40_nodes_out"), |b| {
+            b.iter_batched_ref(|| sim.clone(), |s| s.step().unwrap(), BatchSize::SmallInput)
+        });
     }
-    let nodes = sim.state().deployed + 2;
-    eprintln!("one step at t = 0.36 s moves {nodes} bodies");
-    c.bench_function("step/f111_at_0.36s", |b| {
-        b.iter_batched_ref(|| sim.clone(), |s| s.step().unwrap(), BatchSize::SmallInput)
-    });
+    g.finish();
 }
 
 criterion_group!(benches, full_runs, one_step);

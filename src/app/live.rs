@@ -90,4 +90,40 @@ impl LiveRun {
     pub fn running(&self) -> bool {
         self.outcome.is_none() && self.error.is_none()
     }
+
+    /// Whether the run or its resolution check is still coming in (a stepper that works
+    /// between frames needs frames until both are done).
+    pub fn busy(&self) -> bool {
+        self.running() || (self.error.is_none() && self.check.is_none())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::app::runner::{FrameStepper, Stepper};
+
+    #[test]
+    fn busy_until_the_run_and_its_resolution_check_are_in() {
+        let case = crate::case::builtin("ground").unwrap();
+        let mut live = LiveRun::new(1, case.clone());
+        let mut stepper = FrameStepper::new(Duration::from_millis(1));
+        stepper.start(1, case);
+        let mut saw_done_but_busy = false;
+        for _ in 0..100_000 {
+            for u in stepper.poll() {
+                live.absorb(u);
+            }
+            if !live.running() && live.busy() {
+                saw_done_but_busy = true;
+            }
+            if !live.busy() {
+                break;
+            }
+        }
+        assert!(saw_done_but_busy, "the check comes after the run");
+        assert!(!live.busy());
+        let check = live.check.as_ref().unwrap().as_ref().unwrap();
+        assert_eq!(check.line_nodes, 60);
+    }
 }

@@ -700,7 +700,7 @@ impl eframe::App for LinesailApp {
         });
         self.dialog(&ctx);
         self.settings.time = self.time.clone();
-        if self.time.playing || self.live.running() {
+        if self.time.playing || self.live.busy() {
             ctx.request_repaint();
         }
     }

@@ -98,8 +98,9 @@ pub enum Behaviour {
     Converging,
     /// The changes flip sign: no asymptotic order, no extrapolation.
     Oscillating,
-    /// The changes do not shrink fast enough (order below 0.5): not in the asymptotic range.
-    NotConverging,
+    /// The changes do not shrink fast enough (order below 0.5): not in the asymptotic range
+    /// (the figure may still wander within a small band).
+    NotShrinking,
 }
 
 impl Behaviour {
@@ -110,7 +111,7 @@ impl Behaviour {
             Behaviour::Unchanged => "unchanged",
             Behaviour::Converging => "converging",
             Behaviour::Oscillating => "oscillating: no order",
-            Behaviour::NotConverging => "not converging (order < 0.5)",
+            Behaviour::NotShrinking => "changes not shrinking: no order",
         }
     }
 }
@@ -161,7 +162,7 @@ pub fn analyse(values: &[Option<f64>]) -> Analysis {
     let p = (d1 / d2).ln() / REFINEMENT_RATIO.ln();
     out.order = Some(p);
     if p < ORDER_RANGE.0 {
-        out.behaviour = Behaviour::NotConverging;
+        out.behaviour = Behaviour::NotShrinking;
         return out;
     }
     out.behaviour = Behaviour::Converging;
@@ -201,7 +202,7 @@ mod tests {
         assert_eq!(osc.limit, None);
         // Changes that grow: 0.1 then 0.2.
         let slow = analyse(&[Some(1.0), Some(1.1), Some(1.3)]);
-        assert_eq!(slow.behaviour, Behaviour::NotConverging);
+        assert_eq!(slow.behaviour, Behaviour::NotShrinking);
         assert_eq!(slow.limit, None);
         assert_eq!(
             analyse(&[Some(1.0), Some(2.0)]).behaviour,
