@@ -329,3 +329,75 @@ fn every_subcommand_has_help() {
     }
     assert!(Path::new(env!("CARGO_BIN_EXE_linesail")).exists());
 }
+
+#[test]
+fn a_runaway_run_exits_1_naming_the_node_its_speed_and_the_step() {
+    let o = linesail(&[
+        "run",
+        "f111",
+        "--set",
+        "lines.nodes=120",
+        "--set",
+        "canopy.nodes=80",
+        "--set",
+        "lines.bending_stiffness_lb_ft2=3000",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let e = stderr(&o);
+    for part in [
+        "runaway",
+        "node",
+        "ft/s relative to the forebody",
+        "t = ",
+        "time step 5.194e-6 s",
+    ] {
+        assert!(e.contains(part), "{part}: {e}");
+    }
+}
+
+#[test]
+fn the_csv_and_json_carry_the_resolution_diagnostics() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("f111.csv");
+    let o = linesail(&["run", "f111", "--json", "--csv", path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let shape = &v["shape_at_line_stretch"];
+    for key in [
+        "tortuosity",
+        "zigzag_rms_deg",
+        "zigzag_max_deg",
+        "slack_fraction",
+    ] {
+        assert!(shape[key].as_f64().is_some(), "{key}: {shape}");
+    }
+    assert!(shape["tortuosity"].as_f64().unwrap() > 1.0);
+    assert_eq!(v["line_sail_threshold_ft"].as_f64().unwrap(), 50.0 / 30.0);
+    assert!(
+        v["max_relative_speed_ft_s"].as_f64().unwrap() < v["runaway_bound_ft_s"].as_f64().unwrap()
+    );
+    let csv = std::fs::read_to_string(&path).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("{name}"))
+    };
+    let t = col("tortuosity");
+    // At the line-stretch sample the CSV row holds the summary's shape.
+    let ls = v["line_stretch_s"].as_f64().unwrap();
+    let row = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect::<Vec<_>>())
+        .find(|r| r[0].parse::<f64>().unwrap() == ls)
+        .expect("a row at line stretch");
+    assert_eq!(
+        row[t].parse::<f64>().unwrap(),
+        shape["tortuosity"].as_f64().unwrap()
+    );
+    for name in ["zigzag_rms_deg", "zigzag_max_deg", "slack_fraction"] {
+        col(name);
+    }
+}

@@ -167,3 +167,38 @@ fn no_adapter_says_what_to_install() {
     assert!(stderr(&o).contains("mesa-vulkan-drivers"), "{}", stderr(&o));
     assert!(!out.exists());
 }
+
+#[test]
+fn converge_plot_draws_each_variant_against_node_spacing() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("conv.png");
+    let o = linesail(&[
+        "converge",
+        "ground",
+        "--levels",
+        "3",
+        "--compare",
+        "bag.ejection_speed_ft_s=150",
+        "--plot",
+        path.to_str().unwrap(),
+        "--size",
+        "1200x800",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(&path).unwrap().to_rgba8();
+    assert_eq!(img.dimensions(), (1200, 800));
+    // A light page with both variants' colours on it (blue: the case as given, orange: the
+    // compared variant), and nothing else left in the folder.
+    let near = |c: [u8; 3]| {
+        img.pixels()
+            .filter(|p| (0..3).all(|k| p[k].abs_diff(c[k]) <= 12))
+            .count()
+    };
+    assert!(near([255, 255, 255]) > 1200 * 800 / 3, "not a light page");
+    assert!(near([30, 70, 170]) > 200, "no line of the case as given");
+    assert!(
+        near([200, 100, 20]) > 200,
+        "no line of the compared variant"
+    );
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}
