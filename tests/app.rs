@@ -562,15 +562,6 @@ fn the_node_load_picker_reruns_with_the_paper_s_scheme_and_the_check_flags_it() 
     h.get_by_label("centred").click();
     h.step();
     settle(&mut h);
-    assert_eq!(
-        h.state()
-            .live()
-            .outcome
-            .as_ref()
-            .unwrap()
-            .case
-            .aero
-            .node_load,
-        linesail::case::NodeLoad::Centred
-    );
+    let shown = &h.state().live().outcome.as_ref().unwrap().case;
+    assert_eq!(shown.aero.node_load, linesail::case::NodeLoad::Centred);
 }

@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{linesail, refused, stderr, stdout};
+use common::{json, linesail, refused, stderr, stdout};
 use std::path::Path;
 
 #[test]
@@ -138,7 +138,7 @@ fn case_prints_ron_that_loads_back_the_same() {
 
 #[test]
 fn converge_runs_the_levels_with_the_step_following_the_segments() {
-    let o = linesail(&[
+    let v = json(&[
         "converge",
         "ground",
         "--levels",
@@ -147,8 +147,6 @@ fn converge_runs_the_levels_with_the_step_following_the_segments() {
         "aero.node_load=paper",
         "--json",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let variants = v["variants"].as_array().unwrap();
     assert_eq!(variants.len(), 2);
     assert_eq!(variants[1]["variant"], "aero.node_load=paper");
@@ -258,7 +256,7 @@ fn fit_finds_the_ejection_speed_of_a_ground_test_line_stretch() {
         s["line_stretch_s"].as_f64().unwrap()
     };
     let target = at("170");
-    let o = linesail(&[
+    let v = json(&[
         "fit",
         "ground",
         "--vary",
@@ -271,8 +269,6 @@ fn fit_finds_the_ejection_speed_of_a_ground_test_line_stretch() {
         "5",
         "--json",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let ranges = v["ranges"].as_array().unwrap();
     assert_eq!(ranges.len(), 1, "{v}");
     let (a, b) = (

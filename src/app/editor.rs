@@ -7,7 +7,8 @@ use serde_json::Value;
 use std::collections::HashMap;
 
 /// Choices of the option fields.
-const OPTIONS: [(&str, &[&str]); 3] = [
+const OPTIONS: [(&str, &[&str]); 4] = [
+    ("aero.node_load", &["centred", "segment", "paper"]),
     ("aero.crossflow_mach", &["normal", "freestream"]),
     ("aero.skin_friction", &["paper", "prandtl"]),
     (
@@ -18,8 +19,9 @@ const OPTIONS: [(&str, &[&str]); 3] = [
 
 /// Field name to (name, unit) for display: `weight_lb` is "weight" in lb.
 pub fn unit_label(key: &str) -> (String, &'static str) {
-    const SUFFIXES: [(&str, &str); 10] = [
+    const SUFFIXES: [(&str, &str); 11] = [
         ("_lb_per_ft", "lb/ft"),
+        ("_lb_ft2", "lb ft^2"),
         ("_ft2_vs_mach", "(Mach, ft^2)"),
         ("_ft_s", "ft/s"),
         ("_ft2", "ft^2"),
@@ -199,6 +201,10 @@ mod tests {
         );
         assert_eq!(unit_label("weight_lb_per_ft"), ("weight".into(), "lb/ft"));
         assert_eq!(unit_label("cds_ft2"), ("cds".into(), "ft^2"));
+        assert_eq!(
+            unit_label("bending_stiffness_lb_ft2"),
+            ("bending stiffness".into(), "lb ft^2")
+        );
         assert_eq!(unit_label("aoa_deg"), ("aoa".into(), "deg"));
         assert_eq!(unit_label("count"), ("count".into(), ""));
     }

@@ -27,3 +27,10 @@ pub fn refused(args: &[&str], needle: &str) {
     assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
     assert!(stderr(&o).contains(needle), "{args:?}: {}", stderr(&o));
 }
+
+/// Runs `args`, requires success and parses standard output as JSON.
+pub fn json(args: &[&str]) -> serde_json::Value {
+    let o = linesail(args);
+    assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    serde_json::from_slice(&o.stdout).expect("JSON on standard output")
+}
