@@ -260,3 +260,25 @@ fn bending_stiffness_enters_the_time_step_and_its_stability_check() {
         "{e}"
     );
 }
+
+#[test]
+fn hourglass_damping_is_a_fraction_and_explicit_steps_respect_its_limit() {
+    let m = invalid(&[("lines.hourglass_damping", "1.5")]);
+    assert!(
+        m.starts_with("lines.hourglass_damping: must be between 0 and 1"),
+        "{m}"
+    );
+    // Explicit Euler is stable to courant 0.85 at the default B0, but a zigzag damped at
+    // its critical rate only to 1 / (2 x 1.0) = 0.5.
+    let sets = [
+        ("solver.integrator", "euler"),
+        ("solver.courant", "0.6"),
+        ("lines.hourglass_damping", "1"),
+    ];
+    let m = invalid(&sets);
+    assert!(
+        m.starts_with("solver.courant: lines.hourglass_damping = 1 is explicit"),
+        "{m}"
+    );
+    assert!(with_overrides(&case::builtin("f111").unwrap(), sets[..2].iter().copied()).is_ok());
+}

@@ -323,3 +323,33 @@ fn fit_finds_the_paper_s_pilot_factor_again() {
         "best {x} -> {f}"
     );
 }
+
+#[test]
+fn hourglass_damping_removes_the_zigzag_but_is_not_neutral() {
+    // docs/convergence.md: at 4x nodes a tenth of the zigzag's critical damping cuts its rms
+    // angle at line stretch from 33 to 12 deg, and also delays line stretch (0.163 ->
+    // 0.192 s): damping the lines' transverse relative motion slows the sail itself. So it
+    // is an option to look with, not a numerical knob, and it is off by default.
+    let f111 = study::refined(&builtin("f111"), 4).unwrap();
+    let plain = run(&f111).unwrap().summary;
+    let damped = run(&with_overrides(&f111, [("lines.hourglass_damping", "0.1")]).unwrap())
+        .unwrap()
+        .summary;
+    let zig = |s: &Summary| s.shape_at_line_stretch.unwrap().zigzag_rms_deg;
+    assert!(
+        zig(&damped) < 0.5 * zig(&plain),
+        "{} -> {}",
+        zig(&plain),
+        zig(&damped)
+    );
+    let (a, b) = (
+        plain.line_stretch_s.unwrap(),
+        damped.line_stretch_s.unwrap(),
+    );
+    assert!(b > a * 1.1, "line stretch {a:.4} -> {b:.4} s");
+    assert!(
+        damped.line_sail,
+        "still sails: {:?} ft",
+        damped.max_overshoot_ft
+    );
+}

@@ -25,3 +25,6 @@ study ground ground
 # the converged figures.
 "$linesail" converge f111 --levels 4 --compare lines.bending_stiffness_lb_ft2=1 \
   --compare lines.bending_stiffness_lb_ft2=10 --json > f111_bending.json
+# Hourglass damping of the zigzag (MODEL.md section 3), the other control.
+"$linesail" converge f111 --levels 4 --compare lines.hourglass_damping=0.1 \
+  --compare lines.hourglass_damping=0.5 --compare lines.hourglass_damping=1 --json > f111_hourglass.json

@@ -12,7 +12,7 @@ mod validate;
 pub use builtin::{builtin, builtin_names, BuiltinCase, BUILTIN};
 pub use parse::{from_ron, to_json, to_ron};
 pub use set::{leaf_paths, set_path, with_overrides, SLIDER_PATHS};
-pub use validate::validate;
+pub use validate::{hourglass_courant_limit, validate};
 
 use serde::{Deserialize, Serialize};
 
@@ -142,6 +142,14 @@ pub struct Lines {
     /// Bending stiffness EI of the whole line bundle, lb ft^2 (MoorDyn's joint form,
     /// MODEL.md section 3). Default 0 (the paper has none).
     pub bending_stiffness_lb_ft2: f64,
+    /// Hourglass damping of the lines' odd-even (zigzag) mode, as a fraction of that mode's
+    /// critical damping (MODEL.md section 3): across each deployed line segment j a pair of
+    /// equal and opposite forces c_j n (n . (v_(j+1) - v_j)), n the segment's normal and
+    /// c_j = this times sqrt(T_j lambda), the zigzag's critical damping at the segment's
+    /// tension (lb s/ft; none on a slack segment). On a straight chain it is c_h times the
+    /// normal part of v_(j-1) - 2 v_j + v_(j+1): it opposes the zigzag and vanishes for a
+    /// smooth motion, and momentum is kept. Default 0 (the paper has none).
+    pub hourglass_damping: f64,
     /// How far a line node must lie past the bag, along the chord, for the run to count as
     /// line sail, ft. Default `None`: s_L / 30, the paper's segment at its 30 line nodes, so
     /// the flag does not shrink as nodes are added (1.67 ft for F-111).
@@ -160,6 +168,7 @@ impl Default for Lines {
             width_ft: 0.0625,
             bag_friction_lb: 0.0,
             bending_stiffness_lb_ft2: 0.0,
+            hourglass_damping: 0.0,
             line_sail_threshold_ft: None,
         }
     }

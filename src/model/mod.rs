@@ -118,6 +118,9 @@ pub struct Model {
     pub node_load: NodeLoad,
     /// Bending stiffness of the line bundle EI, lb ft^2 (0: none).
     pub bending_ei_lb_ft2: f64,
+    /// Hourglass damping of the lines' zigzag as a fraction of its critical damping
+    /// (0: none).
+    pub hourglass_damping: f64,
     /// Overshoot past the bag that counts as line sail, ft.
     pub line_sail_threshold_ft: f64,
     /// Runaway guard: the speed relative to the forebody no body may exceed, ft/s (see
@@ -226,6 +229,21 @@ impl Model {
                         ),
                     ));
                 }
+                let zeta = l.hourglass_damping;
+                let line_courant = dt / line.elastic.transit_s();
+                if zeta > 0.0
+                    && case.solver.integrator != crate::case::Integrator::ImplicitTension
+                    && line_courant > crate::case::hourglass_courant_limit(zeta)
+                {
+                    return Err(CaseError::invalid(
+                        "solver.dt_s",
+                        format!(
+                            "{dt:e} s is courant {line_courant:.4} on the line segments; lines.hourglass_damping = {zeta} is stable up to courant {:.4}, so dt_s <= {:.3e}",
+                            crate::case::hourglass_courant_limit(zeta),
+                            crate::case::hourglass_courant_limit(zeta) * line.elastic.transit_s()
+                        ),
+                    ));
+                }
                 (dt, courant)
             }
         };
@@ -301,6 +319,7 @@ impl Model {
             integrator: case.solver.integrator,
             node_load: case.aero.node_load,
             bending_ei_lb_ft2: ei,
+            hourglass_damping: l.hourglass_damping,
             line_sail_threshold_ft: l
                 .line_sail_threshold_ft
                 .unwrap_or(l.length_ft / DEFAULT_SAIL_THRESHOLD_SEGMENTS),

@@ -247,6 +247,29 @@ impl Simulation {
         }
     }
 
+    /// Adds the hourglass damping of the lines' zigzag to the forces in `self.acc`: across
+    /// each line segment j (1..k-1, both ends deployed chain nodes), c_j n (n . (v_(j+1) -
+    /// v_j)) on node j and its opposite on node j+1, n the segment's normal, with c_j =
+    /// zeta sqrt(T_j lambda): the critical damping of the zigzag at the segment's tension
+    /// (its transverse stiffness is 4 T_j / s0 on a node of mass lambda s0). Slack segments
+    /// carry none; segment 0 (to the forebody) and the paying-out segment carry none.
+    fn add_hourglass(&mut self, k: usize) {
+        let zeta = self.model.hourglass_damping;
+        let lambda = self.model.line.lambda_slug_ft;
+        // Segment j is a line segment while j < n_L and out of the bag while j < k.
+        for j in 1..k.min(self.model.n_lines) {
+            let tension = self.tension[j];
+            if tension <= 0.0 {
+                continue;
+            }
+            let c = zeta * (tension * lambda).sqrt();
+            let n = self.dir[j].perp();
+            let f = c * n.dot(self.state.vel[j + 1] - self.state.vel[j]) * n;
+            self.acc[j] += f;
+            self.acc[j + 1] -= f;
+        }
+    }
+
     /// Accelerations of nodes 0..=k into `self.acc`; returns the bag's.
     fn accelerations(&mut self, k: usize) -> DVec2 {
         let model = &self.model;
@@ -265,6 +288,9 @@ impl Simulation {
         }
         if self.model.bending_ei_lb_ft2 > 0.0 {
             self.add_bending(k);
+        }
+        if self.model.hourglass_damping > 0.0 {
+            self.add_hourglass(k);
         }
         let model = &self.model;
 
@@ -429,5 +455,78 @@ impl Simulation {
         }
         self.max_rel_speed2 = self.max_rel_speed2.max(fastest);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The F-111 case with hourglass damping, nodes 1..=6 out on a straight line along -x,
+    /// every segment stretched 1 %, with the given velocities, and the segment scratch
+    /// (directions, lengths, tensions) filled in.
+    fn straight_chain(velocity: impl Fn(usize) -> DVec2) -> Simulation {
+        let mut c = crate::case::builtin("f111").unwrap();
+        c.lines.hourglass_damping = 0.5;
+        let mut sim = Simulation::new(&c).unwrap();
+        let k = 6;
+        let s0 = sim.model.line_segment_ft();
+        for j in 0..=k {
+            sim.state.pos[j] = DVec2::new(-(j as f64) * 1.01 * s0, 0.0);
+            sim.state.vel[j] = velocity(j);
+        }
+        sim.state.bag_pos = DVec2::new(-(k as f64 + 0.5) * s0, 0.0);
+        sim.state.deployed = k;
+        sim.segments(k);
+        sim.acc.iter_mut().for_each(|a| *a = DVec2::ZERO);
+        sim
+    }
+
+    #[test]
+    fn hourglass_damping_opposes_the_zigzag_ignores_a_smooth_motion_and_keeps_momentum() {
+        let a = 3.0;
+        let mut zig = straight_chain(|j| DVec2::new(0.0, if j % 2 == 0 { a } else { -a }));
+        zig.add_hourglass(6);
+        // c = 0.5 sqrt(T lambda), T the same on every segment: 1 % of EAN = 48 x 4000 / 0.05.
+        let lambda = 48.0 * 0.0064 / crate::units::G0_FT_S2;
+        let tension = zig.tension[1];
+        assert!((tension - 0.01 * 48.0 * 4000.0 / 0.05).abs() < 1e-6 * tension);
+        assert!(zig.tension[1..6]
+            .iter()
+            .all(|t| (t - tension).abs() < 1e-9 * tension));
+        let c = 0.5 * (tension * lambda).sqrt();
+        // Pairs on segments 1..=5: nodes 2..=5 are interior, each pulled against its own
+        // zigzag velocity by 4 c_h a; nodes 1 and 6 by 2 c_h a; the forebody and the bag by
+        // nothing.
+        for j in 2..=5 {
+            let want = -4.0 * c * zig.state.vel[j];
+            assert!(
+                (zig.acc[j] - want).length() < 1e-9 * want.length(),
+                "node {j}"
+            );
+        }
+        for j in [1, 6] {
+            let want = -2.0 * c * zig.state.vel[j];
+            assert!(
+                (zig.acc[j] - want).length() < 1e-9 * want.length(),
+                "node {j}"
+            );
+        }
+        assert_eq!(zig.acc[0], DVec2::ZERO);
+        let net: DVec2 = zig.acc[..=6].iter().copied().sum();
+        assert!(net.length() < 1e-9 * c * a, "net force {net}");
+        // A motion linear along the chain (a shear, or the chain swinging) has no second
+        // difference: no force on the interior nodes.
+        let mut smooth = straight_chain(|j| DVec2::new(-2.0 * j as f64, 5.0 + 1.5 * j as f64));
+        smooth.add_hourglass(6);
+        for j in 2..=5 {
+            assert!(
+                smooth.acc[j].length() < 1e-9 * c,
+                "node {j}: {}",
+                smooth.acc[j]
+            );
+        }
+        let net: DVec2 = smooth.acc[..=6].iter().copied().sum();
+        assert!(net.length() < 1e-9 * c);
     }
 }
