@@ -255,20 +255,18 @@ fn fit_finds_the_ejection_speed_of_a_ground_test_line_stretch() {
         let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
         s["line_stretch_s"].as_f64().unwrap()
     };
-    let target = at("170");
-    let v = json(&[
+    let target = format!("line_stretch_s={}+-0.0005", at("170"));
+    let fit = [
         "fit",
         "ground",
         "--vary",
         "bag.ejection_speed_ft_s=150:190",
         "--target",
-        &format!("line_stretch_s={target}+-0.0005"),
+        &target,
         "--grid",
         "5",
-        "--rounds",
-        "5",
-        "--json",
-    ]);
+    ];
+    let v = json(&[&fit[..], &["--rounds", "5", "--json"]].concat());
     let ranges = v["ranges"].as_array().unwrap();
     assert_eq!(ranges.len(), 1, "{v}");
     let (a, b) = (
@@ -277,16 +275,7 @@ fn fit_finds_the_ejection_speed_of_a_ground_test_line_stretch() {
     );
     assert!(a <= 170.0 && b >= 170.0 && b - a < 10.0, "{a}..{b}");
     assert_eq!(v["best"][0].as_f64().unwrap(), 170.0);
-    let text = linesail(&[
-        "fit",
-        "ground",
-        "--vary",
-        "bag.ejection_speed_ft_s=150:190",
-        "--target",
-        &format!("line_stretch_s={target}+-0.0005"),
-        "--grid",
-        "5",
-    ]);
+    let text = linesail(&fit);
     assert!(
         stdout(&text).contains("in the band: bag.ejection_speed_ft_s from"),
         "{}",
