@@ -1,0 +1,113 @@
+//! The regression guard: every built-in case's summary figures, and the F-111 refinement
+//! table, against the values recorded in `tests/regression/figures.json` (reviewed with the
+//! change that made them). The arithmetic is deterministic, so the tolerance is 1e-6
+//! relative: a deliberate change of the model, a default or a case shows here as a table of
+//! what moved, and is re-recorded with
+//!
+//! ```sh
+//! LINESAIL_UPDATE_REGRESSION=1 cargo test --test regression
+//! ```
+//!
+//! (then read `git diff tests/regression/figures.json` before committing). The paper's
+//! published figures are checked elsewhere (`tests/paper.rs`), with the paper's tolerances.
+
+use linesail::case::{self, BUILTIN};
+use linesail::study::{self, FIGURES};
+use linesail::{run, Summary};
+use serde_json::{json, Map, Value};
+use std::path::PathBuf;
+
+/// Relative tolerance: far above the arithmetic's noise (none: runs are deterministic),
+/// far below any physical change.
+const TOLERANCE: f64 = 1e-6;
+
+fn figures(s: &Summary) -> Map<String, Value> {
+    let mut o = Map::new();
+    for f in FIGURES {
+        o.insert(f.key.into(), json!((f.get)(s)));
+    }
+    o.insert("steps".into(), json!(s.steps));
+    o.insert("tie_breaks".into(), json!(s.tie_breaks));
+    o.insert("events".into(), json!(s.events.len()));
+    o.insert("line_sail".into(), json!(s.line_sail));
+    o.insert(
+        "max_relative_speed_ft_s".into(),
+        json!(s.max_relative_speed_ft_s),
+    );
+    o
+}
+
+/// What the guard records now: `case` -> figures, and `f111 at Nx` for the refinement levels.
+fn current() -> Map<String, Value> {
+    let mut all = Map::new();
+    for b in BUILTIN {
+        let s = run(&case::builtin(b.name).unwrap()).unwrap().summary;
+        all.insert(b.name.into(), Value::Object(figures(&s)));
+    }
+    for level in study::refinement_levels(&case::builtin("f111").unwrap(), 4).unwrap() {
+        let s = run(&level.variant.case).unwrap().summary;
+        all.insert(
+            format!("f111 at {}", level.variant.label),
+            Value::Object(figures(&s)),
+        );
+    }
+    all
+}
+
+fn moved(want: &Value, got: &Value) -> bool {
+    match (want, got) {
+        (Value::Number(a), Value::Number(b)) => {
+            let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
+            (a - b).abs() > TOLERANCE * a.abs().max(b.abs()).max(1e-300)
+        }
+        (a, b) => a != b,
+    }
+}
+
+#[test]
+fn every_builtin_figure_is_where_it_was_recorded() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/regression/figures.json");
+    let now = current();
+    if std::env::var_os("LINESAIL_UPDATE_REGRESSION").is_some() {
+        let text = serde_json::to_string_pretty(&Value::Object(now)).unwrap() + "\n";
+        std::fs::write(&path, text).unwrap();
+        return;
+    }
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e} (LINESAIL_UPDATE_REGRESSION=1 records it)",
+            path.display()
+        )
+    });
+    let recorded: Map<String, Value> = serde_json::from_str(&text).unwrap();
+    let mut rows = Vec::new();
+    for (run_name, want) in &recorded {
+        let Some(got) = now.get(run_name) else {
+            rows.push(format!("{run_name:<22} (no longer run)"));
+            continue;
+        };
+        for (key, w) in want.as_object().unwrap() {
+            let g = &got[key.as_str()];
+            if moved(w, g) {
+                let change = match (w.as_f64(), g.as_f64()) {
+                    (Some(a), Some(b)) if a != 0.0 => {
+                        format!("{:+.4} %", (b - a) / a.abs() * 100.0)
+                    }
+                    _ => String::new(),
+                };
+                rows.push(format!(
+                    "{run_name:<22} {key:<34} {w:>22} -> {g:<22} {change}"
+                ));
+            }
+        }
+    }
+    for run_name in now.keys().filter(|k| !recorded.contains_key(*k)) {
+        rows.push(format!("{run_name:<22} (not recorded)"));
+    }
+    assert!(
+        rows.is_empty(),
+        "{} figures moved past {TOLERANCE:e} relative (a deliberate change: LINESAIL_UPDATE_REGRESSION=1 cargo test --test regression, then review the diff):\n{}",
+        rows.len(),
+        rows.join("\n")
+    );
+}
