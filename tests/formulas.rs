@@ -119,3 +119,105 @@ fn damping_constant_is_two_b0_m_c() {
     close(e.b_lb_s, 2.0 * 0.5 * 0.02 * 20_000.0, 1e-9);
     close(e.transit_s(), 1e-4, 1e-15);
 }
+
+#[test]
+fn the_aerodynamic_force_on_one_line_strip_is_assembled_from_its_parts() {
+    // F-111 lines at 5000 ft: a strip moving at v along t, its crossflow speed chosen at
+    // crossflow Mach 0.8 exactly, where the cylinder table reads 1.55.
+    let m = linesail::model::Model::new(&linesail::case::builtin("f111").unwrap()).unwrap();
+    let air = at_altitude_ft(5000.0);
+    let t = glam::DVec2::new(-3.0, -1.0).normalize();
+    let n = t.perp();
+    let (vt, vn) = (-400.0, 0.8 * air.a_ft_s);
+    let v = vt * t + vn * n;
+    let s0 = 50.0 / 30.0;
+    // Normal: N K_T K_LG (rho/2) (w s0) C_N |v_n|^2, against v_n; C_N = 1.55 x 2.0 / 1.20.
+    let count = 48.0;
+    let k_t = twist_factor(48);
+    let k_lg = 49.0 / 96.0;
+    let c_n = 1.55 * 2.0 / 1.20;
+    let normal = count * k_t * k_lg * 0.5 * air.rho_slug_ft3 * (0.0625 * s0) * c_n * vn * vn;
+    // Tangential: (rho/2) v_t^2 N (2 w s0) C_A, against v_t; C_A = 0.37 / Re_L^0.2.
+    let c_a = 0.37 / (air.rho_slug_ft3 * air.a_ft_s * 50.0 / air.mu_slug_ft_s).powf(0.2);
+    let skin = 0.5 * air.rho_slug_ft3 * vt * vt * count * 2.0 * 0.0625 * s0 * c_a;
+    let f = m.strip_force(&m.line, v, t, s0);
+    close(f.dot(n), -normal, 1e-9 * normal);
+    close(f.dot(t), skin, 1e-9 * skin); // v_t < 0: friction pushes along +t
+                                        // Half the strip out of the bag: half the force.
+    let half = m.strip_force(&m.line, v, t, 0.5 * s0);
+    close((half - 0.5 * f).length(), 0.0, 1e-9 * f.length());
+    // The canopy strip: count 1, K_T = K_LG = 1, its bundle width 0.25 ft.
+    let s0_c = 23.0 / 20.0;
+    let fc = m.strip_force(&m.canopy, v, t, s0_c);
+    let normal_c = 0.5 * air.rho_slug_ft3 * (0.25 * s0_c) * c_n * vn * vn;
+    let skin_c = 0.5 * air.rho_slug_ft3 * vt * vt * 2.0 * 0.25 * s0_c * c_a;
+    close(fc.dot(n), -normal_c, 1e-9 * normal_c);
+    close(fc.dot(t), skin_c, 1e-9 * skin_c);
+}
+
+#[test]
+fn the_f111_model_constants_are_the_hand_values() {
+    use linesail::case::builtin;
+    let m = linesail::model::Model::new(&builtin("f111").unwrap()).unwrap();
+    let g0: f64 = 32.174;
+    // Lines: 48 x 0.0064 lb/ft, 30 segments of 50/30 ft; EAN = 48 x 4000 / 0.05.
+    let lambda_l: f64 = 48.0 * 0.0064 / g0;
+    let s0_l = 50.0 / 30.0;
+    let ean_l = 48.0 * 4000.0 / 0.05;
+    let c_l = (ean_l / lambda_l).sqrt();
+    close(m.line.elastic.ean_lb, ean_l, 1e-6);
+    close(
+        m.line.elastic.b_lb_s,
+        2.0 * 0.425 * lambda_l * s0_l * c_l,
+        1e-9,
+    );
+    // Canopy: 200 lb over 23 ft, 20 segments; EAN = 144000 / 0.05.
+    let lambda_c: f64 = 200.0 / g0 / 23.0;
+    let s0_c = 23.0 / 20.0;
+    let ean_c = 144_000.0 / 0.05;
+    close(m.canopy.elastic.ean_lb, ean_c, 1e-6);
+    let c_c = (ean_c / lambda_c).sqrt();
+    close(
+        m.canopy.elastic.b_lb_s,
+        2.0 * 0.425 * lambda_c * s0_c * c_c,
+        1e-9,
+    );
+    // Node masses: node 1 carries segments 0 and 1, nodes 2..29 one line segment, node 30
+    // (the skirt) the first canopy segment, 31..49 canopy segments.
+    close(m.node_mass_slug[1], 2.0 * lambda_l * s0_l, 1e-15);
+    close(m.node_mass_slug[15], lambda_l * s0_l, 1e-15);
+    close(m.node_mass_slug[30], lambda_c * s0_c, 1e-15);
+    close(m.node_mass_slug[49], lambda_c * s0_c, 1e-15);
+    close(
+        m.chain_mass_slug,
+        (48.0 * 0.0064 * 50.0 + 200.0) / g0,
+        1e-12,
+    );
+    // dt: courant 0.25 of the fastest transit, the lines' s0 / c = 8.31e-5 s.
+    close(m.dt_s, 0.25 * s0_l / c_l, 1e-15);
+    close(m.dt_s, 2.078e-5, 0.001e-5);
+    // The pilot: MODEL.md's table times the scale, unfitted in the resolved case.
+    close(m.pilot_cds_ft2(0.0), 9.0, 1e-12);
+    close(m.pilot_cds_ft2(1.1), 6.0, 1e-12);
+    let x4 = linesail::model::Model::new(&builtin("f111_pilot_x4").unwrap()).unwrap();
+    close(x4.pilot_cds_ft2(1.1), 24.0, 1e-12);
+    let paper = linesail::model::Model::new(&builtin("f111_paper").unwrap()).unwrap();
+    close(paper.pilot_cds_ft2(1.1), 0.53 * 6.0, 1e-9);
+}
+
+#[test]
+fn the_pilot_x4_cases_differ_from_theirs_only_in_the_pilot() {
+    use linesail::case::builtin;
+    for (base, x4) in [
+        ("f111", "f111_pilot_x4"),
+        ("f111_paper", "f111_pilot_x4_paper"),
+    ] {
+        let mut a = builtin(base).unwrap();
+        let b = builtin(x4).unwrap();
+        assert_eq!(b.pilot.cds_scale, 4.0 * a.pilot.cds_scale, "{x4}");
+        a.pilot.cds_scale = b.pilot.cds_scale;
+        a.name = b.name.clone();
+        a.notes = b.notes.clone();
+        assert_eq!(a, b, "{x4} differs from {base} in more than the pilot");
+    }
+}

@@ -353,6 +353,47 @@ impl Model {
             .map_or(0.0, |(t, scale)| t.eval(mach) * scale)
     }
 
+    /// Aerodynamic force on a strip of `class` with `exposed_ft` of its length out, moving
+    /// at `v` (ft/s, relative to the still air) along unit direction `t` (Eq. 8-14), lb:
+    /// the crossflow normal force -(N K_T K_LG) (rho/2) w l C_N |v_n| v_n, C_N read at the
+    /// crossflow (or full) Mach number and, if on, scaled by the Reynolds factor of
+    /// rho |v_n| d_bag / mu; and the skin friction -(rho/2) v_t |v_t| N 2 w l C_A t.
+    #[inline]
+    pub fn strip_force(
+        &self,
+        class: &ClassConstants,
+        v: DVec2,
+        t: DVec2,
+        exposed_ft: f64,
+    ) -> DVec2 {
+        let speed2 = v.length_squared();
+        if speed2 == 0.0 {
+            return DVec2::ZERO;
+        }
+        let air = &self.air;
+        let area = class.width_ft * exposed_ft;
+        let half_rho = 0.5 * air.rho_slug_ft3;
+        let vt = v.dot(t);
+        let mut f = DVec2::ZERO;
+        if class.normal_force {
+            let vn = v - vt * t;
+            let vn_mag = vn.length();
+            let re_n = if self.crossflow.uses_reynolds() {
+                air.rho_slug_ft3 * vn_mag * self.bag_diameter_ft / air.mu_slug_ft_s
+            } else {
+                0.0
+            };
+            let cn =
+                self.crossflow
+                    .coefficient(vn_mag / air.a_ft_s, speed2.sqrt() / air.a_ft_s, re_n);
+            f -= class.normal_multiplier * half_rho * area * cn * vn_mag * vn;
+        }
+        if class.skin_friction {
+            f -= half_rho * vt * vt.abs() * class.count * 2.0 * area * self.c_a * t;
+        }
+        f
+    }
+
     /// Unstretched line segment length s0_L, ft.
     pub fn line_segment_ft(&self) -> f64 {
         self.line.elastic.s0_ft

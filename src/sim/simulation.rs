@@ -152,37 +152,10 @@ impl Simulation {
     /// that is out of the bag.
     #[inline]
     fn strip_aero(&self, seg: usize, k: usize, v: DVec2, t: DVec2) -> DVec2 {
-        let model = &self.model;
-        let class = model.constants(seg);
-        let speed2 = v.length_squared();
-        if speed2 == 0.0 {
-            return DVec2::ZERO;
-        }
-        let air = &model.air;
+        let class = self.model.constants(seg);
         let s0 = class.elastic.s0_ft;
         let exposed = if seg == k { self.len[k].min(s0) } else { s0 };
-        let area = class.width_ft * exposed;
-        let half_rho = 0.5 * air.rho_slug_ft3;
-        let vt = v.dot(t);
-        let mut f = DVec2::ZERO;
-        if class.normal_force {
-            let vn = v - vt * t;
-            let vn_mag = vn.length();
-            let re_n = if model.crossflow.uses_reynolds() {
-                air.rho_slug_ft3 * vn_mag * model.bag_diameter_ft / air.mu_slug_ft_s
-            } else {
-                0.0
-            };
-            let cn =
-                model
-                    .crossflow
-                    .coefficient(vn_mag / air.a_ft_s, speed2.sqrt() / air.a_ft_s, re_n);
-            f -= class.normal_multiplier * half_rho * area * cn * vn_mag * vn;
-        }
-        if class.skin_friction {
-            f -= half_rho * vt * vt.abs() * class.count * 2.0 * area * model.c_a * t;
-        }
-        f
+        self.model.strip_force(class, v, t, exposed)
     }
 
     /// Adds the chain's aerodynamic load on nodes 1..=k to the forces in `self.acc`, lumped
