@@ -89,3 +89,47 @@ fn line_friction_acts_only_while_lines_pay_out() {
             < plain.bag_speed_at_line_stretch_ft_s.unwrap() - 5.0
     );
 }
+
+#[test]
+fn each_aerodynamic_option_moves_the_strip_force_by_its_own_factor() {
+    use glam::DVec2;
+    use linesail::model::Model;
+    let base = case::builtin("f111").unwrap();
+    let model = |sets: &[(&str, &str)]| {
+        Model::new(&case::with_overrides(&base, sets.iter().copied()).unwrap()).unwrap()
+    };
+    let paper = model(&[]);
+    let a = paper.air.a_ft_s;
+    let t = DVec2::new(-1.0, -0.3).normalize();
+    // Crossflow Mach 0.8 (table 1.55), full Mach sqrt(0.8^2 + 1.0^2) = 1.28 (table 1.74).
+    let v = -1.0 * a * t + 0.8 * a * t.perp();
+    let s0 = paper.line_segment_ft();
+    let parts = |m: &Model| {
+        let f = m.strip_force(&m.line, v, t, s0);
+        (f.dot(t.perp()), f.dot(t))
+    };
+    let (n0, t0) = parts(&paper);
+    // Prandtl's skin friction is 0.074 / 0.37 = one fifth of the paper's; the normal force
+    // does not move.
+    let (n1, t1) = parts(&model(&[("aero.skin_friction", "prandtl")]));
+    assert!((t1 / t0 - 0.2).abs() < 1e-12 && n1 == n0, "{t1} / {t0}");
+    // The freestream reading takes the table at Mach 1.28: 1.80 - 0.08 x (1.80 - 1.65) / 0.2
+    // = 1.74 against 1.55 at the crossflow Mach.
+    let (n2, t2) = parts(&model(&[("aero.crossflow_mach", "freestream")]));
+    let m_full = (0.8f64 * 0.8 + 1.0).sqrt();
+    let table = 1.80 + (m_full - 1.2) / 0.2 * (1.65 - 1.80);
+    assert!(
+        (n2 / n0 - table / 1.55).abs() < 1e-9 && t2 == t0,
+        "{n2} / {n0}"
+    );
+    // The drag-crisis factor fades to 1 above crossflow Mach 0.5: no change at 0.8.
+    let (n3, _) = parts(&model(&[("aero.reynolds_factor", "true")]));
+    assert_eq!(n3, n0);
+    // Switching the canopy's laws off leaves the lines alone and zeroes the canopy strip.
+    let off = model(&[
+        ("canopy.normal_force", "false"),
+        ("canopy.skin_friction", "false"),
+    ]);
+    assert_eq!(parts(&off), (n0, t0));
+    assert_eq!(off.strip_force(&off.canopy, v, t, 1.0), DVec2::ZERO);
+}

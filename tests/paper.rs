@@ -20,10 +20,11 @@ fn ground_test_separation_speed_constant_then_falling_at_friction_over_bag_mass(
     let s = &out.summary;
     let ls = s.line_stretch_s.unwrap();
     let cs = s.canopy_stretch_s.unwrap();
-    // Line deployment: within 1.5 % of the 190 ft/s ejection throughout.
+    // Line deployment: within 0.5 % of the 190 ft/s ejection throughout (the README's
+    // figure: 190 -> 189.1 ft/s).
     for x in out.timeline.samples.iter().filter(|x| x.t_s <= ls) {
         assert!(
-            (x.separation_speed_ft_s - 190.0).abs() < 0.015 * 190.0,
+            (x.separation_speed_ft_s - 190.0).abs() < 0.005 * 190.0,
             "{} ft/s at {} s",
             x.separation_speed_ft_s,
             x.t_s
@@ -105,22 +106,22 @@ fn f111_lines_loop_past_the_bag_around_0_3_s() {
     let s0 = out.summary.line_segment_ft;
     assert!(out.summary.line_sail);
     // Around 0.30 s (the paper's Fig. 1 and 11), lines lie past the bag by more than one
-    // segment.
+    // segment at every sample, and by no more than 3 ft (the README: 1.9 to 2.5 ft).
     let around: Vec<_> = out
         .timeline
         .samples
         .iter()
         .filter(|x| (0.28..=0.32).contains(&x.t_s))
         .collect();
-    let sailing = around
-        .iter()
-        .filter(|x| x.overshoot_ft.unwrap_or(0.0) > s0)
-        .count();
-    assert!(
-        sailing * 2 > around.len(),
-        "{sailing} of {} samples from 0.28 to 0.32 s overshoot by more than {s0:.2} ft",
-        around.len()
-    );
+    assert!(around.len() >= 40, "{} samples", around.len());
+    for x in &around {
+        let o = x.overshoot_ft.unwrap();
+        assert!(
+            o > s0 && o < 3.0,
+            "{o:.2} ft past the bag at {:.3} s (want {s0:.2} to 3 ft)",
+            x.t_s
+        );
+    }
 }
 
 #[test]
