@@ -102,7 +102,7 @@ fn each_aerodynamic_option_moves_the_strip_force_by_its_own_factor() {
     let a = paper.air.a_ft_s;
     let t = DVec2::new(-1.0, -0.3).normalize();
     // Crossflow Mach 0.8 (table 1.55), full Mach sqrt(0.8^2 + 1.0^2) = 1.28 (table 1.74).
-    let v = -1.0 * a * t + 0.8 * a * t.perp();
+    let v = -a * t + 0.8 * a * t.perp();
     let s0 = paper.line_segment_ft();
     let parts = |m: &Model| {
         let f = m.strip_force(&m.line, v, t, s0);
