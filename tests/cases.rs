@@ -262,23 +262,53 @@ fn bending_stiffness_enters_the_time_step_and_its_stability_check() {
 }
 
 #[test]
-fn hourglass_damping_is_a_fraction_and_explicit_steps_respect_its_limit() {
+fn hourglass_damping_is_a_fraction_and_explicit_terms_keep_their_limits() {
     let m = invalid(&[("lines.hourglass_damping", "1.5")]);
     assert!(
         m.starts_with("lines.hourglass_damping: must be between 0 and 1"),
         "{m}"
     );
+    let f111 = case::builtin("f111").unwrap();
+    let refused = |sets: &[(&str, &str)]| {
+        let c = with_overrides(&f111, sets.iter().copied()).unwrap();
+        Model::new(&c).unwrap_err().to_string()
+    };
     // Explicit Euler is stable to courant 0.85 at the default B0, but a zigzag damped at
     // its critical rate only to 1 / (2 x 1.0) = 0.5.
-    let sets = [
-        ("solver.integrator", "euler"),
-        ("solver.courant", "0.6"),
-        ("lines.hourglass_damping", "1"),
-    ];
-    let m = invalid(&sets);
+    let euler = [("solver.integrator", "euler"), ("solver.courant", "0.6")];
+    assert!(Model::new(&with_overrides(&f111, euler).unwrap()).is_ok());
+    let e = refused(&[euler[0], euler[1], ("lines.hourglass_damping", "1")]);
     assert!(
-        m.starts_with("solver.courant: lines.hourglass_damping = 1 is explicit"),
-        "{m}"
+        e.starts_with("solver.courant:") && e.contains("lines.hourglass_damping = 1 is explicit"),
+        "{e}"
     );
-    assert!(with_overrides(&case::builtin("f111").unwrap(), sets[..2].iter().copied()).is_ok());
+    // The implicit step takes only the tensions implicitly: the hourglass and bending forces
+    // keep their explicit limits under it too.
+    let implicit = [
+        ("solver.integrator", "implicit_tension"),
+        ("solver.courant", "16"),
+    ];
+    assert!(Model::new(&with_overrides(&f111, implicit).unwrap()).is_ok());
+    let e = refused(&[implicit[0], implicit[1], ("lines.hourglass_damping", "0.1")]);
+    assert!(
+        e.contains("lines.hourglass_damping = 0.1 is explicit"),
+        "{e}"
+    );
+    // EI 1e5: the bending time scale s0^2 / (2 sqrt(EI / lambda)) = 4.3e-4 s, under 16 x
+    // the lines' transit of 8.3e-5 s.
+    let e = refused(&[
+        implicit[0],
+        implicit[1],
+        ("lines.bending_stiffness_lb_ft2", "1e5"),
+    ]);
+    assert!(
+        e.starts_with("solver.courant:") && e.contains("bending mode's time scale"),
+        "{e}"
+    );
+    let fixed = refused(&[
+        implicit[0],
+        ("solver.dt_s", "1e-3"),
+        ("lines.bending_stiffness_lb_ft2", "1e5"),
+    ]);
+    assert!(fixed.starts_with("solver.dt_s:"), "{fixed}");
 }

@@ -12,7 +12,7 @@ mod validate;
 pub use builtin::{builtin, builtin_names, BuiltinCase, BUILTIN};
 pub use parse::{from_ron, to_json, to_ron};
 pub use set::{leaf_paths, set_path, with_overrides, SLIDER_PATHS};
-pub use validate::{hourglass_courant_limit, validate};
+pub use validate::validate;
 
 use serde::{Deserialize, Serialize};
 

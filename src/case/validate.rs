@@ -70,18 +70,6 @@ pub(crate) fn table(field: &str, points: &[(f64, f64)], axis: Axis) -> Result<Ta
     Ok(t)
 }
 
-/// The largest Courant number at which the explicit hourglass damping is stable: the
-/// zigzag's decay rate 4 c_j / m times dt must stay under 2, with c_j = zeta sqrt(T lambda),
-/// m = lambda s0 and sqrt(T / lambda) under the axial wave speed c (strain under 1), so
-/// dt <= s0 / (2 zeta c) suffices.
-pub fn hourglass_courant_limit(zeta: f64) -> f64 {
-    if zeta > 0.0 {
-        1.0 / (2.0 * zeta)
-    } else {
-        f64::INFINITY
-    }
-}
-
 /// Checks every field of a case; the first problem found is the error.
 pub fn validate(c: &Case) -> Result<(), CaseError> {
     let f = &c.flight;
@@ -194,22 +182,6 @@ pub fn validate(c: &Case) -> Result<(), CaseError> {
             return Err(CaseError::invalid(
                 "solver.damping_b0",
                 "explicit euler is never stable without damping: use damping_b0 > 0 or integrator: symplectic",
-            ))
-        }
-        Some(_)
-            if s.integrator != super::Integrator::ImplicitTension
-                && l.hourglass_damping > 0.0
-                && s.dt_s.is_none()
-                && s.courant > hourglass_courant_limit(l.hourglass_damping) =>
-        {
-            return Err(CaseError::invalid(
-                "solver.courant",
-                format!(
-                    "lines.hourglass_damping = {} is explicit: stable up to courant {:.4} (1 / (2 x the fraction)), got {}",
-                    l.hourglass_damping,
-                    hourglass_courant_limit(l.hourglass_damping),
-                    s.courant
-                ),
             ))
         }
         Some(limit) if s.dt_s.is_none() && s.courant > limit => {

@@ -143,6 +143,58 @@ pub fn runaway_speed_ft_s(v0_ft_s: f64, ejection_ft_s: f64, snap_ft_s: f64) -> f
     RUNAWAY_FACTOR * (v0_ft_s + ejection_ft_s + snap_ft_s)
 }
 
+/// The largest Courant number (on the line segments' wave transit) at which hourglass
+/// damping of fraction `zeta` is stable: the zigzag's decay rate 4 c_j / m times dt must stay
+/// under 2, with c_j = zeta sqrt(T lambda), m = lambda s0 and sqrt(T / lambda) under the
+/// axial wave speed c (strain under 1), so dt <= s0 / (2 zeta c) suffices.
+pub fn hourglass_courant_limit(zeta: f64) -> f64 {
+    if zeta > 0.0 {
+        1.0 / (2.0 * zeta)
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// The bending and hourglass forces are explicit under every integrator (the implicit
+/// step takes only the tensions implicitly), so their own limits hold for all of them:
+/// dt under the bending mode's time scale (undamped, omega dt <= 2) and under
+/// [`hourglass_courant_limit`] of the line transit. The error names `solver.dt_s` when
+/// the case fixes the step, else `solver.courant`.
+fn explicit_terms_stable(
+    case: &Case,
+    dt_s: f64,
+    line_transit_s: f64,
+    bending_s: Option<f64>,
+) -> Result<(), CaseError> {
+    let field = if case.solver.dt_s.is_some() {
+        "solver.dt_s"
+    } else {
+        "solver.courant"
+    };
+    let zeta = case.lines.hourglass_damping;
+    let hourglass = hourglass_courant_limit(zeta);
+    if dt_s / line_transit_s > hourglass {
+        return Err(CaseError::invalid(
+            field,
+            format!(
+                "a step of {dt_s:.3e} s is courant {:.4} on the line segments; lines.hourglass_damping = {zeta} is explicit and stable up to courant {hourglass:.4} (1 / (2 x the fraction)), so the step must be <= {:.3e} s",
+                dt_s / line_transit_s,
+                hourglass * line_transit_s
+            ),
+        ));
+    }
+    if let Some(tau) = bending_s.filter(|&tau| dt_s > tau) {
+        return Err(CaseError::invalid(
+            field,
+            format!(
+                "a step of {dt_s:.3e} s is past the bending mode's time scale {tau:.3e} s (lines.bending_stiffness_lb_ft2 = {} is explicit under every integrator), so the step must be <= {tau:.3e} s",
+                case.lines.bending_stiffness_lb_ft2
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// The time scale of the bending stiffness's highest mode on a chain of segment `s0_ft`,
 /// s: s0^2 / (2 sqrt(EI / lambda)), so that its frequency is 2 / (this), like an axial
 /// mode's 2 c / s0. `None` without bending stiffness.
@@ -229,24 +281,15 @@ impl Model {
                         ),
                     ));
                 }
-                let zeta = l.hourglass_damping;
-                let line_courant = dt / line.elastic.transit_s();
-                if zeta > 0.0
-                    && case.solver.integrator != crate::case::Integrator::ImplicitTension
-                    && line_courant > crate::case::hourglass_courant_limit(zeta)
-                {
-                    return Err(CaseError::invalid(
-                        "solver.dt_s",
-                        format!(
-                            "{dt:e} s is courant {line_courant:.4} on the line segments; lines.hourglass_damping = {zeta} is stable up to courant {:.4}, so dt_s <= {:.3e}",
-                            crate::case::hourglass_courant_limit(zeta),
-                            crate::case::hourglass_courant_limit(zeta) * line.elastic.transit_s()
-                        ),
-                    ));
-                }
                 (dt, courant)
             }
         };
+        explicit_terms_stable(
+            case,
+            dt_s,
+            line.elastic.transit_s(),
+            bending_transit_s(ei, lambda_l, s0_l),
+        )?;
         let steps = (case.solver.t_end_s / dt_s * (1.0 - 1e-12)).ceil();
         if steps > MAX_STEPS as f64 {
             return Err(CaseError::invalid(

@@ -117,7 +117,7 @@ impl Simulation {
         let st = &mut self.state;
         st.step += 1;
         st.t_s = st.step as f64 * self.model.dt_s;
-        self.check_finite()?;
+        self.check_state()?;
         Ok(out)
     }
 
@@ -250,7 +250,7 @@ impl Simulation {
         let rho = model.air.rho_slug_ft3;
 
         // Forces first, in `self.acc`: the forebody's riser tension and drag, each node's
-        // two tensions, the chain's aerodynamics and bending.
+        // two tensions, the chain's aerodynamics, bending and hourglass damping.
         self.acc[0] = self.tension[0] * self.dir[0]
             + aero::drag(rho, self.state.vel[0], model.forebody_cds_ft2);
         for i in 1..=k {
@@ -377,7 +377,7 @@ impl Simulation {
     }
 
     /// The state is finite and no body outruns the runaway bound relative to the forebody.
-    fn check_finite(&mut self) -> Result<(), SimError> {
+    fn check_state(&mut self) -> Result<(), SimError> {
         let st = &self.state;
         let model = &self.model;
         let bad = |body| {
