@@ -1,7 +1,9 @@
 //! Case files: the built-in ones load and round-trip; bad input gets an error that names
 //! the place and what is allowed.
 
-use linesail::case::{self, from_ron, leaf_paths, to_json, to_ron, validate, with_overrides, Case};
+use linesail::case::{
+    self, from_ron, leaf_paths, to_json, to_ron, validate, with_overrides, Case, NodeLoad,
+};
 use linesail::model::Model;
 use linesail::CaseError;
 
@@ -311,4 +313,146 @@ fn hourglass_damping_is_a_fraction_and_explicit_terms_keep_their_limits() {
         ("lines.bending_stiffness_lb_ft2", "1e5"),
     ]);
     assert!(fixed.starts_with("solver.dt_s:"), "{fixed}");
+}
+
+/// The starting pilot table of MODEL.md section 9 (Mach, CDS ft^2).
+const STARTING_PILOT: [(f64, f64); 6] = [
+    (0.0, 9.0),
+    (0.8, 8.5),
+    (1.0, 7.0),
+    (1.2, 5.0),
+    (1.4, 4.5),
+    (2.0, 4.0),
+];
+
+/// The F-111 estimates of MODEL.md section 9, as a case: what `f111` and `f111_paper` must
+/// be, up to the pilot table, the lumping and the words.
+fn model_md_f111(c: &Case) -> Case {
+    let mut want = c.clone();
+    want.flight.mach = 1.28;
+    want.flight.aoa_deg = 20.0;
+    want.flight.altitude_ft = 5000.0;
+    want.flight.gravity = true;
+    want.forebody.weight_lb = 2400.0;
+    want.forebody.cds_ft2 = 0.7;
+    want.forebody.fixed = false;
+    want.forebody.length_ft = 12.0;
+    want.forebody.diameter_ft = 1.5;
+    want.lines.count = 48;
+    want.lines.length_ft = 50.0;
+    want.lines.rated_strength_lb = 4000.0;
+    want.lines.break_strain = 0.05;
+    want.lines.weight_lb_per_ft = 0.0064;
+    want.lines.width_ft = 0.0625;
+    want.lines.bag_friction_lb = 0.0;
+    want.canopy.length_ft = 23.0;
+    want.canopy.weight_lb = 200.0;
+    want.canopy.total_strength_lb = 144_000.0;
+    want.canopy.break_strain = 0.05;
+    want.canopy.bundle_width_ft = 0.25;
+    want.canopy.bag_friction_lb = 1700.0;
+    want.bag.weight_lb = 20.0;
+    want.bag.diameter_ft = 1.25;
+    want.bag.ejection_speed_ft_s = 50.0;
+    want.ties.spacing_ft = 3.333;
+    want.ties.strength_lb = 150.0;
+    want.ties.positions_ft = None;
+    want.pilot.cds_scale = 1.0;
+    want
+}
+
+#[test]
+fn the_builtin_cases_are_model_md_section_9() {
+    let keep_defaults = |c: &Case| {
+        // The modelling choices MODEL.md leaves to linesail keep linesail's defaults; the
+        // lumping is the resolved one except where a case is the paper's.
+        let d = Case::default();
+        assert_eq!(c.lines.bending_stiffness_lb_ft2, 0.0, "{}", c.name);
+        assert_eq!(c.lines.hourglass_damping, 0.0, "{}", c.name);
+        assert_eq!(c.lines.line_sail_threshold_ft, None, "{}", c.name);
+        assert_eq!(c.solver, d.solver, "{}", c.name);
+        assert_eq!(c.aero.crossflow_mach, d.aero.crossflow_mach, "{}", c.name);
+        assert_eq!(c.aero.skin_friction, d.aero.skin_friction, "{}", c.name);
+        assert_eq!(c.aero.flat_plate_cd, 2.0, "{}", c.name);
+        assert_eq!((c.lines.nodes, c.canopy.nodes), (30, 20), "{}", c.name);
+    };
+    // F-111: the resolved case takes the starting table unfitted; the paper's, the starting
+    // table times its fitted factor 0.53 (written out, cds_scale 1).
+    for (name, factor, lumping) in [
+        ("f111", 1.0, NodeLoad::Centred),
+        ("f111_paper", 0.53, NodeLoad::Paper),
+    ] {
+        let c = case::builtin(name).unwrap();
+        keep_defaults(&c);
+        assert_eq!(c.aero.node_load, lumping, "{name}");
+        assert!((c.aero.chain, c.aero.pilot, c.aero.forebody) == (true, true, true));
+        assert_eq!(
+            c,
+            model_md_f111(&c),
+            "{name} differs from MODEL.md section 9"
+        );
+        assert_eq!(c.pilot.cds_ft2_vs_mach.len(), STARTING_PILOT.len());
+        for (&(m, cds), (m0, cds0)) in c.pilot.cds_ft2_vs_mach.iter().zip(STARTING_PILOT) {
+            assert_eq!(m, m0, "{name}");
+            assert!(
+                (cds - factor * cds0).abs() < 1e-9,
+                "{name}: {cds} at Mach {m}"
+            );
+        }
+    }
+    // Mach 1.24: the F-111 with alpha 0 and a 40-ft main (40 lines, canopy 20 ft, 150 lb,
+    // 120000 lb).
+    let mach124 = case::builtin("mach124").unwrap();
+    keep_defaults(&mach124);
+    let mut want = model_md_f111(&case::builtin("f111").unwrap());
+    want.name = mach124.name.clone();
+    want.notes = mach124.notes.clone();
+    want.flight.mach = 1.24;
+    want.flight.aoa_deg = 0.0;
+    want.lines.count = 40;
+    want.canopy.length_ft = 20.0;
+    want.canopy.weight_lb = 150.0;
+    want.canopy.total_strength_lb = 120_000.0;
+    assert_eq!(
+        mach124, want,
+        "mach124 is the F-111 with only the 40-ft main changed"
+    );
+    // Ground: 20 lines of 1000 lb at 25 %, 0.004 lb/ft, 1 in, 20 ft; canopy 10 ft, 25 lb,
+    // 20000 lb at 25 %; 60 lb bag; ties 150 lb every 3.333 ft; ejected at 190 ft/s; 1700 lb
+    // canopy friction; no aerodynamics or gravity, forebody fixed.
+    let g = case::builtin("ground").unwrap();
+    keep_defaults(&g);
+    assert_eq!(
+        (g.flight.gravity, g.forebody.fixed),
+        (false, true),
+        "ground"
+    );
+    assert_eq!(
+        (g.aero.chain, g.aero.pilot, g.aero.forebody),
+        (false, false, false)
+    );
+    assert_eq!(
+        (g.lines.count, g.lines.length_ft, g.lines.rated_strength_lb),
+        (20, 20.0, 1000.0)
+    );
+    assert_eq!(
+        (g.lines.break_strain, g.lines.weight_lb_per_ft),
+        (0.25, 0.004)
+    );
+    assert!((g.lines.width_ft - 1.0 / 12.0).abs() < 1e-4, "1 in");
+    assert_eq!(g.lines.bag_friction_lb, 0.0);
+    assert_eq!(
+        (
+            g.canopy.length_ft,
+            g.canopy.weight_lb,
+            g.canopy.total_strength_lb
+        ),
+        (10.0, 25.0, 20_000.0)
+    );
+    assert_eq!(
+        (g.canopy.break_strain, g.canopy.bag_friction_lb),
+        (0.25, 1700.0)
+    );
+    assert_eq!((g.bag.weight_lb, g.bag.ejection_speed_ft_s), (60.0, 190.0));
+    assert_eq!((g.ties.spacing_ft, g.ties.strength_lb), (3.333, 150.0));
 }

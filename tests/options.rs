@@ -77,17 +77,62 @@ fn the_extraction_stroke_keeps_the_bag_on_the_axis() {
 
 #[test]
 fn line_friction_acts_only_while_lines_pay_out() {
-    // Friction on line segments slows the bag during line deployment (none by default).
+    // The ground test (no aerodynamics, no gravity, fixed forebody), with 200 lb of friction
+    // on the line segments as they pay out (none by default).
     let c = case::builtin("ground").unwrap();
-    let plain = run(&c).unwrap().summary;
-    let rubbed = run(&with_overrides(&c, [("lines.bag_friction_lb", "200")]).unwrap())
-        .unwrap()
-        .summary;
-    assert!(rubbed.line_stretch_s.unwrap() > plain.line_stretch_s.unwrap());
+    let plain = run(&c).unwrap();
+    let rubbed = run(&with_overrides(&c, [("lines.bag_friction_lb", "200")]).unwrap()).unwrap();
+    let phases = |o: &linesail::Outcome| {
+        let (ls, cs) = (
+            o.summary.line_stretch_s.unwrap(),
+            o.summary.canopy_stretch_s.unwrap(),
+        );
+        let line: Vec<_> = o
+            .timeline
+            .samples
+            .iter()
+            .filter(|x| x.t_s <= ls)
+            .cloned()
+            .collect();
+        let canopy: Vec<_> = o
+            .timeline
+            .samples
+            .iter()
+            .filter(|x| x.t_s >= ls && x.t_s <= cs)
+            .cloned()
+            .collect();
+        (line, canopy)
+    };
+    let drop = |x: &[linesail::sim::Sample]| {
+        x[0].separation_speed_ft_s - x.last().unwrap().separation_speed_ft_s
+    };
+    // Friction F over the bag's mass, integrated over a phase's samples.
+    let friction_drop = |x: &[linesail::sim::Sample], f: f64| -> f64 {
+        x.windows(2)
+            .map(|w| f / w[0].bag_mass_slug * (w[1].t_s - w[0].t_s))
+            .sum()
+    };
+    let (line0, canopy0) = phases(&plain);
+    let (line1, canopy1) = phases(&rubbed);
+    // Line phase: the rubbed bag loses, beyond what the plain one loses to the lines'
+    // tension, 200 lb over its mass.
+    let extra = drop(&line1) - drop(&line0) * (line1.len() as f64 / line0.len() as f64);
+    let want = friction_drop(&line1, 200.0);
     assert!(
-        rubbed.bag_speed_at_line_stretch_ft_s.unwrap()
-            < plain.bag_speed_at_line_stretch_ft_s.unwrap() - 5.0
+        (extra - want).abs() < 0.03 * want,
+        "line phase: lost {extra:.2} ft/s more, 200 lb / m_bag gives {want:.2}"
     );
+    // Canopy phase: the line friction is gone. Both runs slow at the canopy's 1700 lb over
+    // the bag's mass, the same rate to within 1 % though they reach it at different speeds.
+    let rate = |x: &[linesail::sim::Sample]| drop(x) / (x.last().unwrap().t_s - x[0].t_s);
+    let (r0, r1) = (rate(&canopy0), rate(&canopy1));
+    assert!(
+        (r1 - r0).abs() < 0.01 * r0,
+        "canopy phase {r0:.1} vs {r1:.1} ft/s^2"
+    );
+    let friction_rate =
+        |x: &[linesail::sim::Sample]| friction_drop(x, 1700.0) / (x.last().unwrap().t_s - x[0].t_s);
+    assert!((friction_rate(&canopy1) - friction_rate(&canopy0)).abs() < 0.01 * r0);
 }
 
 #[test]

@@ -11,31 +11,14 @@
 //! (then read `git diff tests/regression/figures.json` before committing). The paper's
 //! published figures are checked elsewhere (`tests/paper.rs`), with the paper's tolerances.
 
+mod guard;
+
+use guard::{figures, moved, TOLERANCE};
 use linesail::case::{self, BUILTIN};
-use linesail::study::{self, FIGURES};
-use linesail::{run, Summary};
-use serde_json::{json, Map, Value};
+use linesail::run;
+use linesail::study;
+use serde_json::{Map, Value};
 use std::path::PathBuf;
-
-/// Relative tolerance: far above the arithmetic's noise (none: runs are deterministic),
-/// far below any physical change.
-const TOLERANCE: f64 = 1e-6;
-
-fn figures(s: &Summary) -> Map<String, Value> {
-    let mut o = Map::new();
-    for f in FIGURES {
-        o.insert(f.key.into(), json!((f.get)(s)));
-    }
-    o.insert("steps".into(), json!(s.steps));
-    o.insert("tie_breaks".into(), json!(s.tie_breaks));
-    o.insert("events".into(), json!(s.events.len()));
-    o.insert("line_sail".into(), json!(s.line_sail));
-    o.insert(
-        "max_relative_speed_ft_s".into(),
-        json!(s.max_relative_speed_ft_s),
-    );
-    o
-}
 
 /// What the guard records now: `case` -> figures, and `f111 at Nx` for the refinement levels.
 fn current() -> Map<String, Value> {
@@ -52,16 +35,6 @@ fn current() -> Map<String, Value> {
         );
     }
     all
-}
-
-fn moved(want: &Value, got: &Value) -> bool {
-    match (want, got) {
-        (Value::Number(a), Value::Number(b)) => {
-            let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
-            (a - b).abs() > TOLERANCE * a.abs().max(b.abs()).max(1e-300)
-        }
-        (a, b) => a != b,
-    }
 }
 
 #[test]
