@@ -76,6 +76,17 @@ fn moving_a_slider_reruns_and_changes_the_summary() {
 #[test]
 fn scrubbing_changes_the_frame_shown() {
     let mut h = harness();
+    // The paper's F-111, whose look stays put when the resolved model's numbers move (as in
+    // the render goldens), with the plots closed: the snapshot is of the view and the
+    // timeline, not of the model's figures.
+    h.get_by_label("built-in cases").click();
+    h.step();
+    h.step();
+    h.get_by_label("f111_paper").click();
+    h.step();
+    settle(&mut h);
+    h.get_by_label("Plots").click();
+    h.step();
     let bar = h.get_by_label(SCRUB_LABEL).rect();
     let at = |f: f32| egui::pos2(bar.left() + f * bar.width(), bar.center().y);
     // Press at 30 % of the run: the time moves on press, before any release.
@@ -91,6 +102,11 @@ fn scrubbing_changes_the_frame_shown() {
     let t = h.state().time().t_s;
     assert!((t - 0.3 * end).abs() < 0.01 * end, "t = {t}, end = {end}");
     assert!(h.state().time().scrubbing);
+    let shown = h.state().scene().unwrap().instants[0].t_s;
+    assert!(
+        (shown - t).abs() <= 0.001,
+        "the view shows {shown} s at {t} s"
+    );
     h.event(egui::Event::PointerButton {
         pos: at(0.3),
         button: egui::PointerButton::Primary,
@@ -101,34 +117,59 @@ fn scrubbing_changes_the_frame_shown() {
     assert!(!h.state().time().scrubbing);
     h.remove_cursor();
     h.step();
-    // The picture: compared with a snapshot rendered here (the run-time label masked).
-    // Its width moves with the digits, so mask the whole row of the left panel.
+    // The picture, compared with a snapshot rendered here, with the numbers that are not
+    // the view's masked: the summary table (from its header to its last row) and the
+    // run-time label, across the left panel.
+    let panel_right = h.get_by_label("figure").rect().left() + 320.0;
+    let first = h.get_by_label("figure").rect();
+    let last = h.get_by_label("line sail").rect();
+    h.mask(egui::Rect::from_min_max(
+        egui::pos2(0.0, first.top() - 2.0),
+        egui::pos2(panel_right, last.bottom() + 2.0),
+    ));
     let label = h.get_by_label_contains("run took").rect();
     h.mask(egui::Rect::from_min_max(
         egui::pos2(0.0, label.top()),
-        egui::pos2(label.left() + 320.0, label.bottom()),
+        egui::pos2(panel_right, label.bottom()),
     ));
     h.snapshot("app_scrubbed_to_30_percent");
 }
 
 #[test]
-fn play_advances_time() {
+fn play_advances_time_at_the_chosen_speed_of_the_wall_clock() {
     let mut h = harness();
     h.get_by_label("Start").click();
     h.step();
     assert_eq!(h.state().time().t_s, 0.0);
+    let speed = h.state().time().speed;
+    assert_eq!(speed, 0.1);
+    // Playback runs on the wall clock between frames: the time shown after the last frame
+    // is the speed times the wall time from the frame that started it to the last one. So
+    // it lies between speed x (time between the two frames' calls) and speed x (time from
+    // before the first call to after the last).
+    let outer = Instant::now();
     h.get_by_label("Play").click();
     h.step();
+    let inner = Instant::now();
     assert!(h.state().time().playing);
     std::thread::sleep(Duration::from_millis(300));
     h.step();
+    let inner_s = inner.elapsed().as_secs_f64();
     h.step();
+    let outer_s = outer.elapsed().as_secs_f64();
     let t = h.state().time().t_s;
-    // 0.1x real time for at least 0.3 s of wall time: at least 0.03 s of deployment.
-    assert!(t >= 0.03, "t = {t}");
+    assert!(
+        speed * inner_s <= t && t <= speed * outer_s,
+        "t = {t} s after {inner_s:.3} to {outer_s:.3} s of wall time at {speed}x"
+    );
     h.get_by_label("Pause").click();
     h.step();
     assert!(!h.state().time().playing);
+    let paused = h.state().time().t_s;
+    std::thread::sleep(Duration::from_millis(50));
+    h.step();
+    h.step();
+    assert_eq!(h.state().time().t_s, paused, "a paused time stays put");
 }
 
 #[test]
@@ -225,16 +266,32 @@ fn exports_write_png_and_csv() {
         "{:?}",
         h.state().status()
     );
-    let img = image::open(&png).unwrap();
+    // The file is the view as shown (its scene and pan/zoom) drawn off-screen by the same
+    // renderer the headless `render` uses, pixel for pixel.
+    let img = image::open(&png).unwrap().to_rgba8();
     assert_eq!((img.width(), img.height()), (1600, 900));
+    let scene = h.state().scene().unwrap();
+    let t = h.state().time().t_s;
+    assert!(
+        (scene.instants[0].t_s - t).abs() <= 0.001,
+        "the instant shown"
+    );
+    let mut gpu = linesail::render::Headless::new().unwrap();
+    let want =
+        linesail::render::render_scene(&mut gpu, &scene, *h.state().view(), [1600, 900]).unwrap();
+    assert!(
+        img == want,
+        "the exported PNG is not the view rendered off-screen"
+    );
     file_dialog(&mut h, "Export CSV...", csv.to_str().unwrap());
     let text = std::fs::read_to_string(&csv).unwrap();
     assert_eq!(text.lines().count(), h.state().live().times.len() + 1);
 }
 
 #[test]
-fn pinning_a_baseline_shows_the_difference() {
+fn pinning_a_baseline_shows_its_values_and_the_difference() {
     let mut h = harness();
+    let pinned = h.state().live().outcome.as_ref().unwrap().summary.clone();
     h.get_by_label("Pin baseline").click();
     h.step();
     assert!(h.state().has_baseline());
@@ -242,11 +299,43 @@ fn pinning_a_baseline_shows_the_difference() {
         .set_value_accesskit(4.0);
     h.step();
     settle(&mut h);
-    assert!(
-        h.query_by_label("baseline").is_some(),
-        "the summary grows a baseline column"
-    );
-    assert!(h.query_by_label("change").is_some());
+    let now = h.state().live().outcome.as_ref().unwrap().summary.clone();
+    assert_eq!(now.line_nodes, pinned.line_nodes);
+    assert!(h.query_by_label("baseline").is_some() && h.query_by_label("change").is_some());
+    // The row of each figure: its value now, the baseline's, and the difference, as the
+    // summary formats them (s to 4 places, lb and ft/s whole).
+    let rows: [(&str, Option<f64>, Option<f64>, fn(f64) -> String); 3] = [
+        (
+            "line stretch, s",
+            now.line_stretch_s,
+            pinned.line_stretch_s,
+            |x| format!("{x:.4}"),
+        ),
+        (
+            "canopy stretch, s",
+            now.canopy_stretch_s,
+            pinned.canopy_stretch_s,
+            |x| format!("{x:.4}"),
+        ),
+        (
+            "peak riser tension, lb",
+            Some(now.peak_riser_tension_lb),
+            Some(pinned.peak_riser_tension_lb),
+            |x| format!("{x:.0}"),
+        ),
+    ];
+    for (label, value, base, fmt) in rows {
+        let row = h.get_by_label(label).rect();
+        let in_row = |text: &str| {
+            h.query_all_by_label(text)
+                .any(|n| (n.rect().center().y - row.center().y).abs() < 4.0)
+        };
+        let (v, b) = (value.unwrap(), base.unwrap());
+        assert_ne!(v, b, "{label}: the pilot change moved nothing");
+        for text in [fmt(v), fmt(b), format!("{:+.4}", v - b)] {
+            assert!(in_row(&text), "{label}: no {text} in its row");
+        }
+    }
 }
 
 #[test]
@@ -317,14 +406,80 @@ fn the_last_case_and_playback_settings_persist() {
 }
 
 #[test]
-fn clicking_a_plot_sets_the_time() {
+fn speed_loop_overlay_and_panels_set_in_the_ui_persist() {
+    use eframe::App;
+    use linesail::app::settings::Settings;
+    let mut h = harness();
+    let before = h.state().time().clone();
+    assert!(before.looping && h.query_by_label_contains("separation, ft").is_some());
+    assert_eq!(h.state().scene().unwrap().instants.len(), 1);
+    h.get_by_label("Loop").click();
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "x real time")
+        .set_value_accesskit(0.5);
+    h.get_by_label("Overlay").click();
+    h.get_by_label("Plots").click();
+    h.step();
+    h.step();
+    let mut store = Memory::default();
+    h.state_mut().save(&mut store);
+    let saved: Settings = eframe::get_value(&store, eframe::APP_KEY).unwrap();
+    assert_eq!(
+        (
+            saved.time.speed,
+            saved.time.looping,
+            saved.overlay,
+            saved.show_plots
+        ),
+        (0.5, false, true, false)
+    );
+    // A new app started with that storage reads them back and shows them.
+    let store: &'static Memory = Box::leak(Box::new(store));
+    let mut again = Harness::builder()
+        .with_size(egui::vec2(1500.0, 900.0))
+        .wgpu()
+        .build_eframe(|cc| {
+            cc.storage = Some(store);
+            LinesailApp::new(cc)
+        });
+    settle(&mut again);
+    let time = again.state().time();
+    assert_eq!((time.speed, time.looping), (0.5, false));
+    assert!(
+        again.query_by_label_contains("separation, ft").is_none(),
+        "the plots panel stays closed"
+    );
+    assert!(
+        again.state().scene().unwrap().instants.len() > 1,
+        "the overlay stays on"
+    );
+    // And the widgets hold them: the Loop box, clicked once more, turns looping back on.
+    again.get_by_label("Loop").click();
+    again.step();
+    assert!(again.state().time().looping);
+}
+
+#[test]
+fn clicking_a_plot_sets_the_time_under_the_click() {
     let mut h = harness();
     h.get_by_label("Start").click();
     h.step();
     assert_eq!(h.state().time().t_s, 0.0);
-    // Inside the separation plot, below and right of its legend (top left in the plot).
-    let legend = h.get_by_label_contains("separation, ft").rect();
-    let at = egui::pos2(legend.right() + 120.0, legend.bottom() + 50.0);
+    // The separation plot's frame on screen and its time axis, from egui_plot's memory.
+    let memory = egui_plot::PlotMemory::load(&h.ctx, linesail::app::plots::plot_id("separation"))
+        .expect("the separation plot was drawn");
+    let transform = memory.transform();
+    let (frame, bounds) = (*transform.frame(), *transform.bounds());
+    let (t0, t1) = (bounds.min()[0], bounds.max()[0]);
+    let end = *h.state().live().times.last().unwrap();
+    assert!(
+        t0 <= 0.0 && t1 >= end,
+        "the plot shows {t0}..{t1} s of a {end} s run"
+    );
+    // Click 60 % of the way across, below the legend (top left): the time is the click's x
+    // read on that axis, to within one sample (1 ms).
+    let x = frame.left() + 0.6 * frame.width();
+    let at = egui::pos2(x, frame.top() + 0.75 * frame.height());
+    let want = t0 + f64::from((x - frame.left()) / frame.width()) * (t1 - t0);
     h.hover_at(at);
     h.step();
     for pressed in [true, false] {
@@ -338,7 +493,10 @@ fn clicking_a_plot_sets_the_time() {
     }
     h.step();
     let t = h.state().time().t_s;
-    assert!(t > 0.05 && t < 0.5, "t = {t}");
+    assert!(
+        (t - want).abs() <= 0.001,
+        "clicked {want:.4} s, shows {t:.4} s"
+    );
 }
 
 #[test]

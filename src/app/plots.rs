@@ -40,6 +40,12 @@ const PLOTS: [(&str, &str, &[Series]); 4] = [
     ),
 ];
 
+/// The id of the plot named `name` ("separation", "speed", "riser", "sail"): where egui_plot
+/// keeps its memory, its bounds and its screen frame among them.
+pub fn plot_id(name: &str) -> egui::Id {
+    egui::Id::unique(("linesail plot", name))
+}
+
 fn points(tl: &Timeline, get: fn(&Sample) -> Option<f64>) -> Vec<[f64; 2]> {
     tl.samples
         .iter()
@@ -59,6 +65,7 @@ pub fn show(
     let group = egui::Id::unique("linesail plots");
     for (id, title, series) in PLOTS {
         let r = Plot::new(id)
+            .id(plot_id(id))
             .height(height)
             .legend(Legend::default().position(egui_plot::Corner::LeftTop))
             .link_cursor(group, [true, false])

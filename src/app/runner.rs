@@ -414,4 +414,68 @@ mod tests {
             matches!(&u[0], RunUpdate::Failed { generation: 4, message } if message.contains("lines.nodes"))
         );
     }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    #[test]
+    fn the_thread_abandons_a_stale_run_after_the_chunk_in_hand() {
+        use std::sync::{mpsc, Mutex};
+        // The worker calls `wake` after each chunk; here `wake` waits at a gate until the
+        // test has started a newer run, so the thread is caught between two chunks of the
+        // old one, deterministically.
+        let (open, gate) = mpsc::channel::<()>();
+        let gate = Mutex::new(gate);
+        let mut s = ThreadStepper::new(move || {
+            let _ = gate.lock().unwrap().recv_timeout(Duration::from_secs(10));
+        });
+        let f111 = crate::case::builtin("f111").unwrap();
+        let steps = crate::model::Model::new(&f111).unwrap().max_steps;
+        assert!(steps > 3 * CHUNK, "the old run needs several chunks");
+        let ground = crate::case::builtin("ground").unwrap();
+        s.start(1, f111);
+        // Wait for the first chunk's report: the worker is now at the gate.
+        let first = loop {
+            let u = s.poll();
+            if !u.is_empty() {
+                break u;
+            }
+            std::thread::sleep(Duration::from_millis(1));
+        };
+        assert!(
+            matches!(first[..], [RunUpdate::Progress { generation: 1, .. }]),
+            "{first:?}"
+        );
+        s.start(2, ground.clone());
+        drop(open); // the gate stays open from now on
+                    // Everything the thread sends until the new run's check: the new run, whole, and
+                    // nothing more of the old one.
+        let mut rest = Vec::new();
+        for _ in 0..20_000 {
+            rest.extend(s.poll());
+            if rest.iter().any(|u| matches!(u, RunUpdate::Checked { .. })) {
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        assert!(rest
+            .iter()
+            .any(|u| matches!(u, RunUpdate::Checked { generation: 2, .. })));
+        let done = rest.iter().find_map(|u| match u {
+            RunUpdate::Done {
+                generation: 2,
+                outcome,
+                ..
+            } => Some(outcome),
+            _ => None,
+        });
+        assert_eq!(done.unwrap().case, ground);
+        let stale = rest.iter().filter(|u| {
+            matches!(
+                u,
+                RunUpdate::Progress { generation: 1, .. }
+                    | RunUpdate::Done { generation: 1, .. }
+                    | RunUpdate::Checked { generation: 1, .. }
+            )
+        });
+        assert_eq!(stale.count(), 0);
+    }
 }
