@@ -691,7 +691,14 @@ impl eframe::App for LinesailApp {
                     self.shown_after = Some(self.run_started.elapsed());
                     #[cfg(target_arch = "wasm32")]
                     if self.generation == 1 {
-                        web::report_first_draw(web::since_page_load_ms());
+                        let map = view::paint::mapping(r.rect, &scene, &self.view);
+                        let nodes: Vec<egui::Pos2> = scene.instants[0]
+                            .line_nodes
+                            .iter()
+                            .chain(&scene.instants[0].canopy_nodes)
+                            .map(|&p| map.to_screen(p))
+                            .collect();
+                        web::report_first_draw(web::since_page_load_ms(), r.rect, &nodes);
                     }
                 }
             } else {

@@ -52,9 +52,26 @@ pub fn since_page_load_ms() -> f64 {
 }
 
 /// Tells the page that the first deployment is drawn: the title says so, with the time
-/// since page load.
-pub fn report_first_draw(ms: f64) {
+/// since page load, and the body carries where the view is and where its nodes should be
+/// drawn (CSS px), for the page's check to look at those pixels: `data-view-rect` is
+/// "x,y,w,h" and `data-node-pixels` is "x,y x,y ...".
+pub fn report_first_draw(ms: f64, view: egui::Rect, nodes: &[egui::Pos2]) {
     if let Ok(d) = document() {
+        if let Some(body) = d.body() {
+            let rect = format!(
+                "{:.1},{:.1},{:.1},{:.1}",
+                view.left(),
+                view.top(),
+                view.width(),
+                view.height()
+            );
+            let pixels: Vec<String> = nodes
+                .iter()
+                .map(|p| format!("{:.1},{:.1}", p.x, p.y))
+                .collect();
+            let _ = body.set_attribute("data-view-rect", &rect);
+            let _ = body.set_attribute("data-node-pixels", &pixels.join(" "));
+        }
         d.set_title(&format!(
             "linesail: first deployment drawn {ms:.0} ms after page load"
         ));

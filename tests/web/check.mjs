@@ -1,12 +1,15 @@
 // Opens the linesail web build in headless Chromium (software WebGL2: no GPU, no WebGPU),
 // waits until the app reports its first drawn deployment, takes a screenshot and checks
-// that the deployment view is drawn: a white page with the chain's dark markers on it; then
-// that saving the case and exporting the CSV and PNG download their files, and that Open...
-// takes a case through the browser's file picker.
+// that the deployment view is drawn: the chain's dark markers inside the view's rectangle,
+// one on every pixel where the app says a node is; then that saving the case and exporting
+// the CSV and PNG download their files (the PNG: the view, with the same markers), that
+// Open... takes a case through the browser's file picker, that nothing on the page logged
+// an error, and that the first draw and the module's size keep their budgets.
 //
 //   node tests/web/check.mjs URL SCREENSHOT.png
 //
-// Prints one JSON line with the figures; exits 1 when the check fails.
+// Prints one JSON line with the figures and every failed requirement; exits 1 when any
+// requirement fails.
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 import fs from 'node:fs';
@@ -21,38 +24,80 @@ const browser = await chromium.launch({
     '--no-first-run', '--disable-quic',
   ],
 });
-let ok = false;
-const report = { url };
+// The README's budgets: the first deployment drawn within 3 s of page load (measured 1.6 to
+// 2.5 s on a 2-core machine), the module under 8 MB.
+const FIRST_DRAW_BUDGET_MS = 3000;
+const WASM_BUDGET_BYTES = 8_000_000;
+const report = { url, failed: [] };
+const require = (ok, what) => { if (!ok) report.failed.push(what); };
+// The markers and chain of a single instant: dark navy (13, 26, 102).
+const navy = (d, i) => Math.abs(d[i] - 13) < 30 && Math.abs(d[i + 1] - 26) < 30 && Math.abs(d[i + 2] - 102) < 40;
+// How many of `points` ([x, y] in the picture) have a navy pixel within r px.
+const onTheirPixels = (png, points, r) => points.filter(([px, py]) => {
+  for (let dy = -r; dy <= r; dy += 1) {
+    for (let dx = -r; dx <= r; dx += 1) {
+      const x = Math.floor(px) + dx;
+      const y = Math.floor(py) + dy;
+      if (x >= 0 && y >= 0 && x < png.width && y < png.height && navy(png.data, 4 * (y * png.width + x))) return true;
+    }
+  }
+  return false;
+}).length;
 try {
   const page = await browser.newPage({ viewport: { width: 1500, height: 900 } });
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  await page.goto(url);
-  await page.waitForFunction(
-    () => document.title.startsWith('linesail: first deployment drawn') || document.title.startsWith('linesail: failed'),
-    null,
-    { timeout: 120000 },
-  );
-  report.title = await page.title();
-  report.first_draw_ms = Number((report.title.match(/drawn (\d+) ms/) ?? [])[1]);
+  const firstDraw = async () => {
+    await page.goto(url);
+    await page.waitForFunction(
+      () => document.title.startsWith('linesail: first deployment drawn') || document.title.startsWith('linesail: failed'),
+      null,
+      { timeout: 120000 },
+    );
+    report.title = await page.title();
+    return Number((report.title.match(/drawn (\d+) ms/) ?? [])[1]);
+  };
+  // A time on a shared machine: two reloads are allowed before the budget counts as missed.
+  report.first_draw_ms = [];
+  while (report.first_draw_ms.length < 3 && !report.first_draw_ms.some((ms) => ms <= FIRST_DRAW_BUDGET_MS)) {
+    report.first_draw_ms.push(await firstDraw());
+  }
+  require(report.title.startsWith('linesail: first deployment drawn'), `the app did not draw: ${report.title}`);
+  require(report.first_draw_ms.some((ms) => ms <= FIRST_DRAW_BUDGET_MS),
+    `first draw ${report.first_draw_ms.join(' then ')} ms, over the ${FIRST_DRAW_BUDGET_MS} ms budget`);
   report.wasm_bytes = await page.evaluate(() =>
     performance.getEntriesByType('resource').filter((e) => e.name.endsWith('.wasm')).map((e) => e.encodedBodySize || e.decodedBodySize)[0]);
+  require(report.wasm_bytes > 0 && report.wasm_bytes <= WASM_BUDGET_BYTES,
+    `wasm ${report.wasm_bytes} bytes, over the ${WASM_BUDGET_BYTES} budget`);
+  // Where the app says its view is and its nodes are drawn, CSS px (= screenshot px here).
+  const where = await page.evaluate(() => ({
+    rect: document.body.dataset.viewRect, nodes: document.body.dataset.nodePixels,
+  }));
+  const [vx, vy, vw, vh] = (where.rect ?? '').split(',').map(Number);
+  const nodes = (where.nodes ?? '').split(' ').filter((p) => p).map((p) => p.split(',').map(Number));
+  report.view_rect = [vx, vy, vw, vh];
+  report.nodes = nodes.length;
+  require(vw > 300 && vh > 300 && nodes.length >= 30, `view ${where.rect}, ${nodes.length} nodes reported`);
   await page.waitForTimeout(300);
   await page.screenshot({ path: out });
   const png = PNG.sync.read(fs.readFileSync(out));
+  let inside = 0;
   let white = 0;
-  let ink = 0;
-  for (let i = 0; i < png.data.length; i += 4) {
-    const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
-    if (r > 250 && g > 250 && b > 250) white += 1;
-    // The markers and chain of a single instant: dark navy (13, 26, 102).
-    if (Math.abs(r - 13) < 30 && Math.abs(g - 26) < 30 && Math.abs(b - 102) < 40) ink += 1;
+  for (let y = Math.ceil(vy); y < Math.floor(vy + vh); y += 1) {
+    for (let x = Math.ceil(vx); x < Math.floor(vx + vw); x += 1) {
+      const i = 4 * (y * png.width + x);
+      if (navy(png.data, i)) inside += 1;
+      if (png.data[i] > 250 && png.data[i + 1] > 250 && png.data[i + 2] > 250) white += 1;
+    }
   }
-  const pixels = png.width * png.height;
-  report.white_fraction = white / pixels;
-  report.marker_pixels = ink;
-  report.errors = errors;
+  report.marker_pixels_in_view = inside;
+  report.view_white_fraction = white / (vw * vh);
+  report.nodes_on_their_pixels = onTheirPixels(png, nodes, 2);
+  require(report.view_white_fraction > 0.5, `the view is not the white page: ${report.view_white_fraction}`);
+  require(inside > 300, `${inside} marker pixels inside the view`);
+  require(report.nodes_on_their_pixels === nodes.length,
+    `${report.nodes_on_their_pixels} of ${nodes.length} nodes have a marker on their pixels`);
   // The toolbar's Save case as... and Export CSV... download their files. (egui draws on a
   // canvas: the buttons are found by where the 1500-wide toolbar lays them out. Each click
   // holds the button for 120 ms: egui counts a click only when press and release land in
@@ -68,10 +113,17 @@ try {
   const [pngDownload] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.mouse.click(442, 12, { delay: 120 })]);
   const picture = PNG.sync.read(fs.readFileSync(await pngDownload.path()));
   report.png_download = `${pngDownload.suggestedFilename()} ${picture.width}x${picture.height}`;
-  const downloads_ok = ron.name === 'linesail_case.ron' && ron.text.startsWith('Case(') && ron.text.includes('F-111')
-    && csv.name === 'linesail_history.csv' && csv.text.startsWith('t_s,')
-    && pngDownload.suggestedFilename() === 'linesail_view.png' && picture.width > 400 && picture.height > 300;
-  report.downloads_ok = downloads_ok;
+  require(ron.name === 'linesail_case.ron' && ron.text.startsWith('Case(') && ron.text.includes('F-111'),
+    `case download ${ron.name}`);
+  require(csv.name === 'linesail_history.csv' && csv.text.startsWith('t_s,'), `CSV download ${csv.name}`);
+  require(pngDownload.suggestedFilename() === 'linesail_view.png', `PNG download ${pngDownload.suggestedFilename()}`);
+  // The PNG is the view cropped from the page: its size, and the nodes' markers where they
+  // were on the page, moved by the view's corner.
+  require(Math.abs(picture.width - vw) <= 2 && Math.abs(picture.height - vh) <= 2,
+    `PNG ${picture.width}x${picture.height}, the view is ${vw}x${vh}`);
+  report.png_nodes_on_their_pixels = onTheirPixels(picture, nodes.map(([x, y]) => [x - vx, y - vy]), 2);
+  require(report.png_nodes_on_their_pixels === nodes.length,
+    `${report.png_nodes_on_their_pixels} of ${nodes.length} nodes on their pixels in the PNG`);
 
   // Open... takes a case through the browser's file picker: the saved case, renamed.
   const renamed = ron.text.replace(/name: "[^"]*"/, 'name: "opened through the picker"');
@@ -81,12 +133,12 @@ try {
   await chooser.setFiles(picked);
   await page.waitForFunction(() => document.title === 'linesail: opened through the picker', null, { timeout: 20000 });
   report.opened = await page.title();
-  ok = report.title.startsWith('linesail: first deployment drawn') && report.white_fraction > 0.15 && ink > 300 && downloads_ok
-    && report.opened === 'linesail: opened through the picker';
+  report.errors = errors;
+  require(errors.length === 0, `page or console errors: ${errors.join(' | ')}`);
 } catch (e) {
-  report.error = String(e);
+  report.failed.push(String(e));
 } finally {
   await browser.close();
 }
 console.log(JSON.stringify(report));
-process.exit(ok ? 0 : 1);
+process.exit(report.failed.length === 0 ? 0 : 1);
