@@ -304,7 +304,8 @@ fn pinning_a_baseline_shows_its_values_and_the_difference() {
     assert!(h.query_by_label("baseline").is_some() && h.query_by_label("change").is_some());
     // The row of each figure: its value now, the baseline's, and the difference, as the
     // summary formats them (s to 4 places, lb and ft/s whole).
-    let rows: [(&str, Option<f64>, Option<f64>, fn(f64) -> String); 3] = [
+    type Row = (&'static str, Option<f64>, Option<f64>, fn(f64) -> String);
+    let rows: [Row; 3] = [
         (
             "line stretch, s",
             now.line_stretch_s,
