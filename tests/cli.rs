@@ -386,3 +386,21 @@ fn the_csv_and_json_carry_the_resolution_diagnostics() {
         col(name);
     }
 }
+
+#[cfg(unix)]
+#[test]
+fn output_into_a_closed_pipe_ends_quietly() {
+    // `linesail converge ... | head -1`: the reader goes away while the table is printed.
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_linesail"))
+        .args(["sweep", "ground", "--vary", "ties.strength_lb=0:100:40"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // closes the read end before anything is written
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(!out.status.success(), "a closed pipe is not a success");
+}

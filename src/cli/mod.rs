@@ -105,6 +105,13 @@ pub fn classify(e: linesail::Error) -> Failure {
 
 /// Runs the command line; returns the process exit status.
 pub fn main() -> ExitCode {
+    // Output piped into `head` and closed early ends the program quietly, as it does any
+    // Unix tool, instead of a panic from println! on the broken pipe.
+    #[cfg(unix)]
+    // SAFETY: restoring the default action of one signal, before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     let result = match cli.command {
         None => linesail::app::run_native()
