@@ -1,0 +1,660 @@
+//! The README's figures, recomputed. Each claim is written here as the README's own text with
+//! the figures formatted from fresh runs, and must appear in README.md word for word (white
+//! space aside): a figure that stops being true, or a README edit that drops the claim's
+//! computation, fails with the text that was expected. Timings are not here: they are
+//! measured by the benchmarks, never asserted.
+//!
+//! The refined runs (16x and 32x the paper's nodes) make this the slowest test binary
+//! (about a minute on two cores).
+
+use linesail::case::{self, with_overrides};
+use linesail::study::refined;
+use linesail::study::{fit, FitSpec, Target};
+use linesail::{run, Summary};
+use rayon::prelude::*;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// A run: a built-in case, its overrides, and the node-count factor.
+type Key = (&'static str, Vec<(&'static str, String)>, u32);
+
+/// The summary of a run, computed once per test binary however many tests ask for it.
+fn summary(name: &'static str, sets: &[(&'static str, &str)], factor: u32) -> Summary {
+    static RUNS: OnceLock<Mutex<HashMap<Key, Arc<OnceLock<Summary>>>>> = OnceLock::new();
+    let key: Key = (
+        name,
+        sets.iter().map(|&(p, v)| (p, v.to_string())).collect(),
+        factor,
+    );
+    let cell = RUNS
+        .get_or_init(Default::default)
+        .lock()
+        .unwrap()
+        .entry(key)
+        .or_default()
+        .clone();
+    cell.get_or_init(|| {
+        let c = with_overrides(&case::builtin(name).unwrap(), sets.iter().copied()).unwrap();
+        run(&refined(&c, factor).unwrap()).unwrap().summary
+    })
+    .clone()
+}
+
+/// Overrides of a case's fields, PATH=VALUE.
+type Sets<'a> = &'a [(&'static str, &'a str)];
+/// A run to make: case, overrides, node factor.
+type Job<'a> = (&'static str, Sets<'a>, u32);
+
+/// Runs these in parallel first (each test then finds them computed).
+fn prefetch(runs: &[Job]) {
+    runs.par_iter().for_each(|&(n, s, f)| {
+        summary(n, s, f);
+    });
+}
+
+fn collapse(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// The README, and the claims not found in it.
+struct Claims {
+    readme: String,
+    missing: Vec<String>,
+}
+
+impl Claims {
+    fn new() -> Self {
+        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
+            .expect("README.md");
+        Self {
+            readme: collapse(&text),
+            missing: Vec::new(),
+        }
+    }
+
+    /// The README says `text`.
+    fn says(&mut self, text: impl AsRef<str>) {
+        let t = collapse(text.as_ref());
+        if !self.readme.contains(&t) {
+            self.missing.push(t);
+        }
+    }
+
+    fn check(self) {
+        assert!(
+            self.missing.is_empty(),
+            "README.md no longer says what the runs give; expected, word for word:\n{}",
+            self.missing.join("\n")
+        );
+    }
+}
+
+/// (a - b) / b, in %.
+fn pct(a: f64, b: f64) -> f64 {
+    (a - b) / b * 100.0
+}
+
+fn ls(s: &Summary) -> f64 {
+    s.line_stretch_s.unwrap()
+}
+fn cs(s: &Summary) -> f64 {
+    s.canopy_stretch_s.unwrap()
+}
+fn phase(s: &Summary) -> f64 {
+    s.canopy_phase_s.unwrap()
+}
+fn os(s: &Summary) -> f64 {
+    s.max_overshoot_ft.unwrap()
+}
+
+const NONE: &[(&str, &str)] = &[];
+
+#[test]
+fn linesail_beside_the_paper() {
+    prefetch(&[
+        ("f111", NONE, 16),
+        ("f111_pilot_x4", NONE, 16),
+        ("f111_paper", NONE, 32),
+        ("f111_pilot_x4_paper", NONE, 32),
+        ("ground", NONE, 16),
+    ]);
+    let (f, f16) = (summary("f111", NONE, 1), summary("f111", NONE, 16));
+    let (p, p32) = (
+        summary("f111_paper", NONE, 1),
+        summary("f111_paper", NONE, 32),
+    );
+    let (x4, x4_16) = (
+        summary("f111_pilot_x4", NONE, 1),
+        summary("f111_pilot_x4", NONE, 16),
+    );
+    let (px4, px4_32) = (
+        summary("f111_pilot_x4_paper", NONE, 1),
+        summary("f111_pilot_x4_paper", NONE, 32),
+    );
+    let shorter = |a: &Summary, b: &Summary| -pct(ls(b), ls(a));
+    let mut c = Claims::new();
+    c.says(format!(
+        "| F-111 line stretch | 0.33 +- 0.02 s | 0.29 s | {:.3} s | {:+.1} % (16x: {:.3} s) | {:.3} s (fitted) | {:+.0} % (32x: {:.3} s) |",
+        ls(&f), pct(ls(&f), ls(&f16)), ls(&f16), ls(&p), pct(ls(&p), ls(&p32)), ls(&p32)
+    ));
+    c.says(format!(
+        "| F-111 canopy stretch | 0.41 +- 0.02 s | 0.40 s | {:.3} s | {:+.1} % | {:.3} s | {:+.1} % |",
+        cs(&f), pct(cs(&f), cs(&f16)), cs(&p), pct(cs(&p), cs(&p32))
+    ));
+    c.says(format!(
+        "| F-111 canopy phase | 0.08 s | 0.11 s | {:.3} s | {:+.1} % | {:.3} s | {:+.0} % |",
+        phase(&f),
+        pct(phase(&f), phase(&f16)),
+        phase(&p),
+        pct(phase(&p), phase(&p32))
+    ));
+    assert!(f.line_sail && f16.line_sail && p.line_sail && p32.line_sail);
+    c.says(format!(
+        "| F-111 line sail | lines loop over and past the bag (about 0.30 s) | severe sail | severe: {:.1} ft past the bag at {:.2} s | {:+.1} ft (16x: {:.1} ft) | mild: {:.1} ft at {:.2} s | {:+.1} ft (32x: {:.1} ft) |",
+        os(&f), f.max_overshoot_t_s.unwrap(), os(&f) - os(&f16), os(&f16),
+        os(&p), p.max_overshoot_t_s.unwrap(), os(&p) - os(&p32), os(&p32)
+    ));
+    c.says(format!(
+        "| pilot CDS x4: time to line stretch | 40 % shorter | 40 % shorter | {:.0} % shorter ({:.3} -> {:.3} s) | 16x: {:.0} % | {:.0} % shorter ({:.3} -> {:.3} s) | 32x: {:.0} % ({:.3} -> {:.3} s) |",
+        shorter(&f, &x4), ls(&f), ls(&x4), shorter(&f16, &x4_16),
+        shorter(&p, &px4), ls(&p), ls(&px4), shorter(&p32, &px4_32), ls(&p32), ls(&px4_32)
+    ));
+    assert!(!x4.line_sail && !x4_16.line_sail && !px4.line_sail && px4_32.line_sail);
+    c.says(format!(
+        "| pilot CDS x4: sail | none, a little bowing | none | none: overshoot {:.0} ft, bow {:.3} s_L | 16x: {:.1} ft, under the {:.2} ft threshold | none: {:.1} ft | 32x: {:.1} ft past the bag, line sail |",
+        os(&x4), x4.max_bow.unwrap(), os(&x4_16), x4_16.line_sail_threshold_ft, os(&px4), os(&px4_32)
+    ));
+    // Practical ties: 0 to 2000 lb, every figure the same, all sailing.
+    let figures = |s: &Summary| {
+        linesail::study::FIGURES
+            .iter()
+            .map(|g| (g.get)(s))
+            .collect::<Vec<_>>()
+    };
+    let strengths: Vec<String> = (0..=8).map(|i| (250 * i).to_string()).collect();
+    let tied: Vec<Summary> = strengths
+        .par_iter()
+        .map(|v| summary("f111", &[("ties.strength_lb", v.as_str())], 1))
+        .collect();
+    assert!(tied
+        .iter()
+        .all(|s| s.line_sail && figures(s) == figures(&f)));
+    c.says("| practical tie strengths | cannot remove the sail | cannot | 0 to 2000 lb ties all sail, identically |");
+    // The ground test.
+    let (g, g16) = (summary("ground", NONE, 1), summary("ground", NONE, 16));
+    let sep = |s: &Summary| s.separation_speed_at_line_stretch_ft_s.unwrap();
+    let drop = |s: &Summary| sep(s) - s.separation_speed_at_canopy_stretch_ft_s.unwrap();
+    c.says(format!(
+        "| ground test: separation speed while the lines pay out | constant | constant | 190 -> {:.1} ft/s (within 0.5 %) | {:.1} % |",
+        sep(&g), pct(sep(&g), sep(&g16)).abs()
+    ));
+    c.says(format!(
+        "| ground test: while the canopy pays out | falls linearly (1700 lb friction) | same | falls {:.0} ft/s in {:.3} s; friction over bag mass predicts it within 15 % | {:.1} % |",
+        drop(&g), phase(&g), pct(drop(&g), drop(&g16)).abs()
+    ));
+    c.says(format!(
+        "| ground test: ties on against off | identical | identical | identical to the time step (line stretch {:.4} s) |",
+        ls(&g)
+    ));
+    c.check();
+}
+
+#[test]
+fn the_resolved_model_against_the_test() {
+    // Each row: the input, the same at 2x nodes, and the x4 pilot on top of it.
+    let rows: [(&str, Sets, &str); 7] = [
+        ("as estimated (unfitted)", &[], "4"),
+        ("pilot table x0.5", &[("pilot.cds_scale", "0.5")], "2"),
+        ("pilot table x2", &[("pilot.cds_scale", "2")], "8"),
+        (
+            "crossflow force x0.5 (`aero.flat_plate_cd: 1.0`)",
+            &[("aero.flat_plate_cd", "1.0")],
+            "4",
+        ),
+        (
+            "ejection speed 25 ft/s",
+            &[("bag.ejection_speed_ft_s", "25")],
+            "4",
+        ),
+        (
+            "ejection speed 100 ft/s",
+            &[("bag.ejection_speed_ft_s", "100")],
+            "4",
+        ),
+        (
+            "bag friction on lines 300 lb",
+            &[("lines.bag_friction_lb", "300")],
+            "4",
+        ),
+    ];
+    let with_x4 = |sets: &[(&'static str, &'static str)], x4: &'static str| {
+        let mut v: Vec<(&'static str, &'static str)> = sets.to_vec();
+        v.retain(|s| s.0 != "pilot.cds_scale");
+        v.push(("pilot.cds_scale", x4));
+        v
+    };
+    let mut c = Claims::new();
+    let computed: Vec<_> = rows
+        .par_iter()
+        .map(|&(_, sets, x4)| {
+            (
+                summary("f111", sets, 1),
+                summary("f111", sets, 2),
+                summary("f111", &with_x4(sets, x4), 1),
+            )
+        })
+        .collect();
+    for ((label, _, _), (s, s2, s4)) in rows.iter().zip(&computed) {
+        let at = if *label == "as estimated (unfitted)" {
+            " at 2x"
+        } else {
+            ""
+        };
+        c.says(format!(
+            "| {:.3} ({:+.1} %{at}) | {:.3} | {:+.0} % | {:.1} ft |",
+            ls(s),
+            pct(ls(s2), ls(s)),
+            cs(s),
+            pct(ls(s4), ls(s)),
+            os(s)
+        ));
+        c.says(format!("| {label} |"));
+    }
+    let all = summary(
+        "f111",
+        &[
+            ("pilot.cds_scale", "0.5"),
+            ("aero.flat_plate_cd", "1.0"),
+            ("bag.ejection_speed_ft_s", "25"),
+            ("lines.bag_friction_lb", "300"),
+        ],
+        1,
+    );
+    c.says(format!(
+        "| all three delaying inputs at their limits, and the pilot x0.5 | | {:.3} | {:.3} | | {:.1} ft |",
+        ls(&all), cs(&all), os(&all)
+    ));
+    c.says(format!(
+        "then canopy stretch comes at {:.3} s, {:.3} s past the measured band",
+        cs(&all),
+        cs(&all) - 0.43
+    ));
+    // What each input alone would need: the pilot factor never lifts line stretch past the
+    // unfitted run's, the crossflow off and the ejection speed at zero fall short, and 3000 lb
+    // of line friction is not yet enough.
+    let spec = FitSpec {
+        lo: 0.25,
+        hi: 4.0,
+        target: Target {
+            value: 0.33,
+            band: 0.02,
+        },
+        grid: 21,
+        rounds: 8,
+    };
+    let pilot = fit(&spec, |xs| {
+        xs.par_iter()
+            .map(|x| {
+                let c = with_overrides(
+                    &case::builtin("f111").unwrap(),
+                    [("pilot.cds_scale", x.to_string().as_str())],
+                )
+                .unwrap();
+                run(&c).unwrap().summary.line_stretch_s
+            })
+            .collect()
+    });
+    let highest = pilot.points.iter().filter_map(|p| p.1).fold(0.0, f64::max);
+    assert!(pilot.ranges.is_empty());
+    c.says(format!(
+        "a pilot factor has none in 0.25 to 4 (line stretch never exceeds {highest:.3} s)"
+    ));
+    let calm = summary("f111", &[("aero.flat_plate_cd", "0")], 1);
+    c.says(format!(
+        "(with none at all line stretch is {:.3} s)",
+        ls(&calm)
+    ));
+    c.says(format!(
+        "(`aero.flat_plate_cd=0`) the resolved F-111 line stretch is {:.2} s",
+        ls(&calm)
+    ));
+    let still = summary("f111", &[("bag.ejection_speed_ft_s", "0")], 1);
+    c.says(format!(
+        "the ejection speed below zero ({:.3} s at 0 ft/s)",
+        ls(&still)
+    ));
+    let rubbed = summary("f111", &[("lines.bag_friction_lb", "3000")], 1);
+    assert!(
+        ls(&rubbed) < 0.31,
+        "3000 lb of line friction: {}",
+        ls(&rubbed)
+    );
+    c.says("the line friction above 3000 lb");
+    c.check();
+}
+
+#[test]
+fn the_refinement_table_and_its_reading() {
+    let paper_scheme: &[(&str, &str)] = &[("aero.node_load", "paper")];
+    let centred: &[(&str, &str)] = &[("aero.node_load", "centred")];
+    let factors = [1, 2, 4, 8, 16, 32];
+    let mut jobs = Vec::new();
+    for f in factors {
+        jobs.push(("f111", NONE, f));
+        jobs.push(("f111", paper_scheme, f));
+        jobs.push(("f111_paper", NONE, f));
+    }
+    jobs.push(("f111_paper", centred, 2));
+    jobs.push(("f111_paper", centred, 4));
+    prefetch(&jobs);
+    let row = |name: &'static str, sets: &[(&'static str, &str)], get: fn(&Summary) -> String| {
+        factors
+            .iter()
+            .map(|&f| get(&summary(name, sets, f)))
+            .collect::<Vec<_>>()
+            .join(" | ")
+    };
+    let mut c = Claims::new();
+    c.says(format!(
+        "| dt, s | {} |",
+        row("f111", NONE, |s| format!("{:.2e}", s.dt_s))
+    ));
+    c.says(format!(
+        "| `f111` (centred) line stretch, s | {} |",
+        row("f111", NONE, |s| format!("{:.4}", ls(s)))
+    ));
+    c.says(format!(
+        "| `f111` canopy stretch, s | {} |",
+        row("f111", NONE, |s| format!("{:.4}", cs(s)))
+    ));
+    c.says(format!(
+        "| `f111` max overshoot, ft | {} |",
+        row("f111", NONE, |s| format!("{:.2}", os(s)))
+    ));
+    c.says(format!(
+        "| `f111` with the paper's scheme, line stretch, s | {} |",
+        row("f111", paper_scheme, |s| format!("{:.4}", ls(s)))
+    ));
+    c.says(format!(
+        "| `f111_paper`, line stretch, s | {} |",
+        row("f111_paper", NONE, |s| format!("{:.4}", ls(s)))
+    ));
+    let f = |k: u32| summary("f111", NONE, k);
+    let change = |a: f64, b: f64| pct(b, a).abs();
+    c.says(format!(
+        "The default scheme moves {:.1} % in line stretch between 8x and 16x ({:.1} % between 16x and 32x), canopy stretch {:.1} %, overshoot {:.1} %. Between 2x and 4x this case's line stretch moves {:.1} %",
+        change(ls(&f(8)), ls(&f(16))),
+        change(ls(&f(16)), ls(&f(32))),
+        change(cs(&f(8)), cs(&f(16))),
+        change(os(&f(8)), os(&f(16))),
+        change(ls(&f(2)), ls(&f(4))),
+    ));
+    let pc = |k: u32| summary("f111_paper", centred, k);
+    c.says(format!(
+        "(`f111_paper` with `node_load: centred`) it is {:.1} % between 2x and 4x",
+        change(ls(&pc(2)), ls(&pc(4)))
+    ));
+    // "The paper's scheme is still moving 3 to 6 % per level at 32x."
+    for name in ["f111", "f111_paper"] {
+        let sets = if name == "f111" { paper_scheme } else { NONE };
+        let step = change(ls(&summary(name, sets, 16)), ls(&summary(name, sets, 32)));
+        assert!((2.5..6.5).contains(&step), "{name}: {step} % at 32x");
+    }
+    c.says("The paper's scheme is still moving 3 to 6 % per level at 32x.");
+    // The app's 2x check on f111.
+    let (a, b) = (f(1), f(2));
+    let ch = |get: fn(&Summary) -> Option<f64>| pct(get(&b).unwrap(), get(&a).unwrap());
+    c.says(format!(
+        "nodes: line stretch {:+.1} %, lines taut {:+.1} %, canopy stretch {:+.1} %, canopy phase {:+.1} %, peak riser tension {:+.1} %, bow {:+.1} %, overshoot {:+.0} %.",
+        ch(|s| s.line_stretch_s),
+        ch(|s| s.lines_taut_s),
+        ch(|s| s.canopy_stretch_s),
+        ch(|s| s.canopy_phase_s),
+        ch(|s| Some(s.peak_riser_tension_lb)),
+        ch(|s| s.max_bow),
+        ch(|s| s.max_overshoot_ft),
+    ));
+    let zig = |s: &Summary| s.shape_at_line_stretch.unwrap().zigzag_rms_deg;
+    c.says(format!(
+        "({:.0} deg at 1x, {:.0} deg at 16x)",
+        zig(&f(1)),
+        zig(&f(16))
+    ));
+    c.check();
+}
+
+#[test]
+fn the_choice_of_the_default_scheme() {
+    // "at the paper's 30 + 20 nodes, ... the closest of the three to its own fine answer (at
+    // 16x) where the lines sail": each scheme's 1x against its own 16x, at three angles.
+    let alphas = ["10", "20", "35"];
+    let schemes = ["centred", "segment", "paper"];
+    let sets: Vec<[(&'static str, &str); 2]> = alphas
+        .iter()
+        .flat_map(|&a| schemes.map(|s| [("flight.aoa_deg", a), ("aero.node_load", s)]))
+        .collect();
+    let jobs: Vec<Job> = sets
+        .iter()
+        .flat_map(|s| [("f111", &s[..], 1), ("f111", &s[..], 16)])
+        .collect();
+    prefetch(&jobs);
+    let mut c = Claims::new();
+    let mut text = Vec::new();
+    for s in schemes {
+        let errs: Vec<(f64, f64)> = alphas
+            .iter()
+            .map(|&a| {
+                let sets = [("flight.aoa_deg", a), ("aero.node_load", s)];
+                let (lo, hi) = (summary("f111", &sets, 1), summary("f111", &sets, 16));
+                assert!(lo.line_sail, "{s} at {a} deg sails");
+                (pct(ls(&lo), ls(&hi)).abs(), pct(cs(&lo), cs(&hi)).abs())
+            })
+            .collect();
+        let (min, max) = errs
+            .iter()
+            .fold((f64::MAX, 0.0f64), |(a, b), e| (a.min(e.0), b.max(e.0)));
+        let fmt = |x: f64| {
+            if s == "paper" {
+                format!("{x:.0}")
+            } else {
+                format!("{x:.1}")
+            }
+        };
+        text.push(format!("{} to {} %", fmt(min), fmt(max)));
+        if s == "centred" {
+            let worst_cs = errs.iter().map(|e| e.1).fold(0.0, f64::max);
+            assert!(worst_cs < 1.5, "centred canopy stretch {worst_cs} %");
+        }
+    }
+    c.says(format!(
+        "{} in line stretch at 10, 20 and 35 deg (`segment`: {}, `paper`: {}), within 1.5 % in canopy stretch everywhere",
+        text[0], text[1], text[2]
+    ));
+    c.check();
+}
+
+#[test]
+fn the_summary_pictures_fit_and_guard_figures() {
+    let f = summary("f111", NONE, 1);
+    let p = summary("f111_paper", NONE, 1);
+    let x4 = summary("f111_pilot_x4", NONE, 1);
+    let mut c = Claims::new();
+    c.says(format!(
+        "{:.3} s against {:.3} s on `f111`",
+        f.lines_taut_s.unwrap(),
+        ls(&f)
+    ));
+    c.says(format!(
+        "s_L / 30, the paper's segment, {:.2} ft for F-111",
+        f.line_sail_threshold_ft
+    ));
+    c.says(format!(
+        "at line stretch, {:.3} s (`linesail render f111 --time 0.15 --time {:.3}`): the lines hook back over the bag and lie {:.1} ft beyond it when the skirt leaves.",
+        ls(&f), ls(&f), os(&f)
+    ));
+    c.says(format!("line stretch at {:.3} s.", ls(&p)));
+    c.says(format!(
+        "the chain stays close to the chord to line stretch at {:.3} s.",
+        ls(&x4)
+    ));
+    // The paper's fit reproduced: its windows and its run count.
+    let start = "[[0,9],[0.8,8.5],[1,7],[1.2,5],[1.4,4.5],[2,4]]";
+    let spec = FitSpec {
+        lo: 0.4,
+        hi: 0.7,
+        target: Target {
+            value: 0.33,
+            band: 0.02,
+        },
+        grid: 61,
+        rounds: 6,
+    };
+    let base = with_overrides(
+        &case::builtin("f111_paper").unwrap(),
+        [("pilot.cds_ft2_vs_mach", start)],
+    )
+    .unwrap();
+    let r = fit(&spec, |xs| {
+        xs.par_iter()
+            .map(|x| {
+                let c =
+                    with_overrides(&base, [("pilot.cds_scale", x.to_string().as_str())]).unwrap();
+                run(&c).unwrap().summary.line_stretch_s
+            })
+            .collect()
+    });
+    let windows: Vec<String> = r
+        .ranges
+        .iter()
+        .map(|(a, b)| format!("{a:.4}-{b:.4}"))
+        .collect();
+    assert_eq!(windows.len(), 4, "{windows:?}");
+    c.says(format!(
+        "finds four windows, {}, {}, {} and {} ({} runs",
+        windows[0],
+        windows[1],
+        windows[2],
+        windows[3],
+        r.points.len()
+    ));
+    c.says("The cases keep 0.53, the middle of that set.");
+    assert!(
+        r.ranges.iter().any(|&(a, b)| a <= 0.53 && 0.53 <= b) || {
+            let (lo, hi) = (r.ranges[0].0, r.ranges[3].1);
+            (0.53 - 0.5 * (lo + hi)).abs() < 0.01
+        }
+    );
+    // The runaway guard: its F-111 bound, and the fastest healthy built-in run at 1x..16x.
+    c.says(format!(
+        "For F-111 that bound is {:.0} ft/s.",
+        f.runaway_bound_ft_s
+    ));
+    let mut jobs = Vec::new();
+    for b in case::BUILTIN {
+        for k in [1, 2, 4, 8, 16] {
+            jobs.push((b.name, NONE, k));
+        }
+    }
+    prefetch(&jobs);
+    let (fastest, which, at) = jobs
+        .iter()
+        .map(|&(n, s, k)| (summary(n, s, k).max_relative_speed_ft_s, n, k))
+        .fold((0.0, "", 0), |a, b| if b.0 > a.0 { b } else { a });
+    let x4_16 = summary(which, NONE, at);
+    let sum = x4_16.runaway_bound_ft_s / 2.0;
+    c.says(format!(
+        "the largest relative speed of any built-in case at 1x to 16x nodes is {fastest:.0} ft/s (`{which}` at {at}x), {:.2} of the sum and {:.0} % of the bound",
+        fastest / sum,
+        fastest / x4_16.runaway_bound_ft_s * 100.0
+    ));
+    c.check();
+}
+
+#[test]
+fn hourglass_damping_and_implicit_tension_figures() {
+    let f16 = summary("f111", NONE, 8);
+    let hg = summary("f111", &[("lines.hourglass_damping", "0.1")], 8);
+    let mut c = Claims::new();
+    c.says(format!(
+        "a tenth of critical at 8x delays the F-111 line stretch by {:.0} % and shrinks the loop from {:.1} to {:.1} ft",
+        pct(ls(&hg), ls(&f16)),
+        os(&f16),
+        os(&hg)
+    ));
+    let p = summary("f111_paper", NONE, 1);
+    let imp = summary(
+        "f111_paper",
+        &[("solver.integrator", "implicit_tension")],
+        1,
+    );
+    c.says(format!(
+        "(F-111 line stretch {:.4} s against {:.4} s, canopy stretch {:.4} s against {:.4} s)",
+        ls(&imp),
+        ls(&p),
+        cs(&imp),
+        cs(&p)
+    ));
+    let imp1 = summary(
+        "f111_paper",
+        &[
+            ("solver.integrator", "implicit_tension"),
+            ("solver.courant", "1"),
+        ],
+        1,
+    );
+    c.says(format!(
+        "canopy stretch moves by {:.0} % ({:.4} s) and the sail is gone (largest overshoot {:.2} ft, under one segment)",
+        pct(cs(&imp1), cs(&p)),
+        cs(&imp1),
+        os(&imp1)
+    ));
+    assert!(!imp1.line_sail && os(&imp1) < imp1.line_segment_ft);
+    c.says(format!(
+        "| F-111 run with `implicit_tension` at courant 1 (paper's case, {} steps) |",
+        thousands(imp1.steps)
+    ));
+    let g = summary("ground", NONE, 1);
+    let gi = |courant: &'static str| {
+        summary(
+            "ground",
+            &[
+                ("solver.integrator", "implicit_tension"),
+                ("solver.courant", courant),
+            ],
+            1,
+        )
+    };
+    c.says(format!(
+        "The ground test's canopy stretch moves by {:.1} % at courant 1 and by {:.0} % at courant 4.",
+        pct(cs(&gi("1")), cs(&g)).abs(),
+        pct(cs(&gi("4")), cs(&g)).abs()
+    ));
+    // The step counts the speed table quotes.
+    let f = summary("f111", NONE, 1);
+    c.says(format!(
+        "start to canopy stretch ({} steps, 30 + 20 nodes)",
+        thousands(f.steps)
+    ));
+    c.says(format!(
+        "| `f111_paper` run, the paper's model ({} steps) |",
+        thousands(p.steps)
+    ));
+    c.says(format!(
+        "| ground test run ({} steps) |",
+        thousands(g.steps)
+    ));
+    c.check();
+}
+
+/// 14819 as "14 819".
+fn thousands(n: u64) -> String {
+    let s = n.to_string();
+    let mut out = String::new();
+    for (i, ch) in s.chars().enumerate() {
+        if i > 0 && (s.len() - i) % 3 == 0 {
+            out.push(' ');
+        }
+        out.push(ch);
+    }
+    out
+}
