@@ -155,7 +155,7 @@ fn ties_hold_a_node_until_the_tension_beats_them() {
             .map(|r| r.1)
             .fold(f64::INFINITY, f64::min);
         // The paying-out segment's first taut step jerks far past any practical tie (the
-        // least is 23 856 lb here): why the ties' strength hardly matters (the paper's
+        // least is 23 855.9 lb here): why the ties' strength hardly matters (the paper's
         // finding, and tests/sensitivity.rs's one insensitive constant).
         assert!(least > 10.0 * tie, "a tied node left at {least} lb");
         for &(node, tension, t) in &books.releases {

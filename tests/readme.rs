@@ -544,6 +544,19 @@ fn the_summary_pictures_fit_and_guard_figures() {
             (0.53 - 0.5 * (lo + hi)).abs() < 0.01
         }
     );
+    // The ties: the least tension at which a tied node leaves the bag.
+    let least = f
+        .events
+        .iter()
+        .filter_map(|e| match e.kind {
+            linesail::sim::EventKind::TieBreak { .. } => Some(e.tension_lb),
+            _ => None,
+        })
+        .fold(f64::INFINITY, f64::min);
+    c.says(format!(
+        "every tied node leaves at {} lb or more",
+        thousands(least.floor() as u64)
+    ));
     // The runaway guard: its F-111 bound, and the fastest healthy built-in run at 1x..16x.
     c.says(format!(
         "For F-111 that bound is {:.0} ft/s.",

@@ -104,7 +104,8 @@ fn a_one_percent_change_of_any_f111_constant_moves_the_guarded_figures() {
     let (physical, zeros): (Vec<_>, Vec<_>) = physical
         .into_iter()
         .partition(|(p, _)| value_at(&json, p).as_f64() != Some(0.0));
-    assert!(physical.len() >= 25, "{physical:?}");
+    // 26: the README says so.
+    assert_eq!(physical.len(), 26, "{physical:?}");
     assert!(skipped.len() >= 8, "{skipped:?}");
     assert_eq!(
         zeros.iter().map(|z| z.0.as_str()).collect::<Vec<_>>(),
