@@ -221,3 +221,39 @@ fn the_pilot_x4_cases_differ_from_theirs_only_in_the_pilot() {
         assert_eq!(a, b, "{x4} differs from {base} in more than the pilot");
     }
 }
+
+#[test]
+fn the_reynolds_factor_on_a_strip_comes_from_the_crossflow_speed_and_the_bag_diameter() {
+    // F-111 lines with the Reynolds factor on: a crossflow speed chosen so that
+    // Re_n = rho |v_n| d_bag / mu is 2.5e5 exactly (c_d 0.6, factor 0.5) at crossflow Mach
+    // 0.03, below the 0.3..0.5 blend; a large tangential speed must not enter Re_n.
+    use linesail::case::{builtin, with_overrides};
+    let c = with_overrides(
+        &builtin("f111").unwrap(),
+        [("aero.reynolds_factor", "true")],
+    )
+    .unwrap();
+    let m = linesail::model::Model::new(&c).unwrap();
+    let air = at_altitude_ft(5000.0);
+    let vn = 2.5e5 * air.mu_slug_ft_s / (air.rho_slug_ft3 * 1.25);
+    assert!(vn / air.a_ft_s < 0.3, "crossflow Mach {}", vn / air.a_ft_s);
+    let t = glam::DVec2::new(-1.0, -0.2).normalize();
+    let v = -900.0 * t + vn * t.perp();
+    let s0 = 50.0 / 30.0;
+    // C_N at low Mach: 1.20 x 2.0 / 1.20 = 2.0, times the factor 0.5.
+    let normal = 48.0
+        * twist_factor(48)
+        * (49.0 / 96.0)
+        * 0.5
+        * air.rho_slug_ft3
+        * (0.0625 * s0)
+        * (2.0 * 0.5)
+        * vn
+        * vn;
+    let f = m.strip_force(&m.line, v, t, s0);
+    close(f.dot(t.perp()), -normal, 1e-9 * normal);
+    // Off, the same strip carries twice that.
+    let plain = linesail::model::Model::new(&builtin("f111").unwrap()).unwrap();
+    let g = plain.strip_force(&plain.line, v, t, s0);
+    close(g.dot(t.perp()), -2.0 * normal, 1e-9 * normal);
+}

@@ -179,6 +179,29 @@ fn linesail_beside_the_paper() {
     assert!(tied
         .iter()
         .all(|s| s.line_sail && figures(s) == figures(&f)));
+    // What the table says, in words.
+    c.says(format!(
+        "(line stretch fitted to {:.3} s, canopy stretch {:.3} s, mild sail). Refined, the same model moves to line stretch {:.3} s, canopy stretch {:.3} s and a {:.0} ft loop, and its x4 pilot case then sails too ({:.1} ft past the bag) with line stretch only {:.0} % shorter",
+        ls(&p), cs(&p), ls(&p32), cs(&p32), os(&p32), os(&px4_32), shorter(&p32, &px4_32)
+    ));
+    let span = |a: f64, b: f64| format!("{:.2} to {:.2}", a.min(b), a.max(b));
+    c.says(format!(
+        "line stretch {} s against 0.33 s measured, canopy stretch {:.2} s against 0.41 s. It predicts a severe loop past the bag, like the film, but largest at {} s rather than around 0.30 s, and a pilot x4 that shortens line stretch by {:.0} to {:.0} %, not 40 %.",
+        span(ls(&f), ls(&f16)),
+        cs(&f),
+        span(f.max_overshoot_t_s.unwrap(), f16.max_overshoot_t_s.unwrap()),
+        shorter(&f16, &x4_16).min(shorter(&f, &x4)),
+        shorter(&f16, &x4_16).max(shorter(&f, &x4)),
+    ));
+    assert!((cs(&f) - cs(&f16)).abs() < 0.005);
+    c.says(format!(
+        "resolved model does not reproduce the F-111 test (line stretch {:.2} s against 0.33 s measured)",
+        ls(&f)
+    ));
+    c.says(format!(
+        "the look of the paper's Fig. 11: the lines hook up to {:.1} ft past the bag (at {:.2} s), line stretch at {:.3} s.",
+        os(&p), p.max_overshoot_t_s.unwrap(), ls(&p)
+    ));
     c.says("| practical tie strengths | cannot remove the sail | cannot | 0 to 2000 lb ties all sail, identically |");
     // The ground test.
     let (g, g16) = (summary("ground", NONE, 1), summary("ground", NONE, 16));
@@ -641,6 +664,19 @@ fn hourglass_damping_and_implicit_tension_figures() {
         "The ground test's canopy stretch moves by {:.1} % at courant 1 and by {:.0} % at courant 4.",
         pct(cs(&gi("1")), cs(&g)).abs(),
         pct(cs(&gi("4")), cs(&g)).abs()
+    ));
+    // The step and its stability limits.
+    let m = linesail::model::Model::new(&case::builtin("f111_paper").unwrap()).unwrap();
+    let wave = m.line.elastic.transit_s();
+    use linesail::case::Integrator;
+    c.says(format!(
+        "{} ft/s over a {:.2} ft segment is a transit of {:.1e} s, so dt at courant 0.25 is {:.1e} s. The explicit schemes are stable only to courant {:.2} (symplectic) or {:.2} (Euler at B0 = 0.425).",
+        thousands((m.line_segment_ft() / wave / 1000.0).round() as u64 * 1000),
+        m.line_segment_ft(),
+        wave,
+        m.dt_s,
+        Integrator::Symplectic.courant_limit(0.425).unwrap(),
+        Integrator::Euler.courant_limit(0.425).unwrap(),
     ));
     // The step counts the speed table quotes.
     let f = summary("f111", NONE, 1);
