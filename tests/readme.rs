@@ -561,6 +561,18 @@ fn the_summary_pictures_fit_and_guard_figures() {
         r.points.len()
     ));
     c.says("The cases keep 0.53, the middle of that set.");
+    // Across the windows the line-stretch time sits on one of two branches.
+    let (lo, hi) = (r.ranges[0].0, r.ranges[3].1);
+    let inside: Vec<f64> = r
+        .points
+        .iter()
+        .filter(|p| lo <= p.0 && p.0 <= hi)
+        .filter_map(|p| p.1)
+        .collect();
+    let near = |v: f64| inside.iter().filter(|&&x| (x - v).abs() < 0.012).count();
+    assert_eq!(near(0.28) + near(0.315), inside.len(), "{inside:?}");
+    assert!(near(0.28) > 0 && near(0.315) > 0);
+    c.says("jumps between two branches (about 0.28 s and 0.315 s)");
     assert!(
         r.ranges.iter().any(|&(a, b)| a <= 0.53 && 0.53 <= b) || {
             let (lo, hi) = (r.ranges[0].0, r.ranges[3].1);
@@ -665,6 +677,22 @@ fn hourglass_damping_and_implicit_tension_figures() {
         pct(cs(&gi("1")), cs(&g)).abs(),
         pct(cs(&gi("4")), cs(&g)).abs()
     ));
+    // Bending stiffness at 4x nodes: EI 1000 lb ft^2 runs, 3000 runs away.
+    let stiff = |ei: &str| {
+        let c = with_overrides(
+            &refined(&case::builtin("f111").unwrap(), 4).unwrap(),
+            [("lines.bending_stiffness_lb_ft2", ei)],
+        )
+        .unwrap();
+        run(&c).map(|o| o.summary)
+    };
+    assert!(stiff("1000").is_ok());
+    assert!(matches!(
+        stiff("3000"),
+        Err(linesail::Error::Sim(linesail::SimError::Runaway { .. }))
+    ));
+    c.says("Bending stiffness of 3000 lb ft^2 at 4x nodes runs away and is stopped");
+    c.says("joint form EI up to 1000 does not run away");
     // The step and its stability limits.
     let m = linesail::model::Model::new(&case::builtin("f111_paper").unwrap()).unwrap();
     let wave = m.line.elastic.transit_s();
