@@ -1,0 +1,156 @@
+//! The toolbar and the left panel: the case picker, the file buttons, overlay, baseline and
+//! plots switches; the sliders, the node-load picker, the summary with its resolution check,
+//! and the field editor.
+
+use super::dialogs::FileAction;
+use super::{editor, set_slider, slider_value, summary, LinesailApp, Status, SLIDERS};
+use crate::case::{self, NodeLoad};
+use eframe::egui::{self, Ui};
+
+impl LinesailApp {
+    pub(super) fn toolbar(&mut self, ui: &mut Ui) {
+        ui.horizontal_wrapped(|ui| {
+            let mut pick = None;
+            egui::ComboBox::from_label("built-in cases")
+                .selected_text(format!("case: {}", self.source))
+                .show_ui(ui, |ui| {
+                    for b in case::BUILTIN {
+                        if ui
+                            .selectable_label(self.source == b.name, b.name)
+                            .on_hover_text(b.title)
+                            .clicked()
+                        {
+                            pick = Some(b.name);
+                        }
+                    }
+                });
+            if let Some(name) = pick {
+                match case::builtin(name) {
+                    Ok(c) => self.load(c, name.to_string()),
+                    Err(e) => {
+                        self.status = Some(Status {
+                            text: e.to_string(),
+                            error: true,
+                        })
+                    }
+                }
+            }
+            for action in [
+                FileAction::OpenCase,
+                FileAction::SaveCase,
+                FileAction::ExportPng,
+                FileAction::ExportCsv,
+            ] {
+                if ui.button(format!("{}...", action.title())).clicked() {
+                    self.begin(action, ui.ctx());
+                }
+            }
+            if ui
+                .button("Reset")
+                .on_hover_text("Back to the case as loaded")
+                .clicked()
+            {
+                let c = self.original.clone();
+                self.set_case(c);
+            }
+            ui.separator();
+            ui.checkbox(&mut self.settings.overlay, "Overlay")
+                .on_hover_text("Instants every 0.05 s up to now (Fig. 11)");
+            if ui
+                .button("Pin baseline")
+                .on_hover_text("Keep this run, faded, under the next ones")
+                .clicked()
+            {
+                self.baseline = self.live.outcome.clone();
+            }
+            if self.baseline.is_some() && ui.button("Clear baseline").clicked() {
+                self.baseline = None;
+            }
+            ui.checkbox(&mut self.settings.show_plots, "Plots");
+            ui.separator();
+            ui.weak(&self.adapter)
+                .on_hover_text("The graphics backend drawing this window");
+        });
+        if let Some(s) = &self.status {
+            let color = if s.error {
+                ui.visuals().error_fg_color
+            } else {
+                ui.visuals().text_color()
+            };
+            ui.colored_label(color, &s.text);
+        }
+    }
+
+    pub(super) fn controls(&mut self, ui: &mut Ui) {
+        ui.heading("Case");
+        ui.label(&self.case.name);
+        let mut edited = self.case.clone();
+        let mut changed = false;
+        for (path, label, lo, hi, suffix) in SLIDERS {
+            let mut v = slider_value(&edited, path);
+            let mut s = egui::Slider::new(&mut v, lo..=hi)
+                .text(label)
+                .suffix(suffix);
+            if path == "pilot.cds_scale" {
+                s = s.logarithmic(true);
+            }
+            if ui.add(s).on_hover_text(path).changed() {
+                set_slider(&mut edited, path, v);
+                changed = true;
+            }
+        }
+        let scheme = edited.aero.node_load;
+        egui::ComboBox::from_label("node load")
+            .selected_text(scheme.name())
+            .show_ui(ui, |ui| {
+                for option in NodeLoad::ALL {
+                    ui.selectable_value(&mut edited.aero.node_load, option, option.name());
+                }
+            })
+            .response
+            .on_hover_text(
+                "aero.node_load: how the lines' aerodynamic load is lumped onto nodes. \
+                 centred and segment converge with node count; paper is the paper's own scheme",
+            );
+        changed |= edited.aero.node_load != scheme;
+        if changed {
+            match case::validate(&edited) {
+                Ok(()) => self.set_case(edited),
+                Err(e) => {
+                    self.status = Some(Status {
+                        text: e.to_string(),
+                        error: true,
+                    })
+                }
+            }
+        }
+        ui.separator();
+        ui.heading("Summary");
+        let run_text = if self.live.running() {
+            format!("running... {:.0} %", self.live.fraction * 100.0)
+        } else if let (Some(d), Some(shown)) = (self.live.elapsed, self.shown_after) {
+            format!(
+                "run took {:.1} ms; shown {:.1} ms after the change",
+                d.as_secs_f64() * 1000.0,
+                shown.as_secs_f64() * 1000.0
+            )
+        } else {
+            "run failed".into()
+        };
+        ui.label(run_text);
+        summary::show(
+            ui,
+            self.live.outcome.as_ref().map(|o| &o.summary),
+            self.live.check.as_ref(),
+            self.baseline.as_ref().map(|o| &o.summary),
+        );
+        ui.separator();
+        egui::CollapsingHeader::new("All case fields")
+            .default_open(self.settings.show_editor)
+            .show(ui, |ui| {
+                if let Some(c) = editor::show(ui, &self.case, &mut self.editor) {
+                    self.set_case(c);
+                }
+            });
+    }
+}
