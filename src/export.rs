@@ -18,14 +18,15 @@ fn num(w: &mut impl Write, v: Option<f64>) -> io::Result<()> {
     }
 }
 
-/// Writes one row per sample: time, separation, riser tension, sail measures, the lines'
+/// Writes one row per sample: time, separation, riser tension (raw, and through the case's
+/// telemetry filter: blank when it has none), sail measures, the lines'
 /// shape (tortuosity, zigzag, slack fraction), deployed
 /// count, forebody, bag and every chain node's position (blank until deployed), ft.
 pub fn write_csv(w: &mut impl Write, out: &Outcome) -> io::Result<()> {
     let nodes = out.summary.line_nodes + out.summary.canopy_nodes;
     write!(
         w,
-        "t_s,separation_ft,separation_speed_ft_s,riser_tension_lb,bow,overshoot_ft,tortuosity,zigzag_rms_deg,zigzag_max_deg,slack_fraction,deployed,forebody_x_ft,forebody_y_ft,bag_x_ft,bag_y_ft"
+        "t_s,separation_ft,separation_speed_ft_s,riser_tension_lb,riser_tension_filtered_lb,bow,overshoot_ft,tortuosity,zigzag_rms_deg,zigzag_max_deg,slack_fraction,deployed,forebody_x_ft,forebody_y_ft,bag_x_ft,bag_y_ft"
     )?;
     for j in 1..=nodes {
         write!(w, ",n{j}_x_ft,n{j}_y_ft")?;
@@ -44,6 +45,7 @@ fn write_rows(w: &mut impl Write, tl: &Timeline, nodes: usize) -> io::Result<()>
             s.separation_speed_ft_s,
             s.riser_tension_lb()
         )?;
+        num(w, s.riser_tension_filtered_lb)?;
         num(w, s.bow)?;
         num(w, s.overshoot_ft)?;
         num(w, s.shape.map(|x| x.tortuosity))?;

@@ -32,6 +32,7 @@ pub mod files;
 pub mod model;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod render;
+pub mod signal;
 pub mod sim;
 pub mod study;
 pub mod table;

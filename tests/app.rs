@@ -118,11 +118,13 @@ fn scrubbing_changes_the_frame_shown() {
     h.remove_cursor();
     h.step();
     // The picture, compared with a snapshot rendered here, with the numbers that are not
-    // the view's masked: the summary table (from its header to its last row) and the
-    // run-time label, across the left panel.
+    // the view's masked: the summary (from its table's header to the line under it) and
+    // the run-time label, across the left panel.
     let panel_right = h.get_by_label("figure").rect().left() + 320.0;
     let first = h.get_by_label("figure").rect();
-    let last = h.get_by_label("line sail").rect();
+    let last = h
+        .get_by_label_contains("snatch loads: the largest riser tension")
+        .rect();
     h.mask(egui::Rect::from_min_max(
         egui::pos2(0.0, first.top() - 2.0),
         egui::pos2(panel_right, last.bottom() + 2.0),
@@ -723,4 +725,65 @@ fn the_node_load_picker_reruns_with_the_paper_s_scheme_and_the_check_flags_it() 
     settle(&mut h);
     let shown = &h.state().live().outcome.as_ref().unwrap().case;
     assert_eq!(shown.aero.node_load, linesail::case::NodeLoad::Centred);
+}
+
+#[test]
+fn the_loads_show_in_the_summary_the_riser_plot_and_along_the_chain() {
+    let mut h = harness();
+    let s = h.state().live().outcome.as_ref().unwrap().summary.clone();
+    // The snatch loads and the smallest margin, raw, in the summary.
+    let ls = s.loads.raw.line_stretch_snatch.unwrap().lb;
+    let row = h.get_by_label("snatch at l.s., lb").rect();
+    assert!(h
+        .query_all_by_label(&format!("{ls:.0}"))
+        .any(|n| (n.rect().center().y - row.center().y).abs() < 4.0));
+    let m = s.loads.raw.smallest_margin.unwrap();
+    assert!(h
+        .query_by_label_contains(&format!(
+            "smallest margin {:+.2} at segment {}",
+            m.margin, m.segment
+        ))
+        .is_some());
+    assert!(h.query_by_label("snatch at l.s., filtered, lb").is_none());
+    // The tension along the chain: drawn with the strength (48 x 4000 lb on the lines).
+    let chain = egui_plot::PlotMemory::load(&h.ctx, linesail::app::plots::plot_id("chain"))
+        .expect("the chain plot was drawn");
+    assert!(chain.bounds().max()[1] >= 192_000.0, "{:?}", chain.bounds());
+    assert!(h.query_by_label_contains("largest so far").is_some());
+    // Turn the telemetry filter on in the field editor: loads, filter, Hz.
+    h.get_by_label("All case fields").click();
+    h.step();
+    h.get_by_label("loads").click();
+    h.step();
+    h.step();
+    let field = h.get_by_label("filter, Hz");
+    field.focus();
+    h.step();
+    h.key_press_modifiers(Modifiers::COMMAND, Key::A);
+    h.get_by_label("filter, Hz").type_text("500");
+    h.step();
+    h.key_press(Key::Enter);
+    h.step();
+    assert_eq!(h.state().case().loads.filter_hz, Some(500.0));
+    settle(&mut h);
+    let f = h.state().live().outcome.as_ref().unwrap().summary.clone();
+    let filtered = f.loads.filtered.as_ref().unwrap();
+    let row = h.get_by_label("snatch at l.s., filtered, lb").rect();
+    let want = format!("{:.0}", filtered.line_stretch_snatch.unwrap().lb);
+    assert!(
+        h.query_all_by_label(&want)
+            .any(|n| (n.rect().center().y - row.center().y).abs() < 4.0),
+        "no {want} in the filtered row"
+    );
+    // The riser plot shows the filtered reading when asked.
+    assert!(h
+        .query_by_label_contains("riser tension, filtered")
+        .is_none());
+    h.get_by_label(linesail::app::plots::FILTERED_LABEL).click();
+    h.step();
+    h.step();
+    assert!(h
+        .query_by_label_contains("riser tension, filtered")
+        .is_some());
+    assert!(h.query_by_label("riser tension, lb").is_none());
 }

@@ -569,7 +569,8 @@ fn the_summary_pictures_fit_and_guard_figures() {
         .filter(|p| lo <= p.0 && p.0 <= hi)
         .filter_map(|p| p.1)
         .collect();
-    let near = |v: f64| inside.iter().filter(|&&x| (x - v).abs() < 0.012).count();
+    // Each within 0.015 s of one branch, so the two never meet (0.295 to 0.300 s is empty).
+    let near = |v: f64| inside.iter().filter(|&&x| (x - v).abs() < 0.015).count();
     assert_eq!(near(0.28) + near(0.315), inside.len(), "{inside:?}");
     assert!(near(0.28) > 0 && near(0.315) > 0);
     c.says("jumps between two branches (about 0.28 s and 0.315 s)");

@@ -27,6 +27,16 @@ fn current() -> Map<String, Value> {
         let s = run(&case::builtin(b.name).unwrap()).unwrap().summary;
         all.insert(b.name.into(), Value::Object(figures(&s)));
     }
+    // The loads through the telemetry filter (off in every built-in case).
+    let filtered = case::with_overrides(
+        &case::builtin("f111").unwrap(),
+        [("loads.filter_hz", "1000")],
+    )
+    .unwrap();
+    all.insert(
+        "f111 filtered at 1 kHz".into(),
+        Value::Object(figures(&run(&filtered).unwrap().summary)),
+    );
     for level in study::refinement_levels(&case::builtin("f111").unwrap(), 4).unwrap() {
         let s = run(&level.variant.case).unwrap().summary;
         all.insert(
@@ -74,8 +84,19 @@ fn every_builtin_figure_is_where_it_was_recorded() {
             }
         }
     }
-    for run_name in now.keys().filter(|k| !recorded.contains_key(*k)) {
-        rows.push(format!("{run_name:<22} (not recorded)"));
+    for (run_name, got) in &now {
+        match recorded.get(run_name) {
+            None => rows.push(format!("{run_name:<22} (not recorded)")),
+            Some(want) => {
+                for key in got.as_object().unwrap().keys() {
+                    if want.get(key).is_none() {
+                        rows.push(format!(
+                            "{run_name:<22} {key:<34} (a new figure, not recorded)"
+                        ));
+                    }
+                }
+            }
+        }
     }
     assert!(
         rows.is_empty(),

@@ -19,7 +19,7 @@ const OPTIONS: [(&str, &[&str]); 4] = [
 
 /// Field name to (name, unit) for display: `weight_lb` is "weight" in lb.
 pub fn unit_label(key: &str) -> (String, &'static str) {
-    const SUFFIXES: [(&str, &str); 11] = [
+    const SUFFIXES: [(&str, &str); 12] = [
         ("_lb_per_ft", "lb/ft"),
         ("_lb_ft2", "lb ft^2"),
         ("_ft2_vs_mach", "(Mach, ft^2)"),
@@ -28,6 +28,7 @@ pub fn unit_label(key: &str) -> (String, &'static str) {
         ("_ft", "ft"),
         ("_lb", "lb"),
         ("_deg", "deg"),
+        ("_hz", "Hz"),
         ("_s", "s"),
         ("_vs_mach", "(Mach, -)"),
         ("_vs_reynolds", "(Re, -)"),
@@ -206,6 +207,7 @@ mod tests {
             ("bending stiffness".into(), "lb ft^2")
         );
         assert_eq!(unit_label("aoa_deg"), ("aoa".into(), "deg"));
+        assert_eq!(unit_label("filter_hz"), ("filter".into(), "Hz"));
         assert_eq!(unit_label("count"), ("count".into(), ""));
     }
 }

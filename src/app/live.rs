@@ -64,8 +64,11 @@ impl LiveRun {
                 outcome,
                 elapsed,
             } if generation == self.generation => {
-                // Every sample and event has already streamed in with the progress reports.
+                // Every sample and event has already streamed in with the progress reports;
+                // the finished timeline adds what needs the whole record (the filtered riser
+                // tension).
                 debug_assert_eq!(self.timeline.samples.len(), outcome.timeline.samples.len());
+                self.timeline = outcome.timeline.clone();
                 self.outcome = Some(*outcome);
                 self.elapsed = Some(elapsed);
                 self.fraction = 1.0;

@@ -355,7 +355,15 @@ impl eframe::App for LinesailApp {
                 .default_size(420.0)
                 .show(ui, |ui| {
                     let base = self.baseline.as_ref().map(|b| &b.timeline);
-                    if let Some(t) = plots::show(ui, &self.live.timeline, base, self.time.t_s) {
+                    let case = self.live.outcome.as_ref().map_or(&self.case, |o| &o.case);
+                    if let Some(t) = plots::show(
+                        ui,
+                        &self.live.timeline,
+                        base,
+                        self.time.t_s,
+                        case,
+                        &mut self.settings.riser_filtered,
+                    ) {
                         self.command(TimeCommand::SetTime(t));
                     }
                 });

@@ -1,7 +1,10 @@
 //! Time histories under the view (egui_plot), sharing the timeline's cursor: separation
-//! distance and speed, riser tension, bow and overshoot. Events are marked, the measured
-//! line-stretch and canopy-stretch times are bands, and a click sets the time.
+//! distance and speed, riser tension (raw or through the case's telemetry filter), bow and
+//! overshoot. Events are marked, the measured line-stretch and canopy-stretch times are
+//! bands, and a click sets the time. Below them, the tension along the chain at the time
+//! shown, with its running envelope and the strength.
 
+use crate::case::Case;
 use crate::sim::{EventKind, Sample, Timeline};
 use eframe::egui::{self, Color32, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints, Span, VLine};
@@ -14,7 +17,7 @@ pub const MEASURED: [(f64, f64); 2] = [(0.33, 0.02), (0.41, 0.02)];
 
 type Series = (&'static str, fn(&Sample) -> Option<f64>);
 
-const PLOTS: [(&str, &str, &[Series]); 4] = [
+const PLOTS: [(&str, &str, &[Series]); 5] = [
     (
         "separation",
         "separation distance, ft",
@@ -29,6 +32,13 @@ const PLOTS: [(&str, &str, &[Series]); 4] = [
         "riser",
         "riser tension, lb",
         &[("riser tension, lb", |s| Some(s.riser_tension_lb()))],
+    ),
+    (
+        "riser filtered",
+        "riser tension, lb",
+        &[("riser tension, filtered, lb", |s| {
+            s.riser_tension_filtered_lb
+        })],
     ),
     (
         "sail",
@@ -53,17 +63,45 @@ fn points(tl: &Timeline, get: fn(&Sample) -> Option<f64>) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// Draws the plots; returns a time the user clicked, s.
+/// The label of the riser plot's raw/filtered choice.
+pub const FILTERED_LABEL: &str = "filtered";
+
+/// Draws the plots; returns a time the user clicked, s. `filtered` picks the riser plot's
+/// reading (the filtered one exists when `case` has a telemetry filter).
 pub fn show(
     ui: &mut Ui,
     timeline: &Timeline,
     baseline: Option<&Timeline>,
     t_s: f64,
+    case: &Case,
+    filtered: &mut bool,
 ) -> Option<f64> {
     let mut clicked = None;
-    let height = ((ui.available_height() - 8.0) / PLOTS.len() as f32 - 6.0).max(60.0);
+    let has_filter = case.loads.filter_hz.is_some();
+    ui.horizontal(|ui| {
+        ui.label("riser tension:");
+        ui.radio_value(filtered, false, "raw");
+        ui.add_enabled_ui(has_filter, |ui| {
+            ui.radio_value(filtered, true, FILTERED_LABEL)
+                .on_disabled_hover_text("set loads.filter_hz (All case fields, loads)");
+        });
+        if let Some(hz) = case.loads.filter_hz {
+            ui.label(format!("(Butterworth, zero phase, {hz} Hz)"));
+        }
+    });
+    let show_filtered = *filtered && has_filter;
+    let plots: Vec<_> = PLOTS
+        .iter()
+        .filter(|p| match p.0 {
+            "riser" => !show_filtered,
+            "riser filtered" => show_filtered,
+            _ => true,
+        })
+        .collect();
+    // The time histories share the height with the chain plot below them.
+    let height = ((ui.available_height() - 30.0) / (plots.len() + 1) as f32 - 6.0).max(60.0);
     let group = egui::Id::unique("linesail plots");
-    for (id, title, series) in PLOTS {
+    for &&(id, title, series) in &plots {
         let r = Plot::new(id)
             .id(plot_id(id))
             .height(height)
@@ -117,5 +155,72 @@ pub fn show(
             }
         }
     }
+    chain_plot(ui, timeline, t_s, case, height);
     clicked
+}
+
+/// The tension of every segment against its distance from the forebody along the chain,
+/// at the sample shown: the tension now, its largest so far, and the strength.
+fn chain_plot(ui: &mut Ui, timeline: &Timeline, t_s: f64, case: &Case, height: f32) {
+    let n_l = case.lines.nodes as usize;
+    let m = n_l + case.canopy.nodes as usize;
+    let s0_l = case.lines.length_ft / case.lines.nodes as f64;
+    let s0_c = case.canopy.length_ft / case.canopy.nodes as f64;
+    // Segment j's midpoint along the unstretched chain, ft, and its strength, lb.
+    let at = |j: usize| {
+        if j < n_l {
+            (j as f64 + 0.5) * s0_l
+        } else {
+            case.lines.length_ft + (j - n_l) as f64 * s0_c + 0.5 * s0_c
+        }
+    };
+    let strength = |j: usize| {
+        if j < n_l {
+            case.lines.rated_strength_lb * f64::from(case.lines.count)
+        } else {
+            case.canopy.total_strength_lb
+        }
+    };
+    let shown = timeline.index_at(t_s);
+    let mut now = Vec::new();
+    let mut envelope = vec![0.0f64; m];
+    if let Some(i) = shown {
+        for s in &timeline.samples[..=i] {
+            for (e, &t) in envelope.iter_mut().zip(&s.tensions_lb) {
+                *e = e.max(t);
+            }
+        }
+        now = timeline.samples[i]
+            .tensions_lb
+            .iter()
+            .take(m)
+            .enumerate()
+            .map(|(j, &t)| [at(j), t])
+            .collect();
+    }
+    let reached = now.len();
+    let envelope: Vec<[f64; 2]> = (0..reached).map(|j| [at(j), envelope[j]]).collect();
+    let strength: Vec<[f64; 2]> = (0..m).map(|j| [at(j), strength(j)]).collect();
+    Plot::new("chain")
+        .id(plot_id("chain"))
+        .height(height)
+        .legend(Legend::default().position(egui_plot::Corner::LeftTop))
+        .x_axis_label("along the chain from the forebody, ft")
+        .y_axis_label("segment tension, lb")
+        .allow_scroll(false)
+        .show(ui, |p| {
+            p.line(
+                Line::new("strength", PlotPoints::from(strength))
+                    .color(Color32::from_rgb(200, 60, 40)),
+            );
+            p.line(
+                Line::new("largest so far", PlotPoints::from(envelope))
+                    .color(Color32::from_rgb(200, 100, 20)),
+            );
+            p.line(
+                Line::new("tension now", PlotPoints::from(now))
+                    .color(Color32::from_rgb(30, 70, 170))
+                    .width(1.5),
+            );
+        });
 }

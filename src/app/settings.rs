@@ -17,6 +17,8 @@ pub struct Settings {
     pub show_plots: bool,
     /// The "all fields" editor is open.
     pub show_editor: bool,
+    /// The riser-tension plot shows the filtered reading (when the case has a filter).
+    pub riser_filtered: bool,
     /// The last case, as RON, and where it came from.
     pub last_case_ron: Option<String>,
     /// Name of the last case's source (built-in name or file path).
@@ -31,6 +33,7 @@ impl Default for Settings {
             overlay_every_s: 0.05,
             show_plots: true,
             show_editor: false,
+            riser_filtered: false,
             last_case_ron: None,
             last_case_source: None,
         }

@@ -7,7 +7,7 @@ use eframe::egui::{self, Ui};
 /// One row: label, unit, reader.
 type Row = (&'static str, &'static str, fn(&Summary) -> Option<f64>);
 
-const ROWS: [Row; 8] = [
+const ROWS: [Row; 11] = [
     ("line stretch", "s", |s| s.line_stretch_s),
     ("lines taut", "s", |s| s.lines_taut_s),
     ("canopy stretch", "s", |s| s.canopy_stretch_s),
@@ -20,7 +20,69 @@ const ROWS: [Row; 8] = [
     ("bag speed at l.s.", "ft/s", |s| {
         s.bag_speed_at_line_stretch_ft_s
     }),
+    ("snatch at l.s.", "lb", |s| {
+        s.loads.raw.line_stretch_snatch.map(|p| p.lb)
+    }),
+    ("snatch at c.s.", "lb", |s| {
+        s.loads.raw.canopy_stretch_snatch.map(|p| p.lb)
+    }),
+    ("smallest margin", "-", |s| {
+        s.loads.raw.smallest_margin.map(|m| m.margin)
+    }),
 ];
+
+/// The same loads through the telemetry filter, shown when the case has one.
+const FILTERED_ROWS: [Row; 4] = [
+    ("peak riser, filtered", "lb", |s| {
+        s.loads.filtered.as_ref().map(|f| f.peak_riser.lb)
+    }),
+    ("snatch at l.s., filtered", "lb", |s| {
+        s.loads
+            .filtered
+            .as_ref()
+            .and_then(|f| f.line_stretch_snatch.map(|p| p.lb))
+    }),
+    ("snatch at c.s., filtered", "lb", |s| {
+        s.loads
+            .filtered
+            .as_ref()
+            .and_then(|f| f.canopy_stretch_snatch.map(|p| p.lb))
+    }),
+    ("smallest margin, filtered", "-", |s| {
+        s.loads
+            .filtered
+            .as_ref()
+            .and_then(|f| f.smallest_margin.map(|m| m.margin))
+    }),
+];
+
+/// Where the smallest margin is, in words.
+pub fn margin_text(s: &Summary) -> String {
+    let line = |set: &crate::sim::LoadSet, label: &str| {
+        set.smallest_margin.map(|m| {
+            format!(
+                "{label}smallest margin {:+.2} at segment {} ({}: {:.0} lb against {:.0} lb)",
+                m.margin,
+                m.segment,
+                if m.segment < s.line_nodes {
+                    "per line"
+                } else {
+                    "canopy"
+                },
+                m.load_per_member_lb,
+                m.strength_per_member_lb
+            )
+        })
+    };
+    let mut parts: Vec<String> = line(&s.loads.raw, "").into_iter().collect();
+    if let Some(f) = &s.loads.filtered {
+        parts.extend(line(
+            f,
+            &format!("filtered at {} Hz: ", s.loads.filter_hz.unwrap_or(0.0)),
+        ));
+    }
+    parts.join("\n")
+}
 
 fn fmt(v: Option<f64>, unit: &str) -> String {
     match v {
@@ -94,7 +156,12 @@ pub fn show(
                 ui.strong("change");
             }
             ui.end_row();
-            for (label, unit, get) in ROWS {
+            let filtered: &[Row] = if s.loads.filtered.is_some() {
+                &FILTERED_ROWS
+            } else {
+                &[]
+            };
+            for &(label, unit, get) in ROWS.iter().chain(filtered) {
                 ui.label(format!("{label}, {unit}"));
                 ui.monospace(fmt(get(s), unit));
                 match refined {
@@ -140,6 +207,14 @@ pub fn show(
             }
             ui.end_row();
         });
+    let margin = margin_text(s);
+    if !margin.is_empty() {
+        ui.label(margin);
+    }
+    ui.label(format!(
+        "snatch loads: the largest riser tension {:.1} ms after each event",
+        s.loads.snatch_window_s * 1000.0
+    ));
 }
 
 #[cfg(test)]

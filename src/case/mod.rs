@@ -45,6 +45,8 @@ pub struct Case {
     pub aero: Aero,
     /// Time stepping and recording.
     pub solver: Solver,
+    /// How loads are reported: the snatch windows and the telemetry filter.
+    pub loads: Loads,
 }
 
 impl Default for Case {
@@ -61,6 +63,7 @@ impl Default for Case {
             ties: Ties::default(),
             aero: Aero::default(),
             solver: Solver::default(),
+            loads: Loads::default(),
         }
     }
 }
@@ -491,4 +494,23 @@ impl Default for Solver {
             sample_interval_s: 0.001,
         }
     }
+}
+
+/// How loads are reported (MODEL.md section 7's tensions, read the way a test reads its load
+/// cells).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Loads {
+    /// Length of the window after line stretch and after canopy stretch in which the largest
+    /// riser tension is that event's snatch load, s. Default `None`: twice the wave transit
+    /// time of the whole chain, 2 (s_L / c_L + s_C / c_C) (19 ms for F-111), the time the
+    /// jerk of the event takes to reach the riser and come back from the far end. The run
+    /// goes on past canopy stretch for this long (loads only; the timeline ends at canopy
+    /// stretch).
+    pub snatch_window_s: Option<f64>,
+    /// Cut-off of the telemetry filter, Hz: a 2nd-order Butterworth low-pass run forward and
+    /// backward over each tension's step-by-step record, the combined response -3 dB at this
+    /// frequency. Default `None`: off, the loads are reported raw only. Must be under half
+    /// the step rate.
+    pub filter_hz: Option<f64>,
 }

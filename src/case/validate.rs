@@ -195,5 +195,13 @@ pub fn validate(c: &Case) -> Result<(), CaseError> {
         }
         _ => {}
     }
+
+    let l = &c.loads;
+    if let Some(w) = l.snatch_window_s {
+        positive("loads.snatch_window_s", w)?;
+    }
+    if let Some(hz) = l.filter_hz {
+        positive("loads.filter_hz", hz)?;
+    }
     Ok(())
 }

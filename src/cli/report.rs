@@ -1,6 +1,6 @@
 //! The readable and JSON forms of a run's summary.
 
-use linesail::sim::{End, EventKind, Summary};
+use linesail::sim::{End, EventKind, LoadSet, Peak, Summary};
 use linesail::Case;
 use serde::Serialize;
 use std::fmt::Write;
@@ -20,6 +20,10 @@ fn opt(v: Option<f64>, digits: usize, unit: &str) -> String {
     )
 }
 
+fn fmt_ms(s: f64) -> String {
+    format!("{:.1}", s * 1000.0)
+}
+
 /// The summary as an aligned table.
 pub fn summary_table(case: &Case, s: &Summary) -> String {
     let mut o = String::new();
@@ -36,7 +40,7 @@ pub fn summary_table(case: &Case, s: &Summary) -> String {
         case.aero.node_load.name()
     );
     let row = |o: &mut String, k: &str, v: String| {
-        let _ = writeln!(o, "  {k:<24} {v}");
+        let _ = writeln!(o, "  {k:<26} {v}");
     };
     row(
         &mut o,
@@ -119,6 +123,57 @@ pub fn summary_table(case: &Case, s: &Summary) -> String {
         }),
     );
     row(&mut o, "tie breaks", s.tie_breaks.to_string());
+    let l = &s.loads;
+    let _ = writeln!(
+        o,
+        "  loads ({} ms snatch windows{}):",
+        fmt_ms(l.snatch_window_s),
+        l.filter_hz
+            .map_or(String::new(), |hz| format!(", filtered at {hz} Hz"))
+    );
+    let sets: Vec<(&str, &LoadSet)> = std::iter::once(("raw", &l.raw))
+        .chain(l.filtered.as_ref().map(|f| ("filtered", f)))
+        .collect();
+    for (label, set) in sets {
+        let peak = |p: Option<Peak>| {
+            p.map_or("not reached".into(), |p| {
+                format!("{:.0} lb at {:.4} s", p.lb, p.t_s)
+            })
+        };
+        row(
+            &mut o,
+            &format!("{label}: peak riser"),
+            peak(Some(set.peak_riser)),
+        );
+        row(
+            &mut o,
+            &format!("{label}: snatch at l.s."),
+            peak(set.line_stretch_snatch),
+        );
+        row(
+            &mut o,
+            &format!("{label}: snatch at c.s."),
+            peak(set.canopy_stretch_snatch),
+        );
+        row(
+            &mut o,
+            &format!("{label}: smallest margin"),
+            set.smallest_margin.map_or("-".into(), |m| {
+                format!(
+                    "{:+.2} at segment {} ({}: {:.0} lb against {:.0} lb)",
+                    m.margin,
+                    m.segment,
+                    if m.segment < s.line_nodes {
+                        "per line"
+                    } else {
+                        "canopy"
+                    },
+                    m.load_per_member_lb,
+                    m.strength_per_member_lb
+                )
+            }),
+        );
+    }
     if s.end == End::TEnd {
         let _ = writeln!(
             o,

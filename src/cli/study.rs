@@ -188,7 +188,7 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
     }
     for st in &studies {
         println!("{}: refinement study, {}", case.name, st.label);
-        print!("  {:<34}", "level");
+        print!("  {:<40}", "level");
         for l in &st.levels {
             print!(" {:>10}", l.variant.label);
         }
@@ -196,18 +196,18 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
             " {:>12} {:>7} {:>11}  behaviour",
             "finest chg", "order", "limit"
         );
-        print!("  {:<34}", "line + canopy nodes");
+        print!("  {:<40}", "line + canopy nodes");
         for s in &st.summaries {
             print!(" {:>10}", format!("{}+{}", s.line_nodes, s.canopy_nodes));
         }
         println!();
-        print!("  {:<34}", "dt, s");
+        print!("  {:<40}", "dt, s");
         for s in &st.summaries {
             print!(" {:>10.3e}", s.dt_s);
         }
         println!();
         for f in FIGURES {
-            print!("  {:<34}", format!("{} ({})", f.key, f.unit));
+            print!("  {:<40}", format!("{} ({})", f.key, f.unit));
             for v in st.values(&f) {
                 print!(" {:>10}", fmt(v));
             }
@@ -220,7 +220,7 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
                 an.behaviour.describe()
             );
         }
-        print!("  {:<34}", "line sail");
+        print!("  {:<40}", "line sail");
         for s in &st.summaries {
             print!(" {:>10}", if s.line_sail { "yes" } else { "no" });
         }

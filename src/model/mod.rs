@@ -126,6 +126,19 @@ pub struct Model {
     /// Runaway guard: the speed relative to the forebody no body may exceed, ft/s (see
     /// [`runaway_speed_ft_s`]).
     pub runaway_speed_ft_s: f64,
+    /// Snatch-load window after line stretch and after canopy stretch, s.
+    pub snatch_window_s: f64,
+    /// Steps the run goes on past canopy stretch to fill that window (loads only).
+    pub run_on_steps: u64,
+    /// The telemetry filter over the step-by-step tensions, if the case asks for one.
+    pub load_filter: Option<crate::signal::ZeroPhaseLowPass>,
+    /// Its cut-off, Hz.
+    pub filter_hz: Option<f64>,
+    /// Strength of each segment 0..M-1, lb: the lines' rated strength times their count,
+    /// the canopy's total strength.
+    pub strength_lb: Vec<f64>,
+    /// Lines per segment 0..M-1 (the line count, 1 for the canopy), for the per-line load.
+    pub members: Vec<f64>,
 }
 
 /// Factor of the runaway bound over the fastest credible relative speed.
@@ -312,6 +325,45 @@ impl Model {
             )
         });
 
+        // The snatch window: twice the whole chain's wave transit.
+        let chain_transit_s = l.length_ft / line.elastic.wave_speed_ft_s
+            + c.length_ft / canopy.elastic.wave_speed_ft_s;
+        let snatch_window_s = case.loads.snatch_window_s.unwrap_or(2.0 * chain_transit_s);
+        let run_on_steps = (snatch_window_s / dt_s).ceil() as u64;
+        if steps + run_on_steps as f64 > MAX_STEPS as f64 {
+            return Err(CaseError::invalid(
+                "loads.snatch_window_s",
+                format!("{snatch_window_s} s is {run_on_steps} steps of {dt_s:e} s past t_end's {steps:e}; at most {MAX_STEPS} steps in all"),
+            ));
+        }
+        let step_rate_hz = 1.0 / dt_s;
+        let load_filter = match case.loads.filter_hz {
+            None => None,
+            Some(hz) => Some(
+                crate::signal::ZeroPhaseLowPass::new(hz, step_rate_hz).ok_or_else(|| {
+                    CaseError::invalid(
+                        "loads.filter_hz",
+                        format!(
+                            "must be above 0 and under half the step rate ({:.0} Hz at dt = {dt_s:.3e} s), got {hz}",
+                            0.5 * step_rate_hz
+                        ),
+                    )
+                })?,
+            ),
+        };
+        let strength_lb = (0..m)
+            .map(|j| {
+                if j < n_lines {
+                    l.rated_strength_lb * f64::from(l.count)
+                } else {
+                    c.total_strength_lb
+                }
+            })
+            .collect();
+        let members = (0..m)
+            .map(|j| if j < n_lines { f64::from(l.count) } else { 1.0 })
+            .collect();
+
         let snap_ft_s = (line.elastic.wave_speed_ft_s * l.break_strain)
             .max(canopy.elastic.wave_speed_ft_s * c.break_strain);
         let runaway = runaway_speed_ft_s(speed, case.bag.ejection_speed_ft_s, snap_ft_s);
@@ -367,6 +419,12 @@ impl Model {
                 .line_sail_threshold_ft
                 .unwrap_or(l.length_ft / DEFAULT_SAIL_THRESHOLD_SEGMENTS),
             runaway_speed_ft_s: runaway,
+            snatch_window_s,
+            run_on_steps,
+            load_filter,
+            filter_hz: case.loads.filter_hz,
+            strength_lb,
+            members,
         })
     }
 

@@ -1,11 +1,13 @@
 //! Time integration of the model and the recorded run.
 
+pub mod loads;
 pub mod measures;
 pub mod run;
 pub mod simulation;
 pub mod state;
 pub mod timeline;
 
+pub use loads::{LoadSet, Loads, Margin, Peak};
 pub use measures::{Measures, Shape};
 pub use run::{run, End, Outcome, Run, Summary};
 pub use simulation::{Deployment, Simulation};

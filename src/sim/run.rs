@@ -1,6 +1,7 @@
 //! A recorded run: steps a [`Simulation`] to its end, samples it into a [`Timeline`] and
 //! keeps the figures a report needs.
 
+use super::loads::{LoadRecorder, Loads};
 use super::measures::{measure, shape, Measures, Shape};
 use super::simulation::{Deployment, Simulation};
 use super::timeline::{Event, EventKind, Sample, Timeline};
@@ -72,7 +73,8 @@ pub struct Summary {
     pub dt_s: f64,
     /// The time step over the fastest segment's wave transit time.
     pub courant: f64,
-    /// Steps taken.
+    /// Steps taken to the end of the deployment (canopy stretch or t_end), not counting
+    /// the run-on past canopy stretch that the loads' snatch window needs.
     pub steps: u64,
     /// Line segment count n_L.
     pub line_nodes: usize,
@@ -82,6 +84,9 @@ pub struct Summary {
     pub tie_breaks: usize,
     /// Every event.
     pub events: Vec<Event>,
+    /// The loads: snatch loads after line stretch and canopy stretch, the tension envelope
+    /// and its margins, raw and through the telemetry filter.
+    pub loads: Loads,
 }
 
 /// What a run keeps between steps besides the timeline.
@@ -96,6 +101,8 @@ struct Tracker {
     canopy_stretch: Option<(f64, f64, f64)>,
     shape_at_line_stretch: Option<Shape>,
     next_mark: u64,
+    /// Steps of the deployment (the run-on past canopy stretch not counted).
+    deploy_steps: u64,
 }
 
 /// A run in progress. Advance it in chunks with [`Run::advance`] (a thread or a frame budget
@@ -106,6 +113,7 @@ pub struct Run {
     sim: Simulation,
     timeline: Timeline,
     tracker: Tracker,
+    loads: LoadRecorder,
 }
 
 /// A finished run.
@@ -140,6 +148,7 @@ impl Run {
     pub fn new(case: &Case) -> Result<Self, CaseError> {
         let sim = Simulation::new(case)?;
         let segments = sim.model().m;
+        let loads = LoadRecorder::new(sim.model());
         let mut r = Self {
             case: case.clone(),
             sim,
@@ -154,7 +163,9 @@ impl Run {
                 canopy_stretch: None,
                 shape_at_line_stretch: None,
                 next_mark: 1,
+                deploy_steps: 0,
             },
+            loads,
         };
         let m = r.measures();
         r.record(&m);
@@ -176,9 +187,17 @@ impl Run {
         &self.timeline
     }
 
-    /// Whether the run has ended.
+    /// Whether the run has ended: the deployment, and after canopy stretch the run-on that
+    /// fills the snatch window.
     pub fn is_finished(&self) -> bool {
-        self.sim.is_finished()
+        self.sim.is_finished() && !self.running_on()
+    }
+
+    /// Past canopy stretch with run-on steps still to take.
+    fn running_on(&self) -> bool {
+        self.loads
+            .steps_past_canopy_stretch()
+            .is_some_and(|n| (n as u64) < self.sim.model().run_on_steps)
     }
 
     /// Fraction of the way to t_end (a run may end sooner at canopy stretch).
@@ -189,9 +208,16 @@ impl Run {
     /// Takes up to `max_steps` steps; returns how many were taken.
     pub fn advance(&mut self, max_steps: u64) -> Result<u64, SimError> {
         let mut n = 0;
-        while n < max_steps && !self.sim.is_finished() {
-            let dep = self.sim.step()?;
+        while n < max_steps && !self.is_finished() {
             n += 1;
+            if self.sim.is_finished() {
+                self.sim.step_on()?;
+                self.loads.record(self.sim.tensions());
+                continue;
+            }
+            let dep = self.sim.step()?;
+            self.loads.record(self.sim.tensions());
+            self.tracker.deploy_steps += 1;
             self.after_step(dep);
         }
         Ok(n)
@@ -241,9 +267,11 @@ impl Run {
             }
             if d.node == n_lines {
                 self.timeline.events.push(ev(EventKind::LineStretch));
+                self.loads.mark_line_stretch();
             }
             if d.node == m {
                 self.timeline.events.push(ev(EventKind::CanopyStretch));
+                self.loads.mark_canopy_stretch();
             }
         }
         let mark_t = self.tracker.next_mark as f64 * interval;
@@ -316,6 +344,7 @@ impl Run {
                 model.n_lines,
                 model.line_segment_ft(),
             ),
+            riser_tension_filtered_lb: None,
         });
     }
 
@@ -357,7 +386,7 @@ impl Run {
             runaway_bound_ft_s: model.runaway_speed_ft_s,
             dt_s: model.dt_s,
             courant: model.courant,
-            steps: self.sim.state().step,
+            steps: tr.deploy_steps,
             line_nodes: model.n_lines,
             canopy_nodes: model.n_canopy,
             tie_breaks: self
@@ -367,24 +396,41 @@ impl Run {
                 .filter(|e| matches!(e.kind, EventKind::TieBreak { .. }))
                 .count(),
             events: self.timeline.events.clone(),
+            loads: self.loads.loads(model, &tr.peak_tension),
         }
+    }
+
+    /// The timeline with the filtered riser tension filled in at every sample (once the
+    /// run is over; the filter runs over the whole record).
+    fn finished_timeline(&self, mut timeline: Timeline) -> Timeline {
+        if self.is_finished() {
+            let times: Vec<f64> = timeline.samples.iter().map(|s| s.t_s).collect();
+            if let Some(f) = self.loads.filtered_riser_at(self.sim.model(), &times) {
+                for (s, v) in timeline.samples.iter_mut().zip(f) {
+                    s.riser_tension_filtered_lb = Some(v);
+                }
+            }
+        }
+        timeline
     }
 
     /// A copy of the run's case, timeline and summary (the simulation state stays behind).
     pub fn outcome(&self) -> Outcome {
         Outcome {
             case: self.case.clone(),
-            timeline: self.timeline.clone(),
+            timeline: self.finished_timeline(self.timeline.clone()),
             summary: self.summary(),
         }
     }
 
     /// The finished run's case, timeline and summary.
-    pub fn into_outcome(self) -> Outcome {
+    pub fn into_outcome(mut self) -> Outcome {
         let summary = self.summary();
+        let recorded = std::mem::take(&mut self.timeline);
+        let timeline = self.finished_timeline(recorded);
         Outcome {
             case: self.case,
-            timeline: self.timeline,
+            timeline,
             summary,
         }
     }

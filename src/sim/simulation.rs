@@ -104,16 +104,47 @@ impl Simulation {
         if self.is_finished() {
             return Ok(None);
         }
-        let k = self.state.deployed;
+        self.advance(false)
+    }
+
+    /// Advances one time step past canopy stretch, with the whole chain out: the run-on that
+    /// fills the snatch-load window after canopy stretch (`loads.snatch_window_s`). Does
+    /// nothing before canopy stretch.
+    ///
+    /// MODEL.md ends the run at canopy stretch and defines nothing after it, so the run-on
+    /// is linesail's: the vent (node M) rides with the bag it is tied to, segment M-1 runs
+    /// from node M-1 to the bag as it did while it paid out, and nothing rubs (the bag is
+    /// empty).
+    pub fn step_on(&mut self) -> Result<(), SimError> {
+        if !self.canopy_stretched() {
+            return Ok(());
+        }
+        self.advance(true).map(|_| ())
+    }
+
+    fn advance(&mut self, run_on: bool) -> Result<Option<Deployment>, SimError> {
+        let k = if run_on {
+            self.model.m - 1
+        } else {
+            self.state.deployed
+        };
         self.last_k = k;
         self.segments(k);
-        let bag_acc = self.accelerations(k);
+        let bag_acc = self.accelerations(k, !run_on);
         if self.model.integrator == Integrator::ImplicitTension {
             self.integrate_implicit(k, bag_acc);
         } else {
             self.integrate(k, bag_acc);
         }
-        let out = self.deploy(k);
+        let out = if run_on {
+            let st = &mut self.state;
+            let m = self.model.m;
+            st.pos[m] = st.bag_pos;
+            st.vel[m] = st.bag_vel;
+            None
+        } else {
+            self.deploy(k)
+        };
         let st = &mut self.state;
         st.step += 1;
         st.t_s = st.step as f64 * self.model.dt_s;
@@ -244,7 +275,7 @@ impl Simulation {
     }
 
     /// Accelerations of nodes 0..=k into `self.acc`; returns the bag's.
-    fn accelerations(&mut self, k: usize) -> DVec2 {
+    fn accelerations(&mut self, k: usize, paying_out: bool) -> DVec2 {
         let model = &self.model;
         let g = model.gravity;
         let rho = model.air.rho_slug_ft3;
@@ -276,7 +307,7 @@ impl Simulation {
         }
 
         // Bag friction on the paying-out node, and its reaction on the bag.
-        if self.sdot[k] > 0.0 {
+        if paying_out && self.sdot[k] > 0.0 {
             let ff = model.constants(k).bag_friction_lb * self.dir[k];
             self.acc[k] += ff;
             fb -= ff;

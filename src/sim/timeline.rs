@@ -66,6 +66,10 @@ pub struct Sample {
     pub overshoot_ft: Option<f64>,
     /// Shape of the deployed lines (`None` before two line segments are out).
     pub shape: Option<super::measures::Shape>,
+    /// Riser tension through the case's telemetry filter, lb (`None` when it has none, and
+    /// until the run is over: the filter runs over the whole record).
+    #[serde(default)]
+    pub riser_tension_filtered_lb: Option<f64>,
 }
 
 impl Sample {

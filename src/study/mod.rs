@@ -39,7 +39,7 @@ impl Figure {
 }
 
 /// The figures a refinement study, a sweep and a fit report.
-pub const FIGURES: [Figure; 11] = [
+pub const FIGURES: [Figure; 18] = [
     Figure {
         key: "line_stretch_s",
         unit: "s",
@@ -94,6 +94,56 @@ pub const FIGURES: [Figure; 11] = [
         key: "zigzag_rms_deg_at_line_stretch",
         unit: "deg",
         get: |s| s.shape_at_line_stretch.map(|x| x.zigzag_rms_deg),
+    },
+    Figure {
+        key: "line_stretch_snatch_lb",
+        unit: "lb",
+        get: |s| s.loads.raw.line_stretch_snatch.map(|p| p.lb),
+    },
+    Figure {
+        key: "canopy_stretch_snatch_lb",
+        unit: "lb",
+        get: |s| s.loads.raw.canopy_stretch_snatch.map(|p| p.lb),
+    },
+    Figure {
+        key: "smallest_margin",
+        unit: "-",
+        get: |s| s.loads.raw.smallest_margin.map(|m| m.margin),
+    },
+    Figure {
+        key: "filtered_peak_riser_tension_lb",
+        unit: "lb",
+        get: |s| s.loads.filtered.as_ref().map(|f| f.peak_riser.lb),
+    },
+    Figure {
+        key: "filtered_line_stretch_snatch_lb",
+        unit: "lb",
+        get: |s| {
+            s.loads
+                .filtered
+                .as_ref()
+                .and_then(|f| f.line_stretch_snatch.map(|p| p.lb))
+        },
+    },
+    Figure {
+        key: "filtered_canopy_stretch_snatch_lb",
+        unit: "lb",
+        get: |s| {
+            s.loads
+                .filtered
+                .as_ref()
+                .and_then(|f| f.canopy_stretch_snatch.map(|p| p.lb))
+        },
+    },
+    Figure {
+        key: "filtered_smallest_margin",
+        unit: "-",
+        get: |s| {
+            s.loads
+                .filtered
+                .as_ref()
+                .and_then(|f| f.smallest_margin.map(|m| m.margin))
+        },
     },
 ];
 

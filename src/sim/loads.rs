@@ -1,0 +1,250 @@
+//! The loads a designer sizes lines and attachments to, from every step's tensions: the
+//! snatch load in a window after line stretch and after canopy stretch, the tension envelope
+//! along the chain with its margins against strength, each raw and, where the case asks,
+//! through the telemetry filter (a load cell's bandwidth; `crate::signal`).
+
+use crate::model::Model;
+use serde::Serialize;
+
+/// A largest load and when it came.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Peak {
+    /// The load, lb.
+    pub lb: f64,
+    /// Its time, s (the end of the step whose start-of-step tension it is).
+    pub t_s: f64,
+}
+
+/// The smallest margin along the chain.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Margin {
+    /// Margin of safety, strength over load minus 1 (0: the load reaches the strength;
+    /// negative: it exceeds it).
+    pub margin: f64,
+    /// The segment (0: the riser at the forebody; line segments 0..n_L-1, canopy n_L..M-1).
+    pub segment: usize,
+    /// Load per member there, lb: per line on a line segment, the whole bundle on the canopy.
+    pub load_per_member_lb: f64,
+    /// Strength per member, lb: a line's rated strength, the canopy's total strength.
+    pub strength_per_member_lb: f64,
+}
+
+/// One reading of the loads (raw, or through the filter).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LoadSet {
+    /// Largest riser (segment 0) tension before canopy stretch.
+    pub peak_riser: Peak,
+    /// Largest riser tension in the window after line stretch (`None` if not reached).
+    pub line_stretch_snatch: Option<Peak>,
+    /// Largest riser tension in the window after canopy stretch (`None` if not reached).
+    pub canopy_stretch_snatch: Option<Peak>,
+    /// Largest tension of each segment 0..M-1 before canopy stretch, lb.
+    pub envelope_lb: Vec<f64>,
+    /// Each segment's margin against its strength (`None`: never loaded).
+    pub margins: Vec<Option<f64>>,
+    /// The smallest of them, and where (`None` if no segment was loaded).
+    pub smallest_margin: Option<Margin>,
+}
+
+/// The loads of a run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Loads {
+    /// The snatch window after each event, s.
+    pub snatch_window_s: f64,
+    /// The telemetry filter's cut-off, Hz (`None`: off).
+    pub filter_hz: Option<f64>,
+    /// The loads as the steps give them.
+    pub raw: LoadSet,
+    /// The same through the filter (`None` when it is off).
+    pub filtered: Option<LoadSet>,
+}
+
+/// Every step's tensions, kept for the loads. Step `s` (1-based) stores the tensions at its
+/// start, stamped with its end time `s dt`, as the run's peak riser tension is.
+#[derive(Debug, Clone, Default)]
+pub struct LoadRecorder {
+    /// Riser tension of every step, lb.
+    riser: Vec<f64>,
+    /// Every segment's tension from its first step on, lb, kept only when the case filters
+    /// (f32: the histories are step x segment long; the filter is far coarser than f32).
+    segments: Option<Vec<(usize, Vec<f32>)>>,
+    line_stretch_step: Option<usize>,
+    canopy_stretch_step: Option<usize>,
+}
+
+impl LoadRecorder {
+    /// A recorder for `model`'s run.
+    pub fn new(model: &Model) -> Self {
+        Self {
+            riser: Vec::new(),
+            segments: model.load_filter.map(|_| Vec::with_capacity(model.m)),
+            ..Self::default()
+        }
+    }
+
+    /// Takes the start-of-step tensions of the step just taken.
+    pub fn record(&mut self, tensions: &[f64]) {
+        let step = self.riser.len(); // 0-based index of this step
+        self.riser.push(tensions.first().copied().unwrap_or(0.0));
+        if let Some(segs) = &mut self.segments {
+            while segs.len() < tensions.len() {
+                segs.push((step, Vec::new()));
+            }
+            for (seg, &t) in segs.iter_mut().zip(tensions) {
+                seg.1.push(t as f32);
+            }
+        }
+    }
+
+    /// The step just recorded ended in line stretch.
+    pub fn mark_line_stretch(&mut self) {
+        self.line_stretch_step = self.riser.len().checked_sub(1);
+    }
+
+    /// The step just recorded ended in canopy stretch.
+    pub fn mark_canopy_stretch(&mut self) {
+        self.canopy_stretch_step = self.riser.len().checked_sub(1);
+    }
+
+    /// Steps recorded since canopy stretch (the run-on so far).
+    pub fn steps_past_canopy_stretch(&self) -> Option<usize> {
+        self.canopy_stretch_step.map(|s| self.riser.len() - 1 - s)
+    }
+
+    /// The loads, raw and filtered, given the raw envelope the run kept before canopy
+    /// stretch.
+    pub fn loads(&self, model: &Model, raw_envelope_lb: &[f64]) -> Loads {
+        let dt = model.dt_s;
+        let window = model.run_on_steps as usize;
+        // Steps up to and including canopy stretch count for the peaks and the envelope.
+        let deploying = self.canopy_stretch_step.map_or(self.riser.len(), |s| s + 1);
+        let set = |riser: &[f64], envelope: Vec<f64>| LoadSet {
+            peak_riser: peak_in(riser, 0, deploying, dt).unwrap_or(Peak { lb: 0.0, t_s: 0.0 }),
+            line_stretch_snatch: self
+                .line_stretch_step
+                .and_then(|s| peak_in(riser, s + 1, s + 1 + window, dt)),
+            canopy_stretch_snatch: self
+                .canopy_stretch_step
+                .and_then(|s| peak_in(riser, s + 1, s + 1 + window, dt)),
+            margins: margins(model, &envelope),
+            smallest_margin: smallest_margin(model, &envelope),
+            envelope_lb: envelope,
+        };
+        let raw = set(&self.riser, raw_envelope_lb.to_vec());
+        let filtered = model.load_filter.map(|f| {
+            let riser = f.apply(&self.riser);
+            let mut envelope = vec![0.0; model.m];
+            for (seg, (start, hist)) in self.segments.iter().flatten().enumerate() {
+                if seg >= model.m {
+                    break;
+                }
+                let x: Vec<f64> = hist.iter().map(|&v| f64::from(v)).collect();
+                let y = f.apply(&x);
+                let end = deploying.saturating_sub(*start).min(y.len());
+                envelope[seg] = y[..end].iter().copied().fold(0.0, f64::max);
+            }
+            set(&riser, envelope)
+        });
+        Loads {
+            snatch_window_s: model.snatch_window_s,
+            filter_hz: model.filter_hz,
+            raw,
+            filtered,
+        }
+    }
+
+    /// The filtered riser tension at each of these end-of-step times, lb (`None` when the
+    /// case does not filter).
+    pub fn filtered_riser_at(&self, model: &Model, times_s: &[f64]) -> Option<Vec<f64>> {
+        let f = model.load_filter?;
+        let riser = f.apply(&self.riser);
+        Some(
+            times_s
+                .iter()
+                .map(|&t| {
+                    let step = (t / model.dt_s).round() as usize;
+                    // A sample at t = 0 has no step before it: the first step's tension.
+                    riser.get(step.saturating_sub(1)).copied().unwrap_or(0.0)
+                })
+                .collect(),
+        )
+    }
+}
+
+/// The largest of `x[from..to]` (clipped to the record) as a peak stamped with its step's
+/// end time; `None` for an empty range.
+pub fn peak_in(x: &[f64], from: usize, to: usize, dt_s: f64) -> Option<Peak> {
+    let to = to.min(x.len());
+    (from < to).then(|| {
+        let (i, lb) = x[from..to]
+            .iter()
+            .enumerate()
+            .fold((0, f64::MIN), |a, (i, &v)| if v > a.1 { (i, v) } else { a });
+        Peak {
+            lb,
+            t_s: (from + i + 1) as f64 * dt_s,
+        }
+    })
+}
+
+/// Each segment's margin of safety against its strength, strength over load minus 1.
+pub fn margins(model: &Model, envelope_lb: &[f64]) -> Vec<Option<f64>> {
+    envelope_lb
+        .iter()
+        .zip(&model.strength_lb)
+        .map(|(&load, &strength)| (load > 0.0).then(|| strength / load - 1.0))
+        .collect()
+}
+
+fn smallest_margin(model: &Model, envelope_lb: &[f64]) -> Option<Margin> {
+    margins(model, envelope_lb)
+        .iter()
+        .enumerate()
+        .filter_map(|(j, m)| m.map(|m| (j, m)))
+        .fold(None, |best: Option<(usize, f64)>, (j, m)| match best {
+            Some((_, b)) if b <= m => best,
+            _ => Some((j, m)),
+        })
+        .map(|(segment, margin)| {
+            let n = model.members[segment];
+            Margin {
+                margin,
+                segment,
+                load_per_member_lb: envelope_lb[segment] / n,
+                strength_per_member_lb: model.strength_lb[segment] / n,
+            }
+        })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_window_finds_its_peak_and_stamps_it_with_the_step_end() {
+        let x = [1.0, 5.0, 2.0, 9.0, 3.0, 7.0, 4.0];
+        // Steps 3..5 (0-based 2, 3, 4): the 9 at index 3 is step 4, ending at 4 dt.
+        assert_eq!(peak_in(&x, 2, 5, 0.5), Some(Peak { lb: 9.0, t_s: 2.0 }));
+        // Clipped at the record's end, empty past it.
+        assert_eq!(peak_in(&x, 5, 50, 1.0), Some(Peak { lb: 7.0, t_s: 6.0 }));
+        assert_eq!(peak_in(&x, 7, 9, 1.0), None);
+    }
+
+    #[test]
+    fn margins_are_strength_over_load_minus_one_per_member() {
+        let model = Model::new(&crate::case::builtin("f111").unwrap()).unwrap();
+        let mut envelope = vec![0.0; model.m];
+        envelope[3] = 48.0 * 2000.0; // 2000 lb a line against 4000: margin 1
+        envelope[35] = 144_000.0 / 4.0; // a quarter of the canopy's strength: margin 3
+        envelope[10] = 48.0 * 3200.0; // 3200 lb a line: margin 0.25, the smallest
+        let m = margins(&model, &envelope);
+        assert_eq!(m[0], None);
+        assert!((m[3].unwrap() - 1.0).abs() < 1e-12);
+        assert!((m[35].unwrap() - 3.0).abs() < 1e-12);
+        let s = smallest_margin(&model, &envelope).unwrap();
+        assert_eq!(s.segment, 10);
+        assert!((s.margin - 0.25).abs() < 1e-12);
+        assert!((s.load_per_member_lb - 3200.0).abs() < 1e-9);
+        assert_eq!(s.strength_per_member_lb, 4000.0);
+    }
+}
