@@ -736,3 +736,119 @@ fn thousands(n: u64) -> String {
     }
     out
 }
+
+#[test]
+fn the_loads_table_and_its_reading() {
+    let filter: &[(&str, &str)] = &[("loads.filter_hz", "200")];
+    let factors = [1, 2, 4, 8, 16];
+    let jobs: Vec<Job> = factors.iter().map(|&k| ("f111", filter, k)).collect();
+    prefetch(&jobs);
+    let at: Vec<Summary> = factors
+        .iter()
+        .map(|&k| summary("f111", filter, k))
+        .collect();
+    let raw = |s: &Summary| s.loads.raw.clone();
+    let flt = |s: &Summary| s.loads.filtered.clone().unwrap();
+    type Get = fn(&linesail::sim::LoadSet) -> String;
+    let lb = |x: f64| thousands(x.round() as u64);
+    let rows: [(&str, bool, Get); 8] = [
+        (
+            "raw: peak riser tension before canopy stretch, lb",
+            false,
+            |l| thousands(l.peak_riser.lb.round() as u64),
+        ),
+        ("raw: snatch at line stretch, lb", false, |l| {
+            thousands(l.line_stretch_snatch.unwrap().lb.round() as u64)
+        }),
+        ("raw: snatch at canopy stretch, lb", false, |l| {
+            thousands(l.canopy_stretch_snatch.unwrap().lb.round() as u64)
+        }),
+        ("200 Hz: peak riser tension, lb", true, |l| {
+            thousands(l.peak_riser.lb.round() as u64)
+        }),
+        ("200 Hz: snatch at line stretch, lb", true, |l| {
+            thousands(l.line_stretch_snatch.unwrap().lb.round() as u64)
+        }),
+        ("200 Hz: snatch at canopy stretch, lb", true, |l| {
+            thousands(l.canopy_stretch_snatch.unwrap().lb.round() as u64)
+        }),
+        ("raw: smallest margin (segment)", false, |l| {
+            let m = l.smallest_margin.unwrap();
+            format!("{:+.2} ({})", m.margin, m.segment)
+        }),
+        ("200 Hz: smallest margin (segment)", true, |l| {
+            let m = l.smallest_margin.unwrap();
+            format!("{:+.2} ({})", m.margin, m.segment)
+        }),
+    ];
+    let mut table = vec![
+        "| level | 1x | 2x | 4x | 8x | 16x |".to_string(),
+        "|---|---|---|---|---|---|".to_string(),
+    ];
+    for (label, filtered, get) in rows {
+        let cells: Vec<String> = at
+            .iter()
+            .map(|s| get(&if filtered { flt(s) } else { raw(s) }))
+            .collect();
+        table.push(format!("| {label} | {} |", cells.join(" | ")));
+    }
+    let mut c = Claims::new();
+    c.says(table.join("\n"));
+    let ls_flt: Vec<Option<f64>> = at
+        .iter()
+        .map(|s| flt(s).line_stretch_snatch.map(|p| p.lb))
+        .collect();
+    let a = linesail::study::analyse(&ls_flt);
+    assert_eq!(a.behaviour, linesail::study::Behaviour::Converging);
+    let limit = a.limit.unwrap();
+    let raw_ls: Vec<Option<f64>> = at
+        .iter()
+        .map(|s| raw(s).line_stretch_snatch.map(|p| p.lb))
+        .collect();
+    assert_ne!(
+        linesail::study::analyse(&raw_ls).behaviour,
+        linesail::study::Behaviour::Converging
+    );
+    let one = &at[0];
+    c.says(format!(
+        "Through a 200 Hz filter it converges, to about {} lb by Richardson, but at the paper's 30 + 20 nodes the filtered value is {:.1} times that limit: there the node jerks come about {:.0} times a second, inside the filter's band, and still dominate it.",
+        lb((limit / 100.0).round() * 100.0),
+        ls_flt[0].unwrap() / limit,
+        30.0 / ls(one)
+    ));
+    // The canopy-stretch snatch: its change from level to level, raw and filtered.
+    let mut steps = Vec::new();
+    for set in [raw, flt] {
+        for w in at.windows(2) {
+            let (x, y) = (
+                set(&w[0]).canopy_stretch_snatch.unwrap().lb,
+                set(&w[1]).canopy_stretch_snatch.unwrap().lb,
+            );
+            steps.push(pct(y, x));
+        }
+    }
+    assert!(steps.iter().all(|&g| g > 0.0), "{steps:?}");
+    let (lo, hi) = steps
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), &g| (a.min(g), b.max(g)));
+    c.says(format!(
+        "The snatch at canopy stretch grows at every level, raw and filtered (by {lo:.0} to {hi:.0} % a level): no converged value."
+    ));
+    c.says(format!(
+        "The peak riser tension before canopy stretch settles from 8x ({:.1} % between 8x and 16x).",
+        pct(raw(&at[4]).peak_riser.lb, raw(&at[3]).peak_riser.lb).abs()
+    ));
+    assert!(at
+        .iter()
+        .all(|s| raw(s).smallest_margin.unwrap().margin < 0.0));
+    c.says(format!(
+        "the smallest margin moves from {:+.2} at 1x to {:+.2} at 16x.",
+        flt(&at[0]).smallest_margin.unwrap().margin,
+        flt(&at[4]).smallest_margin.unwrap().margin
+    ));
+    c.says(format!(
+        "jerk takes to reach the riser and return from the far end ({:.1} ms for F-111)",
+        one.loads.snatch_window_s * 1000.0
+    ));
+    c.check();
+}

@@ -117,10 +117,12 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
     if let Some(path) = &a.plot {
         check_writable(path).map_err(Failure::Input)?;
     }
-    let mut variants = vec![(
-        format!("{} node load", case.aero.node_load.name()),
-        case.clone(),
-    )];
+    // The base variant is named by its node load and by whatever --set changed.
+    let base = std::iter::once(format!("{} node load", case.aero.node_load.name()))
+        .chain(a.case.set.iter().map(|(p, v)| format!("{p}={v}")))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let mut variants = vec![(base, case.clone())];
     for (path, value) in &a.compare {
         let c = linesail::case::with_overrides(&case, [(path.as_str(), value.as_str())])
             .map_err(|e| Failure::input(anyhow::anyhow!("--compare {path}={value}: {e}")))?;
