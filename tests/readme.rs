@@ -852,3 +852,58 @@ fn the_loads_table_and_its_reading() {
     ));
     c.check();
 }
+
+#[test]
+fn the_continuous_payout_figures() {
+    let smooth: &[(&str, &str)] = &[("bag.payout", "continuous"), ("loads.filter_hz", "200")];
+    let factors = [1, 2, 4, 8, 16];
+    let jobs: Vec<Job> = factors.iter().map(|&k| ("f111", smooth, k)).collect();
+    let discrete: &[(&str, &str)] = &[("loads.filter_hz", "200")];
+    let mut all = jobs.clone();
+    all.extend(factors.iter().map(|&k| ("f111", discrete, k)));
+    prefetch(&all);
+    let at: Vec<Summary> = factors
+        .iter()
+        .map(|&k| summary("f111", smooth, k))
+        .collect();
+    let times: Vec<String> = at.iter().map(|s| format!("{:.4}", ls(s))).collect();
+    let mut c = Claims::new();
+    c.says(format!(
+        "line stretch {}, {}, {}, {} and {} s at 1x to 16x;",
+        times[0], times[1], times[2], times[3], times[4]
+    ));
+    let raw: Vec<Option<f64>> = at
+        .iter()
+        .map(|s| s.loads.raw.line_stretch_snatch.map(|p| p.lb))
+        .collect();
+    let a = linesail::study::analyse(&raw);
+    assert_eq!(a.behaviour, linesail::study::Behaviour::Converging);
+    c.says(format!(
+        "the raw snatch at line stretch converges to about {} lb;",
+        thousands(((a.limit.unwrap() / 100.0).round() * 100.0) as u64)
+    ));
+    let flt: Vec<Option<f64>> = at
+        .iter()
+        .map(|s| {
+            s.loads
+                .filtered
+                .as_ref()
+                .unwrap()
+                .line_stretch_snatch
+                .map(|p| p.lb)
+        })
+        .collect();
+    let b = linesail::study::analyse(&flt);
+    assert_eq!(b.behaviour, linesail::study::Behaviour::Converging);
+    c.says(format!(
+        "through 200 Hz, the snatch at line stretch is {:.1} times its limit at 1x.",
+        flt[0].unwrap() / b.limit.unwrap()
+    ));
+    // Against the discrete release's line stretch at 16x.
+    let d16 = summary("f111", discrete, 16);
+    c.says(format!(
+        "But the answer moves: line stretch converges {:.0} % earlier than under the discrete release.",
+        -pct(ls(&at[4]), ls(&d16))
+    ));
+    c.check();
+}

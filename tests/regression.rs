@@ -37,6 +37,16 @@ fn current() -> Map<String, Value> {
         "f111 filtered at 1 kHz".into(),
         Value::Object(figures(&run(&filtered).unwrap().summary)),
     );
+    // The continuous payout (the paper's discrete release in every built-in case).
+    let smooth = case::with_overrides(
+        &case::builtin("f111").unwrap(),
+        [("bag.payout", "continuous")],
+    )
+    .unwrap();
+    all.insert(
+        "f111 continuous payout".into(),
+        Value::Object(figures(&run(&smooth).unwrap().summary)),
+    );
     for level in study::refinement_levels(&case::builtin("f111").unwrap(), 4).unwrap() {
         let s = run(&level.variant.case).unwrap().summary;
         all.insert(

@@ -7,8 +7,9 @@ use serde_json::Value;
 use std::collections::HashMap;
 
 /// Choices of the option fields.
-const OPTIONS: [(&str, &[&str]); 4] = [
+const OPTIONS: [(&str, &[&str]); 5] = [
     ("aero.node_load", &["centred", "segment", "paper"]),
+    ("bag.payout", &["discrete", "continuous"]),
     ("aero.crossflow_mach", &["normal", "freestream"]),
     ("aero.skin_friction", &["paper", "prandtl"]),
     (

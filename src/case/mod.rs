@@ -233,6 +233,8 @@ pub struct Bag {
     /// Extraction stroke: the bag slides along the forebody axis for this distance, ft.
     /// Default 0.
     pub extraction_stroke_ft: f64,
+    /// How the paying-out segment leaves the bag. Default `discrete` (the paper's).
+    pub payout: Payout,
 }
 
 impl Default for Bag {
@@ -242,8 +244,25 @@ impl Default for Bag {
             diameter_ft: 1.25,
             ejection_speed_ft_s: 50.0,
             extraction_stroke_ft: 0.0,
+            payout: Payout::Discrete,
         }
     }
+}
+
+/// How material leaves the bag (docs/loads.md, "Continuous payout").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Payout {
+    /// The paper's: a node leaves the bag whole, at the bag with the bag's velocity, when
+    /// the start-of-step tension of the full-length segment before it beats its tie; that
+    /// segment snaps taut at the payout speed (the node jerk).
+    #[default]
+    Discrete,
+    /// The paying-out segment's rest length follows the payout at zero strain, its new
+    /// material merged into the node before it (mass and momentum exact); at full length
+    /// the next node is released at zero strain with that node's velocity, so nothing
+    /// snaps. Node masses are the symmetric lumping (the riser whole to node 1).
+    Continuous,
 }
 
 /// The pilot parachute, open from t = 0.

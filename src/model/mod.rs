@@ -33,7 +33,7 @@ pub enum SegmentClass {
 }
 
 /// Everything that differs between line and canopy segments.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Copy)]
 pub struct ClassConstants {
     /// Segment length, stiffness and damping.
     pub elastic: Elastic,
@@ -139,6 +139,11 @@ pub struct Model {
     pub strength_lb: Vec<f64>,
     /// Lines per segment 0..M-1 (the line count, 1 for the canopy), for the per-line load.
     pub members: Vec<f64>,
+    /// How material leaves the bag.
+    pub payout: crate::case::Payout,
+    /// Continuous payout: the mass node k hands to node k+1 when it is released, slug (the
+    /// whole riser for k = 0, half of segment k after).
+    pub release_share_slug: Vec<f64>,
 }
 
 /// Factor of the runaway bound over the fastest credible relative speed.
@@ -363,6 +368,15 @@ impl Model {
         let members = (0..m)
             .map(|j| if j < n_lines { f64::from(l.count) } else { 1.0 })
             .collect();
+        let release_share_slug = (0..m)
+            .map(|k| {
+                if k == 0 {
+                    seg_mass(0)
+                } else {
+                    0.5 * seg_mass(k)
+                }
+            })
+            .collect();
 
         let snap_ft_s = (line.elastic.wave_speed_ft_s * l.break_strain)
             .max(canopy.elastic.wave_speed_ft_s * c.break_strain);
@@ -425,6 +439,8 @@ impl Model {
             filter_hz: case.loads.filter_hz,
             strength_lb,
             members,
+            payout: case.bag.payout,
+            release_share_slug,
         })
     }
 

@@ -2,7 +2,7 @@
 //! start-of-step state, then the integrator, then at most one node out of the bag.
 
 use super::state::State;
-use crate::case::{Case, Integrator, NodeLoad};
+use crate::case::{Case, Integrator, NodeLoad, Payout};
 use crate::error::{Body, CaseError, SimError};
 use crate::model::{aero, bending, Model, SHORT_SEGMENT_FT};
 use glam::DVec2;
@@ -123,6 +123,17 @@ impl Simulation {
     }
 
     fn advance(&mut self, run_on: bool) -> Result<Option<Deployment>, SimError> {
+        let continuous = self.model.payout == Payout::Continuous;
+        if run_on && continuous {
+            self.vent_joins_bag();
+        }
+        // Continuous payout pays out and releases before the step's forces; the discrete
+        // release comes after them, from the start-of-step tension.
+        let released = if continuous && !run_on {
+            self.pay_out()
+        } else {
+            None
+        };
         let k = if run_on {
             self.model.m - 1
         } else {
@@ -142,6 +153,8 @@ impl Simulation {
             st.pos[m] = st.bag_pos;
             st.vel[m] = st.bag_vel;
             None
+        } else if continuous {
+            released
         } else {
             self.deploy(k)
         };
@@ -314,12 +327,12 @@ impl Simulation {
         }
 
         for i in 1..=k {
-            self.acc[i] = self.acc[i] / model.node_mass_slug[i] + g;
+            self.acc[i] = self.acc[i] / st.node_mass_slug[i] + g;
         }
         self.acc[0] = if model.forebody_fixed {
             DVec2::ZERO
         } else {
-            self.acc[0] / model.forebody_mass_slug + g
+            self.acc[0] / (model.forebody_mass_slug + st.node_mass_slug[0]) + g
         };
         let mut bag_acc = fb / st.bag_mass_slug + g;
 
@@ -331,7 +344,8 @@ impl Simulation {
             let perp = rel - rel.dot(d) * d;
             bag_acc -= perp;
             if !model.forebody_fixed {
-                self.acc[0] += perp * (st.bag_mass_slug / model.forebody_mass_slug);
+                self.acc[0] +=
+                    perp * (st.bag_mass_slug / (model.forebody_mass_slug + st.node_mass_slug[0]));
             }
         }
         bag_acc
@@ -405,6 +419,91 @@ impl Simulation {
             tension_lb: t,
             tie_lb: (threshold > 0.0).then_some(threshold),
         })
+    }
+
+    /// Continuous payout, at the start of a step: the paying-out segment k's rest length
+    /// follows the bag out to full length at zero strain, its new material merged into node
+    /// k; at full length, node k+1 is released once the tension that would hold it beats
+    /// its tie, at zero strain along the segment with node k's velocity and its share of the
+    /// segment's mass (docs/loads.md).
+    fn pay_out(&mut self) -> Option<Deployment> {
+        let m = self.model.m;
+        let k = self.state.deployed;
+        if k >= m {
+            return None;
+        }
+        let class = *self.model.constants(k);
+        let (s0, lambda) = (class.elastic.s0_ft, class.lambda_slug_ft);
+        let d_vec = self.state.bag_pos - self.state.pos[k];
+        let d = d_vec.length();
+        let paid = self.state.paid_ft.max(d.min(s0));
+        if paid > self.state.paid_ft {
+            self.merge_from_bag(k, lambda * (paid - self.state.paid_ft));
+            self.state.paid_ft = paid;
+        }
+        if paid < s0 || d <= s0 {
+            return None;
+        }
+        let t = d_vec / d;
+        let sdot = (self.state.bag_vel - self.state.vel[k]).dot(t);
+        let hold = class.elastic.tension(d, sdot);
+        let tie = self.model.tie_threshold_lb[k + 1];
+        if hold <= tie {
+            return None;
+        }
+        let next = k + 1;
+        let share = self.model.release_share_slug[k];
+        let st = &mut self.state;
+        st.pos[next] = st.pos[k] + s0 * t;
+        st.vel[next] = st.vel[k];
+        st.node_mass_slug[k] -= share;
+        st.node_mass_slug[next] = share;
+        st.deployed = next;
+        st.paid_ft = 0.0;
+        if next < m {
+            // What lies beyond full length is already out of segment k+1.
+            let c = *self.model.constants(next);
+            let extra = (d - s0).min(c.elastic.s0_ft);
+            self.merge_from_bag(next, c.lambda_slug_ft * extra);
+            self.state.paid_ft = extra;
+        }
+        Some(Deployment {
+            node: next,
+            tension_lb: hold,
+            tie_lb: (tie > 0.0).then_some(tie),
+        })
+    }
+
+    /// Moves `dm` of packed material out of the bag into body `j` (0: the forebody), an
+    /// inelastic merge at the bag's velocity: mass and momentum kept exactly.
+    fn merge_from_bag(&mut self, j: usize, dm: f64) {
+        let st = &mut self.state;
+        let own = if j == 0 {
+            self.model.forebody_mass_slug
+        } else {
+            0.0
+        };
+        let mass = own + st.node_mass_slug[j];
+        if !(j == 0 && self.model.forebody_fixed) {
+            st.vel[j] = (mass * st.vel[j] + dm * st.bag_vel) / (mass + dm);
+        }
+        st.node_mass_slug[j] += dm;
+        st.bag_mass_slug -= dm;
+    }
+
+    /// Continuous payout, in the run-on: the vent, tied to the bag, joins it (mass and
+    /// momentum kept).
+    fn vent_joins_bag(&mut self) {
+        let m = self.model.m;
+        let st = &mut self.state;
+        let dm = st.node_mass_slug[m];
+        if dm > 0.0 {
+            st.bag_vel = (st.bag_mass_slug * st.bag_vel + dm * st.vel[m]) / (st.bag_mass_slug + dm);
+            st.bag_mass_slug += dm;
+            st.node_mass_slug[m] = 0.0;
+            st.pos[m] = st.bag_pos;
+            st.vel[m] = st.bag_vel;
+        }
     }
 
     /// The state is finite and no body outruns the runaway bound relative to the forebody.

@@ -23,6 +23,12 @@ pub struct State {
     pub bag_vel: DVec2,
     /// Bag mass with the material still packed in it, slug.
     pub bag_mass_slug: f64,
+    /// Mass of each chain node 1..=M, slug; entry 0 is mass the forebody carries on top of
+    /// its own (continuous payout's paid-out riser). Discrete payout: the model's constant
+    /// node masses, and 0.
+    pub node_mass_slug: Vec<f64>,
+    /// Continuous payout: the paid-out rest length of the paying-out segment, ft.
+    pub paid_ft: f64,
 }
 
 impl State {
@@ -42,6 +48,15 @@ impl State {
             bag_pos: DVec2::ZERO,
             bag_vel: model.v0 + model.ejection_speed_ft_s * model.deploy_dir,
             bag_mass_slug: model.bag_mass_slug + model.chain_mass_slug,
+            node_mass_slug: match model.payout {
+                crate::case::Payout::Discrete => {
+                    let mut m = model.node_mass_slug.clone();
+                    m[0] = 0.0;
+                    m
+                }
+                crate::case::Payout::Continuous => vec![0.0; model.m + 1],
+            },
+            paid_ft: 0.0,
         }
     }
 

@@ -21,9 +21,9 @@ impl Simulation {
         let st = &self.state;
         let mass = |b: usize| {
             if b == 0 {
-                self.model.forebody_mass_slug
+                self.model.forebody_mass_slug + st.node_mass_slug[0]
             } else if b <= k {
-                self.model.node_mass_slug[b]
+                st.node_mass_slug[b]
             } else {
                 st.bag_mass_slug
             }
