@@ -160,7 +160,8 @@ pub fn show(
 }
 
 /// The tension of every segment against its distance from the forebody along the chain,
-/// at the sample shown: the tension now, its largest so far, and the strength.
+/// at the sample shown: the tension now, its largest so far over the recorded samples (the
+/// summary's envelope takes every step), and the strength.
 fn chain_plot(ui: &mut Ui, timeline: &Timeline, t_s: f64, case: &Case, height: f32) {
     let n_l = case.lines.nodes as usize;
     let m = n_l + case.canopy.nodes as usize;
@@ -214,7 +215,7 @@ fn chain_plot(ui: &mut Ui, timeline: &Timeline, t_s: f64, case: &Case, height: f
                     .color(Color32::from_rgb(200, 60, 40)),
             );
             p.line(
-                Line::new("largest so far", PlotPoints::from(envelope))
+                Line::new("largest so far (sampled)", PlotPoints::from(envelope))
                     .color(Color32::from_rgb(200, 100, 20)),
             );
             p.line(
