@@ -4,7 +4,9 @@
 //! through the telemetry filter (a load cell's bandwidth; `crate::signal`).
 
 use crate::model::Model;
+use crate::signal::ZeroPhaseLowPass;
 use serde::Serialize;
+use std::borrow::Cow;
 
 /// A largest load and when it came.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -70,6 +72,9 @@ pub struct LoadRecorder {
     segments: Option<Vec<(usize, Vec<f32>)>>,
     line_stretch_step: Option<usize>,
     canopy_stretch_step: Option<usize>,
+    /// The filtered riser record and the length of the record it was filtered from (the
+    /// summary and the timeline both want it once the run is over).
+    filtered_riser: std::cell::OnceCell<(usize, Vec<f64>)>,
 }
 
 impl LoadRecorder {
@@ -132,7 +137,7 @@ impl LoadRecorder {
         };
         let raw = set(&self.riser, raw_envelope_lb.to_vec());
         let filtered = model.load_filter.map(|f| {
-            let riser = f.apply(&self.riser);
+            let riser = self.filtered_riser(&f);
             let mut envelope = vec![0.0; model.m];
             for (seg, (start, hist)) in self.segments.iter().flatten().enumerate() {
                 if seg >= model.m {
@@ -157,7 +162,7 @@ impl LoadRecorder {
     /// case does not filter).
     pub fn filtered_riser_at(&self, model: &Model, times_s: &[f64]) -> Option<Vec<f64>> {
         let f = model.load_filter?;
-        let riser = f.apply(&self.riser);
+        let riser = self.filtered_riser(&f);
         Some(
             times_s
                 .iter()
@@ -168,6 +173,23 @@ impl LoadRecorder {
                 })
                 .collect(),
         )
+    }
+}
+
+impl LoadRecorder {
+    /// The riser record through `f`. The first call keeps its result, and later calls on a
+    /// record of the same length reuse it (the summary and the finished timeline both want
+    /// it); a record that has grown since, as for a summary taken mid-run, is filtered anew.
+    fn filtered_riser(&self, f: &ZeroPhaseLowPass) -> Cow<'_, [f64]> {
+        let n = self.riser.len();
+        let (len, y) = self
+            .filtered_riser
+            .get_or_init(|| (n, f.apply(&self.riser)));
+        if *len == n {
+            Cow::Borrowed(y)
+        } else {
+            Cow::Owned(f.apply(&self.riser))
+        }
     }
 }
 
