@@ -65,7 +65,8 @@ pub struct Summary {
     pub separation_speed_at_line_stretch_ft_s: Option<f64>,
     /// Separation speed along the chord at canopy stretch, ft/s.
     pub separation_speed_at_canopy_stretch_ft_s: Option<f64>,
-    /// Largest speed of any body relative to the forebody during the run, ft/s.
+    /// Largest speed of any body relative to the forebody during the run (the loads' run-on
+    /// past canopy stretch included), ft/s.
     pub max_relative_speed_ft_s: f64,
     /// The runaway guard's bound on that speed, ft/s.
     pub runaway_bound_ft_s: f64,
