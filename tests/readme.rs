@@ -846,6 +846,23 @@ fn the_loads_table_and_its_reading() {
         flt(&at[0]).smallest_margin.unwrap().margin,
         flt(&at[4]).smallest_margin.unwrap().margin
     ));
+    // The filter's record: every segment's tension at every step, deployment and run-on.
+    let mut sim = linesail::Simulation::new(&case::builtin("f111").unwrap()).unwrap();
+    let mut cells = 0usize;
+    while !sim.is_finished() {
+        sim.step().unwrap();
+        cells += sim.tensions().len();
+    }
+    for _ in 0..sim.model().run_on_steps {
+        sim.step_on().unwrap();
+        cells += sim.tensions().len();
+    }
+    let bytes = 4.0 * cells as f64;
+    c.says(format!(
+        "F-111 holds {:.1} MB at 30 + 20 nodes, and the record grows as the square of the node factor (about {:.1} GB at 16x).",
+        bytes / 1e6,
+        bytes * 256.0 / 1e9
+    ));
     c.says(format!(
         "jerk takes to reach the riser and return from the far end ({:.1} ms for F-111)",
         one.loads.snatch_window_s * 1000.0

@@ -59,6 +59,8 @@ try {
     return Number((report.title.match(/drawn (\d+) ms/) ?? [])[1]);
   };
   // A time on a shared machine: two reloads are allowed before the budget counts as missed.
+  // (A reload finds the module in the browser's compiled-code cache, so it is the warm
+  // figure; the report keeps the cold one first.)
   report.first_draw_ms = [];
   while (report.first_draw_ms.length < 3 && !report.first_draw_ms.some((ms) => ms <= FIRST_DRAW_BUDGET_MS)) {
     report.first_draw_ms.push(await firstDraw());
