@@ -59,20 +59,8 @@ const FILTERED_ROWS: [Row; 4] = [
 /// Where the smallest margin is, in words.
 pub fn margin_text(s: &Summary) -> String {
     let line = |set: &crate::sim::LoadSet, label: &str| {
-        set.smallest_margin.map(|m| {
-            format!(
-                "{label}smallest margin {:+.2} at segment {} ({}: {:.0} lb against {:.0} lb)",
-                m.margin,
-                m.segment,
-                if m.segment < s.line_nodes {
-                    "per line"
-                } else {
-                    "canopy"
-                },
-                m.load_per_member_lb,
-                m.strength_per_member_lb
-            )
-        })
+        set.smallest_margin
+            .map(|m| format!("{label}smallest margin {}", m.describe(s.line_nodes)))
     };
     let mut parts: Vec<String> = line(&s.loads.raw, "").into_iter().collect();
     if let Some(f) = &s.loads.filtered {

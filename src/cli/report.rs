@@ -158,20 +158,8 @@ pub fn summary_table(case: &Case, s: &Summary) -> String {
         row(
             &mut o,
             &format!("{label}: smallest margin"),
-            set.smallest_margin.map_or("-".into(), |m| {
-                format!(
-                    "{:+.2} at segment {} ({}: {:.0} lb against {:.0} lb)",
-                    m.margin,
-                    m.segment,
-                    if m.segment < s.line_nodes {
-                        "per line"
-                    } else {
-                        "canopy"
-                    },
-                    m.load_per_member_lb,
-                    m.strength_per_member_lb
-                )
-            }),
+            set.smallest_margin
+                .map_or("-".into(), |m| m.describe(s.line_nodes)),
         );
     }
     if s.end == End::TEnd {

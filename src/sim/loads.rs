@@ -31,6 +31,25 @@ pub struct Margin {
     pub strength_per_member_lb: f64,
 }
 
+impl Margin {
+    /// The margin and where, in words: "+0.25 at segment 10 (per line: 3200 lb against
+    /// 4000 lb)". `line_segments` is n_L: segments below it are line segments.
+    pub fn describe(&self, line_segments: usize) -> String {
+        format!(
+            "{:+.2} at segment {} ({}: {:.0} lb against {:.0} lb)",
+            self.margin,
+            self.segment,
+            if self.segment < line_segments {
+                "per line"
+            } else {
+                "canopy"
+            },
+            self.load_per_member_lb,
+            self.strength_per_member_lb
+        )
+    }
+}
+
 /// One reading of the loads (raw, or through the filter).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LoadSet {
@@ -268,5 +287,9 @@ mod tests {
         assert!((s.margin - 0.25).abs() < 1e-12);
         assert!((s.load_per_member_lb - 3200.0).abs() < 1e-9);
         assert_eq!(s.strength_per_member_lb, 4000.0);
+        assert_eq!(
+            s.describe(30),
+            "+0.25 at segment 10 (per line: 3200 lb against 4000 lb)"
+        );
     }
 }
