@@ -360,6 +360,20 @@ fn the_overlay_toggle_draws_several_instants() {
     );
 }
 
+/// A new app started with `store` as its storage, its first run in.
+fn reopened(store: Memory) -> Harness<'static, LinesailApp> {
+    let store: &'static Memory = Box::leak(Box::new(store));
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1500.0, 900.0))
+        .wgpu()
+        .build_eframe(|cc| {
+            cc.storage = Some(store);
+            LinesailApp::new(cc)
+        });
+    settle(&mut h);
+    h
+}
+
 /// eframe's storage, in memory.
 #[derive(Default)]
 struct Memory(std::collections::HashMap<String, String>);
@@ -396,15 +410,7 @@ fn the_last_case_and_playback_settings_persist() {
     assert_eq!(settings.time.speed, h.state().time().speed);
 
     // A new app started with that storage opens the same case.
-    let store: &'static Memory = Box::leak(Box::new(store));
-    let mut again = Harness::builder()
-        .with_size(egui::vec2(1500.0, 900.0))
-        .wgpu()
-        .build_eframe(|cc| {
-            cc.storage = Some(store);
-            LinesailApp::new(cc)
-        });
-    settle(&mut again);
+    let again = reopened(store);
     assert_eq!(again.state().case(), &saved);
 }
 
@@ -436,15 +442,7 @@ fn speed_loop_overlay_and_panels_set_in_the_ui_persist() {
         (0.5, false, true, false)
     );
     // A new app started with that storage reads them back and shows them.
-    let store: &'static Memory = Box::leak(Box::new(store));
-    let mut again = Harness::builder()
-        .with_size(egui::vec2(1500.0, 900.0))
-        .wgpu()
-        .build_eframe(|cc| {
-            cc.storage = Some(store);
-            LinesailApp::new(cc)
-        });
-    settle(&mut again);
+    let mut again = reopened(store);
     let time = again.state().time();
     assert_eq!((time.speed, time.looping), (0.5, false));
     assert!(
@@ -786,4 +784,10 @@ fn the_loads_show_in_the_summary_the_riser_plot_and_along_the_chain() {
         .query_by_label_contains("riser tension, filtered")
         .is_some());
     assert!(h.query_by_label("riser tension, lb").is_none());
+    // The choice persists with the other settings.
+    let mut store = Memory::default();
+    eframe::App::save(h.state_mut(), &mut store);
+    let saved: linesail::app::settings::Settings =
+        eframe::get_value(&store, eframe::APP_KEY).unwrap();
+    assert!(saved.riser_filtered);
 }

@@ -109,6 +109,28 @@ fn os(s: &Summary) -> f64 {
 
 const NONE: &[(&str, &str)] = &[];
 
+/// Line stretch of `base` with its pilot factor at each of `xs`, in parallel (what `fit`
+/// evaluates).
+fn line_stretch_with_pilot(base: &linesail::Case, xs: &[f64]) -> Vec<Option<f64>> {
+    xs.par_iter()
+        .map(|x| {
+            let c = with_overrides(base, [("pilot.cds_scale", x.to_string().as_str())]).unwrap();
+            run(&c).unwrap().summary.line_stretch_s
+        })
+        .collect()
+}
+
+/// A load in lb as the README writes it.
+fn lb_cell(p: Option<linesail::sim::Peak>) -> String {
+    thousands(p.unwrap().lb.round() as u64)
+}
+
+/// A smallest margin and its segment as the README writes them.
+fn margin_cell(m: Option<linesail::sim::Margin>) -> String {
+    let m = m.unwrap();
+    format!("{:+.2} ({})", m.margin, m.segment)
+}
+
 #[test]
 fn linesail_beside_the_paper() {
     prefetch(&[
@@ -315,18 +337,8 @@ fn the_resolved_model_against_the_test() {
         grid: 21,
         rounds: 8,
     };
-    let pilot = fit(&spec, |xs| {
-        xs.par_iter()
-            .map(|x| {
-                let c = with_overrides(
-                    &case::builtin("f111").unwrap(),
-                    [("pilot.cds_scale", x.to_string().as_str())],
-                )
-                .unwrap();
-                run(&c).unwrap().summary.line_stretch_s
-            })
-            .collect()
-    });
+    let f111 = case::builtin("f111").unwrap();
+    let pilot = fit(&spec, |xs| line_stretch_with_pilot(&f111, xs));
     let highest = pilot.points.iter().filter_map(|p| p.1).fold(0.0, f64::max);
     assert!(pilot.ranges.is_empty());
     c.says(format!(
@@ -537,15 +549,7 @@ fn the_summary_pictures_fit_and_guard_figures() {
         [("pilot.cds_ft2_vs_mach", start)],
     )
     .unwrap();
-    let r = fit(&spec, |xs| {
-        xs.par_iter()
-            .map(|x| {
-                let c =
-                    with_overrides(&base, [("pilot.cds_scale", x.to_string().as_str())]).unwrap();
-                run(&c).unwrap().summary.line_stretch_s
-            })
-            .collect()
-    });
+    let r = fit(&spec, |xs| line_stretch_with_pilot(&base, xs));
     let windows: Vec<String> = r
         .ranges
         .iter()
@@ -755,30 +759,28 @@ fn the_loads_table_and_its_reading() {
         (
             "raw: peak riser tension before canopy stretch, lb",
             false,
-            |l| thousands(l.peak_riser.lb.round() as u64),
+            |l| lb_cell(Some(l.peak_riser)),
         ),
         ("raw: snatch at line stretch, lb", false, |l| {
-            thousands(l.line_stretch_snatch.unwrap().lb.round() as u64)
+            lb_cell(l.line_stretch_snatch)
         }),
         ("raw: snatch at canopy stretch, lb", false, |l| {
-            thousands(l.canopy_stretch_snatch.unwrap().lb.round() as u64)
+            lb_cell(l.canopy_stretch_snatch)
         }),
         ("200 Hz: peak riser tension, lb", true, |l| {
-            thousands(l.peak_riser.lb.round() as u64)
+            lb_cell(Some(l.peak_riser))
         }),
         ("200 Hz: snatch at line stretch, lb", true, |l| {
-            thousands(l.line_stretch_snatch.unwrap().lb.round() as u64)
+            lb_cell(l.line_stretch_snatch)
         }),
         ("200 Hz: snatch at canopy stretch, lb", true, |l| {
-            thousands(l.canopy_stretch_snatch.unwrap().lb.round() as u64)
+            lb_cell(l.canopy_stretch_snatch)
         }),
         ("raw: smallest margin (segment)", false, |l| {
-            let m = l.smallest_margin.unwrap();
-            format!("{:+.2} ({})", m.margin, m.segment)
+            margin_cell(l.smallest_margin)
         }),
         ("200 Hz: smallest margin (segment)", true, |l| {
-            let m = l.smallest_margin.unwrap();
-            format!("{:+.2} ({})", m.margin, m.segment)
+            margin_cell(l.smallest_margin)
         }),
     ];
     let mut table = vec![
