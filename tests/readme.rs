@@ -725,6 +725,20 @@ fn hourglass_damping_and_implicit_tension_figures() {
         "| ground test run ({} steps) |",
         thousands(g.steps)
     ));
+    // The work in the paper's run: live bodies (forebody, deployed nodes, bag) per step of
+    // the deployment.
+    let mut sim = linesail::Simulation::new(&case::builtin("f111_paper").unwrap()).unwrap();
+    let mut bodies = 0u64;
+    while !sim.is_finished() {
+        bodies += sim.state().deployed as u64 + 2;
+        sim.step().unwrap();
+    }
+    c.says(format!(
+        "The run averages {:.1} live bodies over its {} steps: {} 000 node-steps",
+        bodies as f64 / p.steps as f64,
+        thousands(p.steps),
+        (bodies as f64 / 1000.0).round()
+    ));
     c.check();
 }
 
