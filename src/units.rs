@@ -22,3 +22,47 @@ pub fn slug_from_lb(weight_lb: f64) -> f64 {
 pub fn rad(deg: f64) -> f64 {
     deg.to_radians()
 }
+
+/// Field name to (name, unit) for display: `weight_lb` is "weight" in lb.
+pub fn unit_label(key: &str) -> (String, &'static str) {
+    const SUFFIXES: [(&str, &str); 12] = [
+        ("_lb_per_ft", "lb/ft"),
+        ("_lb_ft2", "lb ft^2"),
+        ("_ft2_vs_mach", "(Mach, ft^2)"),
+        ("_ft_s", "ft/s"),
+        ("_ft2", "ft^2"),
+        ("_ft", "ft"),
+        ("_lb", "lb"),
+        ("_deg", "deg"),
+        ("_hz", "Hz"),
+        ("_s", "s"),
+        ("_vs_mach", "(Mach, -)"),
+        ("_vs_reynolds", "(Re, -)"),
+    ];
+    for (suffix, unit) in SUFFIXES {
+        if let Some(name) = key.strip_suffix(suffix) {
+            return (name.replace('_', " "), unit);
+        }
+    }
+    (key.replace('_', " "), "")
+}
+
+/// A field path as an axis label: `flight.aoa_deg` is "flight aoa, deg"; the pilot's drag
+/// factor says what it multiplies.
+pub fn axis_label(path: &str) -> String {
+    if path == "pilot.cds_scale" {
+        return "pilot CDS factor (x the case's table)".into();
+    }
+    let (group, key) = path.rsplit_once('.').unwrap_or(("", path));
+    let (name, unit) = unit_label(key);
+    let name = if group.is_empty() {
+        name
+    } else {
+        format!("{} {name}", group.replace('.', " "))
+    };
+    if unit.is_empty() {
+        name
+    } else {
+        format!("{name}, {unit}")
+    }
+}

@@ -18,29 +18,7 @@ const OPTIONS: [(&str, &[&str]); 5] = [
     ),
 ];
 
-/// Field name to (name, unit) for display: `weight_lb` is "weight" in lb.
-pub fn unit_label(key: &str) -> (String, &'static str) {
-    const SUFFIXES: [(&str, &str); 12] = [
-        ("_lb_per_ft", "lb/ft"),
-        ("_lb_ft2", "lb ft^2"),
-        ("_ft2_vs_mach", "(Mach, ft^2)"),
-        ("_ft_s", "ft/s"),
-        ("_ft2", "ft^2"),
-        ("_ft", "ft"),
-        ("_lb", "lb"),
-        ("_deg", "deg"),
-        ("_hz", "Hz"),
-        ("_s", "s"),
-        ("_vs_mach", "(Mach, -)"),
-        ("_vs_reynolds", "(Re, -)"),
-    ];
-    for (suffix, unit) in SUFFIXES {
-        if let Some(name) = key.strip_suffix(suffix) {
-            return (name.replace('_', " "), unit);
-        }
-    }
-    (key.replace('_', " "), "")
-}
+pub use crate::units::unit_label;
 
 /// Text being typed into table fields, by path (applied on Enter or focus loss).
 #[derive(Debug, Default)]

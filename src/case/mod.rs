@@ -11,7 +11,7 @@ mod validate;
 
 pub use builtin::{builtin, builtin_names, BuiltinCase, BUILTIN};
 pub use parse::{from_ron, to_json, to_ron};
-pub use set::{leaf_paths, set_path, with_overrides, SLIDER_PATHS};
+pub use set::{leaf_paths, real_at, set_path, with_overrides, SLIDER_PATHS};
 pub use validate::validate;
 
 use serde::{Deserialize, Serialize};

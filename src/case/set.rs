@@ -41,6 +41,20 @@ fn case_value(case: &Case) -> Value {
     serde_json::to_value(case).expect("a case is plain data and always serializes")
 }
 
+/// The value of a real-valued field by path (`flight.aoa_deg`): `None` where the path names
+/// no field, or a field that is not a real number (a count, a switch, a table).
+pub fn real_at(case: &Case, path: &str) -> Option<f64> {
+    let root = case_value(case);
+    let mut slot = &root;
+    for key in path.split('.') {
+        slot = slot.as_object()?.get(key)?;
+    }
+    match slot {
+        Value::Number(n) if n.is_f64() => n.as_f64(),
+        _ => None,
+    }
+}
+
 /// Parses a value as JSON, else as RON (tuples for tables), else takes it as a bare word
 /// (an option name such as `euler`).
 fn parse_value(text: &str) -> Value {

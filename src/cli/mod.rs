@@ -1,9 +1,13 @@
 //! The `linesail` command line.
 
 mod load;
+mod map;
+mod montecarlo;
 mod render;
 mod report;
+mod shard;
 mod study;
+mod sweep;
 
 use anyhow::Result;
 use clap::{Args, Parser, Subcommand};
@@ -69,16 +73,18 @@ pub enum Command {
     /// as a numbered frame sequence.
     Render(render::RenderArgs),
     /// Run a case once per value of one field and tabulate the summary figures.
-    Sweep {
-        #[command(flatten)]
-        case: CaseArgs,
-        /// PATH=START:STOP:COUNT (evenly spaced, ends included) or PATH=A,B,C.
-        #[arg(long = "vary", value_name = "PATH=VALUES", value_parser = load::parse_set)]
-        vary: (String, String),
-        /// Print the sweep as JSON.
-        #[arg(long)]
-        json: bool,
-    },
+    Sweep(sweep::SweepArgs),
+    /// Map a figure over a grid of two inputs (every cell a full run, on all cores), with
+    /// the line-sail boundary; when one input is pilot.cds_scale, the smallest pilot factor
+    /// without sail per value of the other.
+    Map(map::MapArgs),
+    /// Run a case over random draws of its uncertain inputs: the spread of line stretch,
+    /// canopy stretch and loads, and the probability of line sail with its interval.
+    #[command(name = "montecarlo")]
+    MonteCarlo(montecarlo::MonteCarloArgs),
+    /// Reassemble the part files of a sharded sweep, map or Monte Carlo study into exactly
+    /// the output of the unsharded study.
+    Merge(shard::MergeArgs),
 }
 
 /// A failure, and the exit status it maps to.
@@ -156,9 +162,34 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
         } => run(&case, json, events, csv),
         Command::Converge(args) => study::converge(&args),
         Command::Fit(args) => study::fit(&args),
-        Command::Sweep { case, vary, json } => study::sweep(&case, &vary, json),
+        Command::Sweep(args) => sweep::sweep(&args),
+        Command::Map(args) => map::map(&args),
+        Command::MonteCarlo(args) => montecarlo::montecarlo(&args),
+        Command::Merge(args) => merge(&args),
         Command::Render(args) => render::render(&args),
     }
+}
+
+fn merge(a: &shard::MergeArgs) -> Result<(), Failure> {
+    let (fp, items, kind) = shard::read_and_merge(a)?;
+    let n = items.len();
+    match fp.study.as_str() {
+        "map" => map::merged(&fp, items, kind, &a.out)?,
+        "montecarlo" => montecarlo::merged(&fp, items, kind, &a.out)?,
+        "sweep" => sweep::merged(&fp, items, kind, &a.out)?,
+        other => {
+            return Err(Failure::input(anyhow::anyhow!(
+                "the parts are of a `{other}` study, which this linesail cannot merge"
+            )))
+        }
+    }
+    eprintln!(
+        "merged {} parts, {n} items of a {} study, into {}",
+        a.parts.len(),
+        fp.study,
+        a.out.display()
+    );
+    Ok(())
 }
 
 fn run(args: &CaseArgs, json: bool, events: bool, csv: Option<PathBuf>) -> Result<(), Failure> {

@@ -1,4 +1,4 @@
-//! `linesail converge` and `linesail sweep`: several runs of one case, in parallel.
+//! `linesail converge` and `linesail fit`: several runs of one case, in parallel.
 
 use super::{check_writable, classify, load, CaseArgs, Failure};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -8,11 +8,8 @@ use rayon::prelude::*;
 use serde_json::json;
 use std::path::PathBuf;
 
-fn run_all(variants: &[Variant]) -> Result<Vec<Summary>, Failure> {
-    variants.par_iter().map(run_one).collect()
-}
-
-fn fmt(v: Option<f64>) -> String {
+/// A figure for a table: one decimal from 100 up, four below.
+pub fn fmt(v: Option<f64>) -> String {
     v.map_or("-".into(), |x| {
         if x.abs() >= 100.0 {
             format!("{x:.1}")
@@ -370,48 +367,6 @@ pub fn fit(a: &FitArgs) -> Result<(), Failure> {
     match result.best {
         Some((x, f)) => println!("  best: {path} = {x:.6} gives {} = {f:.6}", figure.key),
         None => println!("  no run reached {}", figure.key),
-    }
-    Ok(())
-}
-
-pub fn sweep(args: &CaseArgs, vary: &(String, String), as_json: bool) -> Result<(), Failure> {
-    let case: Case = load::load_case(&args.case, &args.set).map_err(Failure::input)?;
-    let values = study::sweep_values(&vary.1)
-        .map_err(|e| Failure::input(anyhow::anyhow!("--vary {}={}: {e}", vary.0, vary.1)))?;
-    let variants = study::sweep_variants(&case, &vary.0, &values).map_err(Failure::input)?;
-    let sums = run_all(&variants)?;
-    if as_json {
-        let rows: Vec<_> = values
-            .iter()
-            .zip(&sums)
-            .map(|(v, s)| {
-                let mut o = serde_json::Map::new();
-                o.insert(vary.0.clone(), json!(v));
-                o.insert("line_sail".into(), json!(s.line_sail));
-                for f in FIGURES {
-                    o.insert(f.key.into(), json!((f.get)(s)));
-                }
-                serde_json::Value::Object(o)
-            })
-            .collect();
-        println!("{}", serde_json::to_string_pretty(&rows).expect("json"));
-        return Ok(());
-    }
-    println!("{}: sweep of {}", case.name, vary.0);
-    print!("  {:>12}", vary.0.rsplit('.').next().unwrap_or(&vary.0));
-    for f in FIGURES {
-        print!(
-            " {:>14}",
-            f.key.trim_end_matches("_ft_s").trim_end_matches("_s")
-        );
-    }
-    println!("  line sail");
-    for (v, s) in values.iter().zip(&sums) {
-        print!("  {v:>12}");
-        for f in FIGURES {
-            print!(" {:>14}", fmt((f.get)(s)));
-        }
-        println!("  {}", if s.line_sail { "yes" } else { "no" });
     }
     Ok(())
 }

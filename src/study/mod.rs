@@ -1,15 +1,25 @@
 //! Studies made of several runs: refinement (does a figure move with node count and time
-//! step?) and parameter sweeps. They only build the cases and read the summaries; who runs
+//! step?), parameter sweeps, two-input maps and Monte Carlo dispersions, each splittable
+//! into shards. They only build the cases and read the summaries; who runs
 //! them, and on how many threads, is the caller's business.
 
 mod convergence;
 mod fit;
+mod grid;
+mod item;
+pub mod map;
+pub mod montecarlo;
+pub mod shard;
+pub mod spread;
+pub mod stats;
 
 pub use convergence::{
     analyse, refined, refinement_levels, Analysis, Behaviour, Level, LevelStudy, MAX_LEVELS,
     REFINEMENT_RATIO,
 };
 pub use fit::{fit, parse_range, parse_target, FitResult, FitSpec, Target};
+pub use grid::{Axis, MAX_AXIS};
+pub use item::Item;
 
 use crate::case::{with_overrides, Case};
 use crate::error::CaseError;

@@ -1,0 +1,160 @@
+//! `linesail sweep`: one run per value of one field, tabulated; shardable.
+
+use super::shard::{self, csv_num, OutKind, ShardArgs};
+use super::study::fmt;
+use super::{check_writable, load, CaseArgs, Failure};
+use anyhow::anyhow;
+use clap::Args;
+use linesail::study::{self, shard::Fingerprint, Item, FIGURES};
+use serde::{Deserialize, Serialize};
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+/// Arguments of `linesail sweep`.
+#[derive(Args, Debug)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// PATH=START:STOP:COUNT (evenly spaced, ends included) or PATH=A,B,C.
+    #[arg(long = "vary", value_name = "PATH=VALUES", value_parser = load::parse_set)]
+    pub vary: (String, String),
+    /// Print the sweep as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Write one row per value to this CSV file.
+    #[arg(long, value_name = "FILE.csv")]
+    pub csv: Option<PathBuf>,
+    #[command(flatten)]
+    pub shard: ShardArgs,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Params {
+    path: String,
+    values: Vec<String>,
+}
+
+/// Runs `linesail sweep`.
+pub fn sweep(a: &SweepArgs) -> Result<(), Failure> {
+    let case = load::load_case(&a.case.case, &a.case.set).map_err(Failure::input)?;
+    let (path, spec) = &a.vary;
+    let values = study::sweep_values(spec)
+        .map_err(|e| Failure::input(anyhow!("--vary {path}={spec}: {e}")))?;
+    let variants = study::sweep_variants(&case, path, &values).map_err(Failure::input)?;
+    let shard = a.shard.resolve()?;
+    if shard.is_some() && (a.csv.is_some() || a.json) {
+        return Err(Failure::input(anyhow!(
+            "a shard writes only its --part; merge the parts for --csv or --json"
+        )));
+    }
+    if let Some(p) = &a.csv {
+        check_writable(p).map_err(Failure::Input)?;
+    }
+    let items = shard::run_items(variants.len(), shard, "sweeping", |i| {
+        Item::run(&variants[i].case)
+    });
+    // A sweep is a short table: a run that fails fails it, sharded or not.
+    if let Some((i, e)) = items
+        .iter()
+        .find_map(|(i, it)| it.error.as_ref().map(|e| (*i, e)))
+    {
+        return Err(Failure::Run(anyhow!("{}: {e}", variants[i].label)));
+    }
+    let params = Params {
+        path: path.clone(),
+        values,
+    };
+    if let (Some(s), Some(part)) = (shard, &a.shard.part) {
+        let fp = Fingerprint::new("sweep", &case, serde_json::to_value(&params).expect("json"));
+        return shard::write_part(part, fp, s, variants.len(), &items);
+    }
+    let items: Vec<Item> = items.into_iter().map(|(_, it)| it).collect();
+    if let Some(p) = &a.csv {
+        write(&params, &items, OutKind::Csv, p)?;
+    }
+    if a.json {
+        print!("{}", json_text(&params, &items));
+        return Ok(());
+    }
+    println!("{}: sweep of {path}", case.name);
+    print!("  {:>12}", path.rsplit('.').next().unwrap_or(path));
+    for f in FIGURES {
+        print!(
+            " {:>14}",
+            f.key.trim_end_matches("_ft_s").trim_end_matches("_s")
+        );
+    }
+    println!("  line sail");
+    for (v, it) in params.values.iter().zip(&items) {
+        print!("  {v:>12}");
+        for x in &it.figures {
+            print!(" {:>14}", fmt(*x));
+        }
+        println!("  {}", if it.line_sail { "yes" } else { "no" });
+    }
+    Ok(())
+}
+
+/// Writes the merged sweep to `out`.
+pub fn merged(
+    fp: &Fingerprint,
+    items: Vec<serde_json::Value>,
+    kind: OutKind,
+    out: &Path,
+) -> Result<(), Failure> {
+    let params: Params = shard::params(fp)?;
+    if kind == OutKind::Png {
+        return Err(Failure::input(anyhow!(
+            "--out {}: a sweep merges to .json or .csv",
+            out.display()
+        )));
+    }
+    write(&params, &shard::typed(items)?, kind, out)
+}
+
+fn write(params: &Params, items: &[Item], kind: OutKind, path: &Path) -> Result<(), Failure> {
+    let text = match kind {
+        OutKind::Csv => csv(params, items),
+        _ => json_text(params, items),
+    };
+    linesail::files::write_atomic(path, text.as_bytes()).map_err(Failure::Input)
+}
+
+fn csv(params: &Params, items: &[Item]) -> String {
+    let mut out = format!(
+        "{},line_sail,{}\n",
+        super::shard::csv_text(&params.path),
+        FIGURES.iter().map(|f| f.key).collect::<Vec<_>>().join(",")
+    );
+    for (v, it) in params.values.iter().zip(items) {
+        out.push_str(&format!(
+            "{},{},{}\n",
+            super::shard::csv_text(v),
+            it.line_sail,
+            it.figures
+                .iter()
+                .map(|x| csv_num(*x))
+                .collect::<Vec<_>>()
+                .join(",")
+        ));
+    }
+    out
+}
+
+fn json_text(params: &Params, items: &[Item]) -> String {
+    let rows: Vec<_> = params
+        .values
+        .iter()
+        .zip(items)
+        .map(|(v, it)| {
+            let mut o = serde_json::Map::new();
+            o.insert(params.path.clone(), json!(v));
+            o.insert("line_sail".into(), json!(it.line_sail));
+            for (f, x) in FIGURES.iter().zip(&it.figures) {
+                o.insert(f.key.into(), json!(x));
+            }
+            serde_json::Value::Object(o)
+        })
+        .collect();
+    serde_json::to_string_pretty(&rows).expect("json") + "\n"
+}

@@ -1,0 +1,306 @@
+//! The line-sail map: a case run over a grid of two inputs, one figure per cell, with the
+//! line-sail boundary (the zero contour of overshoot minus threshold, MODEL.md section 7).
+
+use super::{Axis, Figure, Item};
+use crate::case::{real_at, with_overrides, Case};
+use crate::error::CaseError;
+use serde::{Deserialize, Serialize};
+
+/// The figure a map shows unless told otherwise.
+pub const DEFAULT_METRIC: &str = "max_overshoot_ft";
+
+/// The field path of the pilot parachute's drag factor, which a map answers for.
+pub const PILOT_FACTOR: &str = "pilot.cds_scale";
+
+/// What a map runs and shows.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MapSpec {
+    /// The horizontal axis.
+    pub x: Axis,
+    /// The vertical axis.
+    pub y: Axis,
+    /// The figure's key (see [`super::FIGURES`]). Default [`DEFAULT_METRIC`].
+    pub metric: String,
+}
+
+impl MapSpec {
+    /// Number of cells.
+    pub fn len(&self) -> usize {
+        self.x.n * self.y.n
+    }
+
+    /// Whether the map has no cells (never, for a checked spec).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The metric's figure.
+    pub fn figure(&self) -> Option<Figure> {
+        Figure::by_key(&self.metric)
+    }
+
+    /// The grid indices (ix, iy) of cell `i`: x runs fastest.
+    pub fn cell(&self, i: usize) -> (usize, usize) {
+        (i % self.x.n, i / self.x.n)
+    }
+
+    /// The case of cell `i`: `case` with both axes' fields set.
+    pub fn case(&self, case: &Case, i: usize) -> Result<Case, CaseError> {
+        let (ix, iy) = self.cell(i);
+        let x = format!("{}", self.x.value(ix));
+        let y = format!("{}", self.y.value(iy));
+        with_overrides(
+            case,
+            [
+                (self.x.path.as_str(), x.as_str()),
+                (self.y.path.as_str(), y.as_str()),
+            ],
+        )
+    }
+
+    /// Runs cell `i`.
+    pub fn run_cell(&self, case: &Case, i: usize) -> Item {
+        match self.case(case, i) {
+            Ok(c) => Item::run(&c),
+            Err(e) => Item::failed(e.to_string()),
+        }
+    }
+}
+
+/// A finished map: the spec, the case it was run about, and one item per cell.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Map {
+    /// The grid and metric.
+    pub spec: MapSpec,
+    /// The case's own point (x, y): its values of the two fields.
+    pub point: Option<[f64; 2]>,
+    /// One item per cell, in cell order.
+    pub items: Vec<Item>,
+}
+
+/// One straight piece of a contour, from one point to another in axis units.
+pub type Segment = [[f64; 2]; 2];
+
+/// The smallest pilot factor without line sail at one value of the other axis.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PilotAnswer {
+    /// The other axis's value.
+    pub at: f64,
+    /// The smallest grid value from which no larger one sails (`None`: even the largest
+    /// sails).
+    pub grid: Option<f64>,
+    /// Where the overshoot crosses the threshold, linear between the last sailing and the
+    /// first clear grid value (`None` where the grid gives no crossing).
+    pub interpolated: Option<f64>,
+}
+
+impl Map {
+    /// The map of `case` over `spec`, its items given.
+    pub fn new(spec: MapSpec, case: &Case, items: Vec<Item>) -> Map {
+        let point = real_at(case, &spec.x.path).zip(real_at(case, &spec.y.path));
+        Map {
+            point: point.map(|(x, y)| [x, y]),
+            spec,
+            items,
+        }
+    }
+
+    /// The metric in cell (ix, iy).
+    pub fn value(&self, ix: usize, iy: usize) -> Option<f64> {
+        let i = iy * self.spec.x.n + ix;
+        self.items.get(i)?.figure(&self.spec.metric)
+    }
+
+    /// The smallest and largest metric value of the map.
+    pub fn range(&self) -> Option<(f64, f64)> {
+        let vals = self
+            .items
+            .iter()
+            .filter_map(|it| it.figure(&self.spec.metric));
+        vals.fold(None, |acc, v| match acc {
+            None => Some((v, v)),
+            Some((a, b)) => Some((f64::min(a, v), f64::max(b, v))),
+        })
+    }
+
+    /// The line-sail boundary: the zero contour of [`Item::sail_excess_ft`] through the
+    /// cell centres (marching squares, linear along each edge).
+    pub fn boundary(&self) -> Vec<Segment> {
+        let (nx, ny) = (self.spec.x.n, self.spec.y.n);
+        let xs = self.spec.x.values();
+        let ys = self.spec.y.values();
+        let g = |ix: usize, iy: usize| self.items[iy * nx + ix].sail_excess_ft();
+        let mut out = Vec::new();
+        for iy in 0..ny.saturating_sub(1) {
+            for ix in 0..nx.saturating_sub(1) {
+                let corners = [(ix, iy), (ix + 1, iy), (ix + 1, iy + 1), (ix, iy + 1)];
+                let Some(v) = corners
+                    .iter()
+                    .map(|&(i, j)| g(i, j))
+                    .collect::<Option<Vec<f64>>>()
+                else {
+                    continue;
+                };
+                let p = |k: usize| [xs[corners[k].0], ys[corners[k].1]];
+                // Where the contour crosses each edge k (corner k to k+1).
+                let cross: Vec<Option<[f64; 2]>> = (0..4)
+                    .map(|k| {
+                        let (a, b) = (v[k], v[(k + 1) % 4]);
+                        if (a > 0.0) == (b > 0.0) {
+                            return None;
+                        }
+                        let t = a / (a - b);
+                        let (pa, pb) = (p(k), p((k + 1) % 4));
+                        Some([pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1])])
+                    })
+                    .collect();
+                let edges: Vec<usize> = (0..4).filter(|&k| cross[k].is_some()).collect();
+                match edges.len() {
+                    2 => out.push([cross[edges[0]].unwrap(), cross[edges[1]].unwrap()]),
+                    4 => {
+                        // A saddle: the centre's sign (the mean) decides which corners join.
+                        let centre = v.iter().sum::<f64>() / 4.0;
+                        let c = |k: usize| cross[k].unwrap();
+                        if (centre > 0.0) == (v[0] > 0.0) {
+                            out.push([c(0), c(1)]);
+                            out.push([c(2), c(3)]);
+                        } else {
+                            out.push([c(3), c(0)]);
+                            out.push([c(1), c(2)]);
+                        }
+                    }
+                    _ => {}
+                }
+            }
+        }
+        out
+    }
+
+    /// Per value of the other axis, the smallest pilot factor without sail; `None` unless
+    /// one axis is [`PILOT_FACTOR`].
+    pub fn pilot_answers(&self) -> Option<Vec<PilotAnswer>> {
+        let pilot_is_y = if self.spec.y.path == PILOT_FACTOR {
+            true
+        } else if self.spec.x.path == PILOT_FACTOR {
+            false
+        } else {
+            return None;
+        };
+        let (pilot, other) = if pilot_is_y {
+            (&self.spec.y, &self.spec.x)
+        } else {
+            (&self.spec.x, &self.spec.y)
+        };
+        let nx = self.spec.x.n;
+        let item = |o: usize, p: usize| {
+            let (ix, iy) = if pilot_is_y { (o, p) } else { (p, o) };
+            &self.items[iy * nx + ix]
+        };
+        Some(
+            (0..other.n)
+                .map(|o| {
+                    let sails = |p: usize| item(o, p).line_sail || item(o, p).error.is_some();
+                    // The first value from which none sails.
+                    let first = (0..pilot.n).rev().take_while(|&p| !sails(p)).last();
+                    let grid = first.map(|p| pilot.value(p));
+                    let interpolated = first.filter(|&p| p > 0).and_then(|p| {
+                        let a = item(o, p - 1).sail_excess_ft()?;
+                        let b = item(o, p).sail_excess_ft()?;
+                        let (xa, xb) = (pilot.value(p - 1), pilot.value(p));
+                        (a > 0.0 && b <= 0.0).then(|| xa + (xb - xa) * a / (a - b))
+                    });
+                    PilotAnswer {
+                        at: other.value(o),
+                        grid,
+                        interpolated,
+                    }
+                })
+                .collect(),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn item(excess: f64) -> Item {
+        let mut it = Item::failed("");
+        it.error = None;
+        it.threshold_ft = 1.0;
+        it.line_sail = excess > 0.0;
+        let k = super::super::FIGURES
+            .iter()
+            .position(|f| f.key == DEFAULT_METRIC)
+            .unwrap();
+        it.figures[k] = Some(1.0 + excess);
+        it
+    }
+
+    fn spec(nx: usize, ny: usize) -> MapSpec {
+        MapSpec {
+            x: Axis {
+                path: "flight.aoa_deg".into(),
+                lo: 0.0,
+                hi: (nx - 1) as f64,
+                n: nx,
+            },
+            y: Axis {
+                path: PILOT_FACTOR.into(),
+                lo: 0.0,
+                hi: (ny - 1) as f64,
+                n: ny,
+            },
+            metric: DEFAULT_METRIC.into(),
+        }
+    }
+
+    #[test]
+    fn the_boundary_of_a_plane_is_its_zero_line() {
+        // excess = x - 1.4 - 0.5 y: the zero line runs from (1.4, 0) to (2.4, 2).
+        let s = spec(4, 3);
+        let items = (0..12)
+            .map(|i| {
+                let (x, y) = s.cell(i);
+                item(x as f64 - 1.4 - 0.5 * y as f64)
+            })
+            .collect();
+        let m = Map {
+            spec: s,
+            point: None,
+            items,
+        };
+        let segs = m.boundary();
+        let mut length = 0.0;
+        for seg in &segs {
+            for p in seg {
+                assert!((p[0] - 1.4 - 0.5 * p[1]).abs() < 1e-12, "{p:?}");
+            }
+            length += f64::hypot(seg[1][0] - seg[0][0], seg[1][1] - seg[0][1]);
+        }
+        assert!((length - 5f64.sqrt()).abs() < 1e-12, "{length}");
+    }
+
+    #[test]
+    fn the_pilot_answer_is_where_no_larger_factor_sails() {
+        // Sail while y < 1.25 + x / 2 (x along aoa, y the factor 0..4).
+        let s = spec(3, 5);
+        let items = (0..15)
+            .map(|i| {
+                let (x, y) = s.cell(i);
+                item(1.25 + 0.5 * x as f64 - y as f64)
+            })
+            .collect();
+        let m = Map {
+            spec: s,
+            point: None,
+            items,
+        };
+        let a = m.pilot_answers().unwrap();
+        assert_eq!(a.len(), 3);
+        assert_eq!(a[0].grid, Some(2.0));
+        assert!((a[0].interpolated.unwrap() - 1.25).abs() < 1e-12);
+        assert_eq!(a[2].grid, Some(3.0));
+        assert!((a[2].interpolated.unwrap() - 2.25).abs() < 1e-12);
+    }
+}
