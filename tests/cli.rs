@@ -307,7 +307,18 @@ fn sweep_runs_each_value() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["cases", "case", "run", "converge", "fit", "sweep", "render"] {
+    for sub in [
+        "cases",
+        "case",
+        "run",
+        "converge",
+        "fit",
+        "sweep",
+        "render",
+        "map",
+        "montecarlo",
+        "merge",
+    ] {
         let o = linesail(&[sub, "--help"]);
         assert!(o.status.success(), "{sub}");
         assert!(stdout(&o).contains("Usage"), "{sub}");

@@ -940,3 +940,99 @@ fn the_continuous_payout_figures() {
     ));
     c.check();
 }
+
+/// The map of `case` over `x` and `y`, its cells run in parallel.
+fn map_of(case: &linesail::Case, x: &str, y: &str) -> linesail::study::map::Map {
+    use linesail::study::{map::MapSpec, Axis};
+    let spec = MapSpec {
+        x: Axis::parse(x, case).unwrap(),
+        y: Axis::parse(y, case).unwrap(),
+        metric: linesail::study::map::DEFAULT_METRIC.into(),
+    };
+    let items = (0..spec.len())
+        .into_par_iter()
+        .map(|i| spec.run_cell(case, i))
+        .collect();
+    linesail::study::map::Map::new(spec, case, items)
+}
+
+#[test]
+fn the_design_study_figures() {
+    use linesail::study::montecarlo::{run_sample, summarise};
+    let f111 = case::builtin("f111").unwrap();
+    let y = "pilot.cds_scale=0.25:4:16";
+    let map = map_of(&f111, "flight.aoa_deg=0:40:21", y);
+    let answers = map.pilot_answers().unwrap();
+    let at = |a: f64| answers.iter().find(|p| p.at == a).copied().unwrap();
+    let rows: Vec<String> = [0.0, 10.0, 20.0, 30.0, 40.0]
+        .iter()
+        .map(|&a| {
+            let p = at(a);
+            format!(
+                "| {a} deg | {} | {} |",
+                p.grid
+                    .map_or("none: every factor sails".into(), |g| format!("{g}")),
+                p.interpolated
+                    .map_or("none: no cell sails".into(), |b| format!("{b:.3}"))
+            )
+        })
+        .collect();
+    // The boundary at 20 deg, at 1x, 2x and 4x the nodes.
+    let boundary = |factor: u32| {
+        let c = refined(&f111, factor).unwrap();
+        map_of(&c, "flight.aoa_deg=20:21:1", y)
+            .pilot_answers()
+            .unwrap()[0]
+            .interpolated
+            .unwrap()
+    };
+    assert_eq!(boundary(1), at(20.0).interpolated.unwrap());
+    let mut claims = Claims::new();
+    claims.says(
+        "| angle of attack | smallest pilot factor without sail (grid of 0.25) | the boundary | |---|---|---| "
+            .to_string()
+            + &rows.join(" "),
+    );
+    claims.says(format!(
+        "at 20 deg it lies at {:.2} with 30 + 20 nodes, {:.2} with twice and {:.2} with four times the nodes",
+        boundary(1),
+        boundary(2),
+        boundary(4)
+    ));
+    // Monte Carlo: 1000 samples of the dispersions, seed 1, at the case's pilot and at the
+    // map's boundary.
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/cases/f111_dispersions.ron"
+    ))
+    .unwrap();
+    let mut mc_rows = Vec::new();
+    for (label, pilot) in [("`f111`", "1"), ("`f111`, pilot factor 2.25", "2.25")] {
+        let c = with_overrides(&f111, [("pilot.cds_scale", pilot)]).unwrap();
+        let inputs = linesail::study::spread::parse(&text, "f111_dispersions.ron", &c).unwrap();
+        let samples: Vec<_> = (0..1000)
+            .into_par_iter()
+            .map(|i| run_sample(&c, &inputs, 1, i))
+            .collect();
+        let s = summarise(&samples);
+        assert_eq!(s.failed, 0);
+        let d = |k: &str| s.figures.iter().find(|f| f.0 == k).unwrap().1.unwrap();
+        let (ls, cs, rt) = (
+            d("line_stretch_s"),
+            d("canopy_stretch_s"),
+            d("peak_riser_tension_lb"),
+        );
+        let p = s.line_sail;
+        mc_rows.push(format!(
+            "| {label} | {} of 1000, P = {:.3} (95 %: {:.3} to {:.3}) | {:.4} ({:.4} to {:.4}) | {:.4} ({:.4} to {:.4}) | {}, {} |",
+            p.k, p.p, p.lo, p.hi, ls.mean, ls.p5, ls.p95, cs.mean, cs.p5, cs.p95,
+            thousands(rt.p50.round() as u64), thousands(rt.p95.round() as u64)
+        ));
+    }
+    claims.says(
+        "| case | line sail | line stretch, s (mean, 5-95 %) | canopy stretch, s | peak riser tension, lb (50 %, 95 %) | |---|---|---|---|---| "
+            .to_string()
+            + &mc_rows.join(" "),
+    );
+    claims.check();
+}

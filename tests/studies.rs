@@ -566,3 +566,129 @@ fn bad_study_input_is_refused_and_writes_nothing() {
     );
     assert!(!csv.exists());
 }
+
+/// Writes an executable script.
+fn script(path: &Path, text: &str) {
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::write(path, text).unwrap();
+    std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o755)).unwrap();
+}
+
+#[test]
+fn the_slurm_example_shards_and_merges_as_a_job_array() {
+    // A fake cluster: `linesail` on PATH, and an `sbatch` that records what it was given.
+    let d = tmp();
+    let bin = d.path().join("bin");
+    std::fs::create_dir(&bin).unwrap();
+    std::os::unix::fs::symlink(env!("CARGO_BIN_EXE_linesail"), bin.join("linesail")).unwrap();
+    let log = d.path().join("sbatch.log");
+    script(
+        &bin.join("sbatch"),
+        &format!(
+            "#!/bin/sh\nfor a in \"$@\"; do printf '%s\\n' \"$a\"; done > {}\n",
+            log.display()
+        ),
+    );
+    let out = d.path().join("out");
+    let path = format!("{}:{}", bin.display(), std::env::var("PATH").unwrap());
+    for id in 1..=4 {
+        let o = Command::new("bash")
+            .arg("examples/slurm_map.sh")
+            .envs([
+                ("PATH", path.as_str()),
+                ("OUT", out.to_str().unwrap()),
+                ("X", X),
+                ("Y", Y),
+                ("SLURM_ARRAY_JOB_ID", "77"),
+                ("SLURM_ARRAY_TASK_ID", &id.to_string()),
+                ("SLURM_ARRAY_TASK_COUNT", "4"),
+                ("SLURM_ARRAY_TASK_MIN", "1"),
+                ("SLURM_ARRAY_TASK_MAX", "4"),
+                ("SLURM_CPUS_PER_TASK", "1"),
+            ])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "task {id}: {}", stderr(&o));
+    }
+    // The last task submitted the merge after the array; run what it submitted.
+    let args = std::fs::read_to_string(&log).unwrap();
+    let args: Vec<&str> = args.lines().collect();
+    assert!(args.contains(&"--dependency=afterok:77"), "{args:?}");
+    let wrap = args[args.iter().position(|a| *a == "--wrap").unwrap() + 1];
+    let o = Command::new("sh")
+        .args(["-c", wrap])
+        .env("PATH", &path)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let whole = d.path().join("whole.csv");
+    let o = linesail(&[
+        "map",
+        "f111",
+        "--x",
+        X,
+        "--y",
+        Y,
+        "--csv",
+        whole.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    assert_eq!(read(&out.join("map.csv")), read(&whole));
+    assert!(read(&out.join("map.png")).starts_with(b"\x89PNG"));
+}
+
+#[test]
+fn the_kubernetes_example_runs_its_index() {
+    // The container's command, as the YAML gives it, for one index of the Indexed Job.
+    let yaml = std::fs::read_to_string("examples/k8s_map_job.yaml").unwrap();
+    let lines: Vec<&str> = yaml.lines().collect();
+    let start = lines.iter().position(|l| l.trim() == "- >-").unwrap() + 1;
+    let end = start
+        + lines[start..]
+            .iter()
+            .position(|l| l.trim().starts_with("resources:"))
+            .unwrap();
+    let command = lines[start..end]
+        .iter()
+        .map(|l| l.trim())
+        .collect::<Vec<_>>()
+        .join(" ");
+    let completions: usize = yaml
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("completions:"))
+        .and_then(|v| v.split('#').next())
+        .unwrap()
+        .trim()
+        .parse()
+        .unwrap();
+    assert!(
+        command.contains(&format!("--shards {completions}")),
+        "{command}"
+    );
+    let d = tmp();
+    let command = command.replace("/out/", &format!("{}/", d.path().display()));
+    let bin = d.path().join("bin");
+    std::fs::create_dir(&bin).unwrap();
+    std::os::unix::fs::symlink(env!("CARGO_BIN_EXE_linesail"), bin.join("linesail")).unwrap();
+    let path = format!("{}:{}", bin.display(), std::env::var("PATH").unwrap());
+    let o = Command::new("sh")
+        .args(["-c", &command])
+        .env("PATH", &path)
+        .env("JOB_COMPLETION_INDEX", "5")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{command}: {}", stderr(&o));
+    let part: serde_json::Value =
+        serde_json::from_slice(&read(&d.path().join("part_5.json"))).unwrap();
+    assert_eq!(
+        part["shard"],
+        serde_json::json!({"index": 5, "count": completions})
+    );
+    let total = part["total"].as_u64().unwrap() as usize;
+    assert_eq!(total, 81 * 61);
+    let items = part["items"].as_array().unwrap();
+    assert_eq!(items.len(), (total - 5).div_ceil(completions));
+    assert!(items
+        .iter()
+        .all(|i| i[0].as_u64().unwrap() as usize % completions == 5));
+}

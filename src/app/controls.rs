@@ -67,6 +67,8 @@ impl LinesailApp {
                 self.baseline = None;
             }
             ui.checkbox(&mut self.settings.show_plots, "Plots");
+            ui.checkbox(&mut self.settings.show_map, "Map")
+                .on_hover_text("A coarse line-sail map of this case over angle of attack and pilot factor, computed after each run; click a cell to load it");
             ui.separator();
             ui.weak(&self.adapter)
                 .on_hover_text("The graphics backend drawing this window");

@@ -9,6 +9,9 @@ pub mod dialogs;
 pub mod editor;
 mod files;
 pub mod live;
+pub mod map_panel;
+mod map_ui;
+pub use map_ui::MAP_ID;
 pub mod plots;
 pub mod runner;
 pub mod settings;
@@ -66,6 +69,8 @@ pub struct LinesailApp {
     #[cfg(not(target_arch = "wasm32"))]
     dialog: Option<FileDialog>,
     editor: editor::EditorState,
+    /// The line-sail map of the current case, filled in the background.
+    map: map_panel::MapPanel,
     last_frame: Option<Instant>,
     run_started: Instant,
     first_drawn: bool,
@@ -155,6 +160,7 @@ impl LinesailApp {
             #[cfg(not(target_arch = "wasm32"))]
             dialog: None,
             editor: editor::EditorState::default(),
+            map: map_panel::MapPanel::default(),
             last_frame: None,
             run_started: Instant::now(),
             first_drawn: false,
@@ -189,6 +195,11 @@ impl LinesailApp {
     /// The status line.
     pub fn status(&self) -> Option<&Status> {
         self.status.as_ref()
+    }
+
+    /// The Map panel's state.
+    pub fn map_panel(&self) -> &map_panel::MapPanel {
+        &self.map
     }
 
     /// The view's pan and zoom.
@@ -253,6 +264,7 @@ impl LinesailApp {
         self.first_drawn = false;
         self.shown_after = None;
         self.stepper.start(self.generation, self.case.clone());
+        self.ask_map();
         self.settings.last_case_ron = Some(case::to_ron(&self.case));
         self.settings.last_case_source = Some(self.source.clone());
     }
@@ -264,9 +276,30 @@ impl LinesailApp {
         self.set_case(case);
     }
 
+    /// Asks the stepper for the Map panel's missing cells, if the panel is open.
+    fn ask_map(&mut self) {
+        if self.settings.show_map {
+            if let Some(req) = self.map.want(self.generation, &self.case) {
+                self.stepper
+                    .start_map(self.generation, self.case.clone(), req);
+            }
+        }
+    }
+
     /// Takes in what the stepper has produced.
     pub fn poll(&mut self) {
+        // The panel may have just opened.
+        self.ask_map();
         for u in self.stepper.poll() {
+            if let runner::RunUpdate::MapCell {
+                generation,
+                index,
+                item,
+            } = u
+            {
+                self.map.absorb(generation, index, item);
+                continue;
+            }
             if self.live.absorb(u) {
                 if let Some(e) = &self.live.error {
                     self.status = Some(Status {
@@ -368,6 +401,13 @@ impl eframe::App for LinesailApp {
                     }
                 });
         }
+        if self.settings.show_map {
+            egui::Panel::right("map")
+                .resizable(true)
+                .min_size(340.0)
+                .default_size(400.0)
+                .show(ui, |ui| self.map_ui(ui));
+        }
         self.view.fit = self.fit_box();
         egui::CentralPanel::default().show(ui, |ui| {
             if let Some(scene) = self.scene() {
@@ -398,7 +438,7 @@ impl eframe::App for LinesailApp {
         });
         self.dialog(&ctx);
         self.settings.time = self.time.clone();
-        if self.time.playing || self.live.busy() {
+        if self.time.playing || self.live.busy() || (self.settings.show_map && self.map.pending()) {
             ctx.request_repaint();
         }
     }

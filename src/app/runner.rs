@@ -1,10 +1,14 @@
 //! The seam that steps the simulation for the app. Native: a named background thread.
 //! Web: the same [`Run`] stepped on the main thread inside a per-frame time budget. The
 //! rest of the app sees only [`Stepper`] and [`RunUpdate`].
+//!
+//! A job runs the case, then its resolution check, then the cells of a map if one was
+//! asked for: the later work never delays the earlier, and a newer case drops all of it.
 
 use crate::case::Case;
 use crate::sim::{Event, Outcome, Run, Sample, Summary};
-use crate::study;
+use crate::study::{self, map::MapSpec, Item};
+use std::collections::VecDeque;
 use web_time::{Duration, Instant};
 
 /// Steps per chunk between checks for cancellation and progress reports.
@@ -41,6 +45,15 @@ pub enum RunUpdate {
         /// The refined run's summary, or why it failed.
         result: Result<Box<Summary>, String>,
     },
+    /// One cell of the map asked for with [`Stepper::start_map`].
+    MapCell {
+        /// The run this belongs to.
+        generation: u64,
+        /// The cell's index in its map.
+        index: usize,
+        /// Its run.
+        item: Item,
+    },
     /// The case could not be run, or its state went non-finite.
     Failed {
         /// The run this belongs to.
@@ -50,12 +63,33 @@ pub enum RunUpdate {
     },
 }
 
+/// Cells of a map to compute.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapRequest {
+    /// The map.
+    pub spec: MapSpec,
+    /// The cells still wanted, in the order to run them.
+    pub cells: Vec<usize>,
+}
+
 /// Runs cases for the app, newest first: starting a run abandons the one before.
 pub trait Stepper {
     /// Starts running `case`; its updates carry `generation`.
     fn start(&mut self, generation: u64, case: Case);
+    /// Asks for cells of a map of `case`, the case of run `generation`: after that run and
+    /// its check if they are still going, at once if not. A newer [`Stepper::start`]
+    /// cancels it.
+    fn start_map(&mut self, generation: u64, case: Case, map: MapRequest);
     /// Updates that have arrived since the last call.
     fn poll(&mut self) -> Vec<RunUpdate>;
+}
+
+/// A map being computed, one cell's run at a time.
+struct MapJob {
+    spec: MapSpec,
+    case: Case,
+    cells: VecDeque<usize>,
+    current: Option<(usize, Run)>,
 }
 
 /// Node-count factor of the resolution check.
@@ -64,7 +98,8 @@ pub const CHECK_FACTOR: u32 = 2;
 /// A run being stepped, with what of it has been reported, then its resolution check.
 struct Job {
     generation: u64,
-    run: Run,
+    /// The run (`None` in a job of map cells only).
+    run: Option<Run>,
     sent_samples: usize,
     sent_events: usize,
     started: Instant,
@@ -72,6 +107,8 @@ struct Job {
     check: Option<Run>,
     /// The run itself is done and reported.
     reported: bool,
+    /// The map's cells, computed after the check.
+    map: Option<MapJob>,
 }
 
 impl Job {
@@ -79,12 +116,13 @@ impl Job {
         match Run::new(&case) {
             Ok(run) => Ok(Self {
                 generation,
-                run,
+                run: Some(run),
                 sent_samples: 0,
                 sent_events: 0,
                 started: Instant::now(),
                 check: None,
                 reported: false,
+                map: None,
             }),
             Err(e) => Err(RunUpdate::Failed {
                 generation,
@@ -93,46 +131,96 @@ impl Job {
         }
     }
 
+    /// A job of map cells only: the run and its check are already in.
+    fn map_only(generation: u64, case: Case, map: MapRequest) -> Self {
+        let mut job = Self {
+            generation,
+            run: None,
+            sent_samples: 0,
+            sent_events: 0,
+            started: Instant::now(),
+            check: None,
+            reported: true,
+            map: None,
+        };
+        job.add_map(case, map);
+        job
+    }
+
+    /// Adds cells to compute after the check.
+    fn add_map(&mut self, case: Case, map: MapRequest) {
+        match &mut self.map {
+            Some(m) if m.spec == map.spec && m.case == case => {
+                for c in map.cells {
+                    if !m.cells.contains(&c) && m.current.as_ref().is_none_or(|(i, _)| *i != c) {
+                        m.cells.push_back(c);
+                    }
+                }
+            }
+            _ => {
+                self.map = Some(MapJob {
+                    spec: map.spec,
+                    case,
+                    cells: map.cells.into(),
+                    current: None,
+                })
+            }
+        }
+    }
+
     /// Steps one chunk; returns the updates it makes and whether the job is over.
     fn chunk(&mut self) -> (Vec<RunUpdate>, bool) {
         if self.reported {
-            return self.check_chunk();
+            if self.check.is_some() {
+                let (out, done) = self.check_chunk();
+                if done {
+                    self.check = None;
+                }
+                return (out, done && self.map_done());
+            }
+            return self.map_chunk();
         }
-        if let Err(e) = self.run.advance(CHUNK) {
+        let Some(run) = &mut self.run else {
+            self.reported = true;
+            return (Vec::new(), false);
+        };
+        if let Err(e) = run.advance(CHUNK) {
+            // The run is lost, but a map asked of its case is not.
+            self.reported = true;
             return (
                 vec![RunUpdate::Failed {
                     generation: self.generation,
                     message: e.to_string(),
                 }],
-                true,
+                self.map_done(),
             );
         }
-        let tl = self.run.timeline();
+        let tl = run.timeline();
         let mut out = vec![RunUpdate::Progress {
             generation: self.generation,
             samples: tl.samples[self.sent_samples..].to_vec(),
             events: tl.events[self.sent_events..].to_vec(),
-            fraction: self.run.progress(),
+            fraction: run.progress(),
         }];
         self.sent_samples = tl.samples.len();
         self.sent_events = tl.events.len();
-        if !self.run.is_finished() {
+        if !run.is_finished() {
             return (out, false);
         }
         out.push(RunUpdate::Done {
             generation: self.generation,
-            outcome: Box::new(self.run.outcome()),
+            outcome: Box::new(run.outcome()),
             elapsed: self.started.elapsed(),
         });
         self.reported = true;
-        match study::refined(self.run.case(), CHECK_FACTOR).and_then(|c| Run::new(&c)) {
+        match study::refined(run.case(), CHECK_FACTOR).and_then(|c| Run::new(&c)) {
             Ok(check) => {
                 self.check = Some(check);
                 (out, false)
             }
             Err(e) => {
                 out.push(self.checked(Err(e.to_string())));
-                (out, true)
+                (out, self.map_done())
             }
         }
     }
@@ -157,6 +245,47 @@ impl Job {
         }
         let summary = Box::new(check.summary());
         (vec![self.checked(Ok(summary))], true)
+    }
+
+    /// Whether no map cell is left.
+    fn map_done(&self) -> bool {
+        self.map
+            .as_ref()
+            .is_none_or(|m| m.cells.is_empty() && m.current.is_none())
+    }
+
+    /// Steps the map's current cell one chunk (starting the next cell if none is going).
+    fn map_chunk(&mut self) -> (Vec<RunUpdate>, bool) {
+        let generation = self.generation;
+        let Some(m) = &mut self.map else {
+            return (Vec::new(), true);
+        };
+        let cell = |index: usize, item: Item| RunUpdate::MapCell {
+            generation,
+            index,
+            item,
+        };
+        if m.current.is_none() {
+            let Some(i) = m.cells.pop_front() else {
+                return (Vec::new(), true);
+            };
+            match m.spec.case(&m.case, i).and_then(|c| Run::new(&c)) {
+                Ok(run) => m.current = Some((i, run)),
+                Err(e) => {
+                    let u = cell(i, Item::failed(e.to_string()));
+                    return (vec![u], m.cells.is_empty());
+                }
+            }
+        }
+        let (i, run) = m.current.as_mut().expect("a cell is going");
+        let i = *i;
+        let item = match run.advance(CHUNK) {
+            Err(e) => Item::failed(e.to_string()),
+            Ok(_) if run.is_finished() => Item::from_summary(&run.summary()),
+            Ok(_) => return (Vec::new(), false),
+        };
+        m.current = None;
+        (vec![cell(i, item)], m.cells.is_empty())
     }
 }
 
@@ -190,6 +319,13 @@ impl Stepper for FrameStepper {
         }
     }
 
+    fn start_map(&mut self, generation: u64, case: Case, map: MapRequest) {
+        match &mut self.job {
+            Some(job) if job.generation == generation => job.add_map(case, map),
+            _ => self.job = Some(Job::map_only(generation, case, map)),
+        }
+    }
+
     fn poll(&mut self) -> Vec<RunUpdate> {
         let mut out = std::mem::take(&mut self.pending);
         let start = Instant::now();
@@ -212,16 +348,23 @@ pub use native::ThreadStepper;
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
-    use super::{Job, RunUpdate, Stepper};
+    use super::{Job, MapRequest, RunUpdate, Stepper};
     use crate::case::Case;
+    use std::collections::VecDeque;
     use std::sync::atomic::{AtomicU64, Ordering};
     use std::sync::mpsc::{channel, Receiver, Sender};
     use std::sync::Arc;
 
+    /// What the app sends the thread.
+    enum Msg {
+        Run(u64, Case),
+        Map(u64, Case, MapRequest),
+    }
+
     /// Steps on a background thread named `linesail-sim`; `wake` is called whenever an
     /// update is ready (the app passes a repaint request).
     pub struct ThreadStepper {
-        jobs: Sender<(u64, Case)>,
+        jobs: Sender<Msg>,
         updates: Receiver<RunUpdate>,
         latest: Arc<AtomicU64>,
     }
@@ -229,7 +372,7 @@ mod native {
     impl ThreadStepper {
         /// Starts the thread.
         pub fn new(wake: impl Fn() + Send + 'static) -> Self {
-            let (jobs, job_rx) = channel::<(u64, Case)>();
+            let (jobs, job_rx) = channel::<Msg>();
             let (tx, updates) = channel();
             let latest = Arc::new(AtomicU64::new(0));
             let current = latest.clone();
@@ -245,28 +388,50 @@ mod native {
         }
     }
 
-    fn worker(
-        jobs: Receiver<(u64, Case)>,
-        tx: Sender<RunUpdate>,
-        latest: Arc<AtomicU64>,
-        wake: impl Fn(),
-    ) {
-        while let Ok(mut next) = jobs.recv() {
-            // Only the newest request matters.
-            while let Ok(newer) = jobs.try_recv() {
-                next = newer;
-            }
-            let (generation, case) = next;
-            let mut job = match Job::new(generation, case) {
-                Ok(job) => job,
-                Err(failed) => {
-                    let _ = tx.send(failed);
-                    wake();
-                    continue;
+    /// Moves what has arrived into `queue`, attaching maps asked of `job`'s run to it.
+    fn take_in(rx: &Receiver<Msg>, queue: &mut VecDeque<Msg>, job: Option<&mut Job>) {
+        queue.extend(rx.try_iter());
+        // Only the newest run matters, with the maps asked of it after it.
+        if let Some(k) = queue.iter().rposition(|m| matches!(m, Msg::Run(..))) {
+            queue.drain(..k);
+        }
+        if let Some(job) = job {
+            let g = job.generation;
+            let mut rest = VecDeque::new();
+            for m in queue.drain(..) {
+                match m {
+                    Msg::Map(mg, case, req) if mg == g => job.add_map(case, req),
+                    other => rest.push_back(other),
                 }
+            }
+            *queue = rest;
+        }
+    }
+
+    fn worker(jobs: Receiver<Msg>, tx: Sender<RunUpdate>, latest: Arc<AtomicU64>, wake: impl Fn()) {
+        let mut queue: VecDeque<Msg> = VecDeque::new();
+        loop {
+            if queue.is_empty() {
+                match jobs.recv() {
+                    Ok(m) => queue.push_back(m),
+                    Err(_) => return,
+                }
+            }
+            take_in(&jobs, &mut queue, None);
+            let mut job = match queue.pop_front().expect("a message") {
+                Msg::Run(generation, case) => match Job::new(generation, case) {
+                    Ok(job) => job,
+                    Err(failed) => {
+                        let _ = tx.send(failed);
+                        wake();
+                        continue;
+                    }
+                },
+                Msg::Map(generation, case, req) => Job::map_only(generation, case, req),
             };
+            take_in(&jobs, &mut queue, Some(&mut job));
             loop {
-                if latest.load(Ordering::Acquire) != generation {
+                if latest.load(Ordering::Acquire) != job.generation {
                     break; // a newer case is waiting: drop this run
                 }
                 let (updates, done) = job.chunk();
@@ -276,7 +441,9 @@ mod native {
                     }
                 }
                 wake();
-                if done {
+                // Maps asked while this job ran join it before it can end.
+                take_in(&jobs, &mut queue, Some(&mut job));
+                if done && job.map_done() {
                     break;
                 }
             }
@@ -286,7 +453,11 @@ mod native {
     impl Stepper for ThreadStepper {
         fn start(&mut self, generation: u64, case: Case) {
             self.latest.store(generation, Ordering::Release);
-            let _ = self.jobs.send((generation, case));
+            let _ = self.jobs.send(Msg::Run(generation, case));
+        }
+
+        fn start_map(&mut self, generation: u64, case: Case, map: MapRequest) {
+            let _ = self.jobs.send(Msg::Map(generation, case, map));
         }
 
         fn poll(&mut self) -> Vec<RunUpdate> {
@@ -349,6 +520,7 @@ mod tests {
                     }
                     RunUpdate::Done { outcome, .. } => done = Some(outcome),
                     RunUpdate::Checked { .. } => {}
+                    RunUpdate::MapCell { .. } => panic!("no map was asked for"),
                     RunUpdate::Failed { message, .. } => panic!("{message}"),
                 }
             }
@@ -401,6 +573,131 @@ mod tests {
         assert_eq!(order, ["done", "checked"]);
         assert_eq!(*checked, fine.summary);
         assert_eq!(checked.line_nodes, 60);
+    }
+
+    fn small_map() -> MapRequest {
+        let spec = MapSpec {
+            x: study::Axis {
+                path: "flight.aoa_deg".into(),
+                lo: 0.0,
+                hi: 30.0,
+                n: 3,
+            },
+            y: study::Axis {
+                path: "pilot.cds_scale".into(),
+                lo: 1.0,
+                hi: 4.0,
+                n: 2,
+            },
+            metric: study::map::DEFAULT_METRIC.into(),
+        };
+        MapRequest {
+            spec,
+            cells: (0..6).collect(),
+        }
+    }
+
+    /// Polls until `n` map cells of `generation` are in; every update in order.
+    fn until_cells(s: &mut dyn Stepper, generation: u64, n: usize) -> Vec<RunUpdate> {
+        let mut all = Vec::new();
+        for _ in 0..200_000 {
+            all.extend(s.poll());
+            let cells = all
+                .iter()
+                .filter(
+                    |u| matches!(u, RunUpdate::MapCell { generation: g, .. } if *g == generation),
+                )
+                .count();
+            if cells >= n {
+                return all;
+            }
+            std::thread::sleep(Duration::from_micros(200));
+        }
+        panic!("the map never finished");
+    }
+
+    #[test]
+    fn the_map_follows_the_run_and_its_check_on_both_steppers() {
+        let case = crate::case::builtin("f111").unwrap();
+        let req = small_map();
+        let want: Vec<Item> = (0..6).map(|i| req.spec.run_cell(&case, i)).collect();
+        let frame = FrameStepper::new(Duration::from_millis(5));
+        let mut steppers: Vec<Box<dyn Stepper>> = vec![Box::new(frame)];
+        #[cfg(not(target_arch = "wasm32"))]
+        steppers.push(Box::new(ThreadStepper::new(|| {})));
+        for s in &mut steppers {
+            s.start(1, case.clone());
+            s.start_map(1, case.clone(), req.clone());
+            let all = until_cells(s.as_mut(), 1, 6);
+            let kinds: Vec<&str> = all
+                .iter()
+                .filter_map(|u| match u {
+                    RunUpdate::Done { .. } => Some("done"),
+                    RunUpdate::Checked { .. } => Some("checked"),
+                    RunUpdate::MapCell { .. } => Some("cell"),
+                    _ => None,
+                })
+                .collect();
+            assert_eq!(
+                kinds,
+                ["done", "checked", "cell", "cell", "cell", "cell", "cell", "cell"]
+            );
+            for u in &all {
+                if let RunUpdate::MapCell { index, item, .. } = u {
+                    assert_eq!(item, &want[*index], "cell {index}");
+                }
+            }
+            // Asked again once the job is over, a map runs alone.
+            s.start_map(
+                1,
+                case.clone(),
+                MapRequest {
+                    spec: req.spec.clone(),
+                    cells: vec![4],
+                },
+            );
+            let again = until_cells(s.as_mut(), 1, 1);
+            assert!(again
+                .iter()
+                .all(|u| matches!(u, RunUpdate::MapCell { index: 4, .. })));
+        }
+    }
+
+    #[test]
+    fn a_newer_case_cancels_the_map_in_flight() {
+        let f111 = crate::case::builtin("f111").unwrap();
+        let ground = crate::case::builtin("ground").unwrap();
+        let mut s = FrameStepper::new(Duration::from_millis(2));
+        s.start(1, f111.clone());
+        s.start_map(1, f111, small_map());
+        until_cells(&mut s, 1, 1);
+        s.start(2, ground.clone());
+        let mut rest = Vec::new();
+        let out = loop {
+            let mut done = None;
+            for u in s.poll() {
+                if let RunUpdate::Done {
+                    generation: 2,
+                    outcome,
+                    ..
+                } = &u
+                {
+                    done = Some(outcome.clone());
+                }
+                rest.push(u);
+            }
+            if let Some(o) = done {
+                break o;
+            }
+        };
+        assert_eq!(out.case, ground);
+        for _ in 0..2000 {
+            rest.extend(s.poll());
+        }
+        assert!(
+            !rest.iter().any(|u| matches!(u, RunUpdate::MapCell { .. })),
+            "a cell of the cancelled map came after the new case"
+        );
     }
 
     #[test]

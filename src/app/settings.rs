@@ -15,6 +15,8 @@ pub struct Settings {
     pub overlay_every_s: f64,
     /// The plots panel is open.
     pub show_plots: bool,
+    /// The Map panel is open (its map is computed while it is).
+    pub show_map: bool,
     /// The "all fields" editor is open.
     pub show_editor: bool,
     /// The riser-tension plot shows the filtered reading (when the case has a filter).
@@ -32,6 +34,7 @@ impl Default for Settings {
             overlay: false,
             overlay_every_s: 0.05,
             show_plots: true,
+            show_map: false,
             show_editor: false,
             riser_filtered: false,
             last_case_ron: None,

@@ -9,8 +9,8 @@ use crate::units::axis_label;
 use eframe::egui::{self, Color32, Stroke, Ui};
 use egui_plot::{Heatmap, Legend, Line, MarkerShape, Plot, PlotPoint, PlotPoints, Points};
 
-/// Width of the colour bar's plot, px.
-const BAR_WIDTH: f32 = 110.0;
+/// Width of the colour bar's plot, px, at most and at least.
+const BAR_WIDTH: (f32, f32) = (60.0, 110.0);
 
 /// Steps of the colour bar.
 const BAR_STEPS: usize = 64;
@@ -30,7 +30,8 @@ pub fn plot_id(name: &str) -> egui::Id {
 }
 
 /// Draws `map` filling `ui` (title line, heat map, colour bar); returns the index of a cell
-/// the user clicked.
+/// the user clicked. The case's point is a red diamond; marks are orange rings, named in a
+/// legend.
 pub fn show(ui: &mut Ui, id: &str, title: &str, map: &Map, marks: &[Mark]) -> Option<usize> {
     let spec = &map.spec;
     let figure = spec.figure();
@@ -44,16 +45,26 @@ pub fn show(ui: &mut Ui, id: &str, title: &str, map: &Map, marks: &[Mark]) -> Op
         .collect();
     let (hx, hy) = (spec.x.half_step(), spec.y.half_step());
     let height = ui.available_height();
-    let width = (ui.available_width() - BAR_WIDTH - ui.spacing().item_spacing.x).max(100.0);
+    let bar = (0.1 * ui.available_width()).clamp(BAR_WIDTH.0, BAR_WIDTH.1);
+    let width = (ui.available_width() - bar - ui.spacing().item_spacing.x).max(100.0);
     let mut clicked = None;
     ui.horizontal(|ui| {
-        let r = Plot::new(("linesail map", id))
+        // A legend only where marks need naming: in a small chart it would hide cells.
+        let legend = if marks.is_empty() {
+            None
+        } else {
+            Some(Legend::default().position(egui_plot::Corner::RightTop))
+        };
+        let mut plot = Plot::new(("linesail map", id));
+        if let Some(l) = legend {
+            plot = plot.legend(l);
+        }
+        let r = plot
             .id(plot_id(id))
             .width(width)
             .height(height)
             .x_axis_label(axis_label(&spec.x.path))
             .y_axis_label(axis_label(&spec.y.path))
-            .legend(Legend::default().position(egui_plot::Corner::RightTop))
             .include_x(spec.x.lo - hx)
             .include_x(spec.x.hi + hx)
             .include_y(spec.y.lo - hy)
@@ -103,7 +114,7 @@ pub fn show(ui: &mut Ui, id: &str, title: &str, map: &Map, marks: &[Mark]) -> Op
         if r.response.clicked() {
             clicked = r.inner.and_then(|c| cell_at(map, c.x, c.y));
         }
-        colour_bar(ui, id, name, unit, lo, hi, height);
+        colour_bar(ui, id, name, unit, lo, hi, height, bar);
     });
     clicked
 }
@@ -118,48 +129,57 @@ pub fn cell_at(map: &Map, x: f64, y: f64) -> Option<usize> {
     Some(index(&map.spec.y, y)? * map.spec.x.n + index(&map.spec.x, x)?)
 }
 
-fn colour_bar(ui: &mut Ui, id: &str, name: &str, unit: &str, lo: f64, hi: f64, height: f32) {
-    ui.vertical(|ui| colour_bar_plot(ui, id, name, unit, lo, hi, height));
-}
-
-fn colour_bar_plot(ui: &mut Ui, id: &str, name: &str, unit: &str, lo: f64, hi: f64, height: f32) {
-    let span = if hi > lo { hi - lo } else { 1.0 };
-    let values: Vec<f64> = (0..BAR_STEPS)
-        .map(|k| lo + span * (k as f64 + 0.5) / BAR_STEPS as f64)
-        .collect();
-    let label = if unit.is_empty() || unit == "-" {
-        name.to_string()
-    } else {
-        format!("{name}, {unit}")
-    };
-    ui.label(label);
-    let height =
-        height - ui.text_style_height(&egui::TextStyle::Body) - ui.spacing().item_spacing.y;
-    Plot::new(("linesail map bar", id))
-        .width(BAR_WIDTH)
-        .height(height)
-        .show_x(false)
-        .show_axes([false, true])
-        .show_grid(false)
-        .include_x(0.0)
-        .include_x(1.0)
-        .include_y(lo)
-        .include_y(lo + span)
-        .allow_scroll(false)
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_boxed_zoom(false)
-        .show(ui, |p| {
-            p.heatmap(
-                Heatmap::new(values, 1)
-                    .at(PlotPoint::new(0.0, lo))
-                    .tile_size(1.0, (span / BAR_STEPS as f64) as f32)
-                    .show_labels(false)
-                    .custom_mapping(Box::new(move |v| colormap::scaled(v, lo, hi))),
-            );
-            p.line(
-                Line::new("", PlotPoints::from(vec![[0.0, lo], [0.0, lo + span]]))
-                    .stroke(Stroke::new(1.0, Color32::from_gray(80))),
-            );
-        });
+#[allow(clippy::too_many_arguments)]
+fn colour_bar(
+    ui: &mut Ui,
+    id: &str,
+    name: &str,
+    unit: &str,
+    lo: f64,
+    hi: f64,
+    height: f32,
+    width: f32,
+) {
+    ui.vertical(|ui| {
+        let span = if hi > lo { hi - lo } else { 1.0 };
+        let values: Vec<f64> = (0..BAR_STEPS)
+            .map(|k| lo + span * (k as f64 + 0.5) / BAR_STEPS as f64)
+            .collect();
+        // The title names the figure; the bar gives its unit.
+        let label = if unit.is_empty() || unit == "-" {
+            name.to_string()
+        } else {
+            unit.to_string()
+        };
+        ui.label(label);
+        let height =
+            height - ui.text_style_height(&egui::TextStyle::Body) - ui.spacing().item_spacing.y;
+        Plot::new(("linesail map bar", id))
+            .width(width)
+            .height(height)
+            .show_x(false)
+            .show_axes([false, true])
+            .show_grid(false)
+            .include_x(0.0)
+            .include_x(1.0)
+            .include_y(lo)
+            .include_y(lo + span)
+            .allow_scroll(false)
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_boxed_zoom(false)
+            .show(ui, |p| {
+                p.heatmap(
+                    Heatmap::new(values, 1)
+                        .at(PlotPoint::new(0.0, lo))
+                        .tile_size(1.0, (span / BAR_STEPS as f64) as f32)
+                        .show_labels(false)
+                        .custom_mapping(Box::new(move |v| colormap::scaled(v, lo, hi))),
+                );
+                p.line(
+                    Line::new("", PlotPoints::from(vec![[0.0, lo], [0.0, lo + span]]))
+                        .stroke(Stroke::new(1.0, Color32::from_gray(80))),
+                );
+            });
+    });
 }

@@ -180,7 +180,7 @@ fn png(case: &Case, params: &Params, map: &Map) -> Result<Vec<u8>, Failure> {
         format!("{} ({})", f.key, f.unit)
     });
     let title = format!(
-        "{}: {figure} over {} x {} runs; white: the line-sail boundary (overshoot = {:.3} ft)",
+        "{}: {figure} over {} x {} runs; white: the line-sail boundary (overshoot = {:.3} ft); red: this case",
         case.name,
         map.spec.x.n,
         map.spec.y.n,

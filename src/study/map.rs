@@ -67,6 +67,45 @@ impl MapSpec {
     }
 }
 
+/// The field path of the angle of attack.
+pub const ANGLE_OF_ATTACK: &str = "flight.aoa_deg";
+
+/// The app's coarse map of `case`: 9 angles of attack from 0 to 40 deg by 5, and 11 pilot
+/// factors from 0.25 to 4 by 0.375 (the paper's two runs, 20 deg at 1 and at 4, on grid
+/// points),
+/// each range widened in whole steps to take in the case's own point (the pilot factor
+/// upward only).
+pub fn coarse(case: &Case) -> MapSpec {
+    let widen = |lo: f64, hi: f64, n: usize, v: f64| {
+        let step = (hi - lo) / (n - 1) as f64;
+        let below = ((lo - v) / step).ceil().max(0.0) as usize;
+        let above = ((v - hi) / step).ceil().max(0.0) as usize;
+        (
+            lo - below as f64 * step,
+            hi + above as f64 * step,
+            n + below + above,
+        )
+    };
+    let (alo, ahi, an) = widen(0.0, 40.0, 9, case.flight.aoa_deg.clamp(-180.0, 180.0));
+    // Upward only: below 0.25 the next step would be a negative drag area.
+    let (plo, phi, pn) = widen(0.25, 4.0, 11, case.pilot.cds_scale.max(0.25));
+    MapSpec {
+        x: Axis {
+            path: ANGLE_OF_ATTACK.into(),
+            lo: alo,
+            hi: ahi,
+            n: an,
+        },
+        y: Axis {
+            path: PILOT_FACTOR.into(),
+            lo: plo,
+            hi: phi,
+            n: pn,
+        },
+        metric: DEFAULT_METRIC.into(),
+    }
+}
+
 /// A finished map: the spec, the case it was run about, and one item per cell.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Map {
@@ -253,6 +292,27 @@ mod tests {
             },
             metric: DEFAULT_METRIC.into(),
         }
+    }
+
+    #[test]
+    fn the_coarse_map_takes_in_the_case() {
+        let f111 = crate::case::builtin("f111").unwrap();
+        let c = coarse(&f111);
+        assert_eq!(
+            (c.x.lo, c.x.hi, c.x.n, c.y.lo, c.y.hi, c.y.n),
+            (0.0, 40.0, 9, 0.25, 4.0, 11)
+        );
+        assert_eq!(c.y.value(2), 1.0);
+        assert_eq!(c.x.value(4), 20.0);
+        let mut wide = f111.clone();
+        wide.flight.aoa_deg = 45.0;
+        wide.pilot.cds_scale = 6.0;
+        let c = coarse(&wide);
+        assert_eq!((c.x.hi, c.x.n), (45.0, 10));
+        assert_eq!((c.y.hi, c.y.n), (6.25, 17));
+        wide.flight.aoa_deg = -3.0;
+        let c = coarse(&wide);
+        assert_eq!((c.x.lo, c.x.hi, c.x.n), (-5.0, 40.0, 10));
     }
 
     #[test]

@@ -27,6 +27,7 @@ const NORMAL_REACH_SD: f64 = 4.0;
 /// A distribution of one input. With `relative`, every number is a multiple of the case's
 /// value of the field.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub enum Dist {
     /// Normal: `mean` (default the case's value, or 1 if relative) and standard deviation
     /// `sd` (>= 0).
@@ -57,6 +58,7 @@ pub enum Dist {
 
 /// Truncation bounds (either may be absent), in the entry's units.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Truncate {
     /// Lower bound; `None`: none.
     #[serde(default)]
@@ -68,6 +70,7 @@ pub struct Truncate {
 
 /// One uncertain input.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Input {
     /// The field's path, `canopy.weight_lb`: a real-valued field of the case.
     pub path: String,
@@ -87,6 +90,7 @@ pub struct Input {
 
 /// A spread file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 #[serde(rename = "Spread")]
 pub struct Spread {
     /// The uncertain inputs, each drawn independently, in this order.
@@ -355,6 +359,7 @@ mod tests {
             ("Spread(inputs: [(path: \"flight.aoa_deg\", dist: Triangular(lo: 0.0, mode: 30.0, hi: 20.0))])", "1:24", "lo <= mode"),
             ("Spread(inputs: [(path: \"flight.aoa_deg\", dist: Gauss(sd: 1.0))])", "1:", "Gauss"),
             ("Spread(inputs: [])", "1:1", "no input"),
+            ("Spread(inputs: [(path: \"flight.aoa_deg\", dist: Uniform(lo: 0.0, hi: 2.0), truncat: (lo: 1.0))])", "1:", "truncat"),
         ];
         for (text, at, what) in cases {
             let e = parse(text, "s.ron", &case).unwrap_err();

@@ -1,0 +1,129 @@
+//! The Map panel's state: a coarse line-sail map of the current case over angle of attack
+//! and pilot factor, filled in cell by cell in the background after the live run. A map
+//! depends on the case but for its two mapped fields, so moving either keeps it; any other
+//! change starts a new one.
+
+use super::runner::MapRequest;
+use crate::case::Case;
+use crate::study::map::{self, Map, MapSpec};
+use crate::study::Item;
+
+/// What the panel holds.
+#[derive(Debug, Clone, Default)]
+pub struct MapPanel {
+    /// The case the map is of, with the two mapped fields at fixed values.
+    key: Option<Case>,
+    /// The grid.
+    spec: Option<MapSpec>,
+    /// Each cell's run, as it arrives.
+    items: Vec<Option<Item>>,
+    /// The run generation whose job computes the missing cells.
+    asked: Option<u64>,
+}
+
+/// The case with its mapped fields at fixed values: two cases with the same key have the
+/// same map.
+fn key(case: &Case) -> Case {
+    let mut k = case.clone();
+    k.flight.aoa_deg = 0.0;
+    k.pilot.cds_scale = 1.0;
+    k
+}
+
+impl MapPanel {
+    /// The cells to ask run `generation` for, if any: a new map when `case` changed in
+    /// anything but the mapped fields, else the cells still missing when no job of this
+    /// generation has them.
+    pub fn want(&mut self, generation: u64, case: &Case) -> Option<MapRequest> {
+        let k = key(case);
+        let spec = map::coarse(case);
+        if self.key.as_ref() != Some(&k) || self.spec.as_ref() != Some(&spec) {
+            self.items = vec![None; spec.len()];
+            self.key = Some(k);
+            self.spec = Some(spec);
+            self.asked = None;
+        }
+        let cells: Vec<usize> = (0..self.items.len())
+            .filter(|&i| self.items[i].is_none())
+            .collect();
+        if cells.is_empty() || self.asked == Some(generation) {
+            return None;
+        }
+        self.asked = Some(generation);
+        Some(MapRequest {
+            spec: self.spec.clone().expect("set above"),
+            cells,
+        })
+    }
+
+    /// Takes in a cell of run `generation`; cells of older jobs are dropped.
+    pub fn absorb(&mut self, generation: u64, index: usize, item: Item) {
+        if self.asked == Some(generation) {
+            if let Some(slot) = self.items.get_mut(index) {
+                *slot = Some(item);
+            }
+        }
+    }
+
+    /// Cells in, of all.
+    pub fn progress(&self) -> (usize, usize) {
+        (
+            self.items.iter().filter(|i| i.is_some()).count(),
+            self.items.len(),
+        )
+    }
+
+    /// Whether cells are still to come.
+    pub fn pending(&self) -> bool {
+        self.items.iter().any(|i| i.is_none())
+    }
+
+    /// The grid.
+    pub fn spec(&self) -> Option<&MapSpec> {
+        self.spec.as_ref()
+    }
+
+    /// The map as it stands, `case`'s point marked; cells still to come are blank.
+    pub fn map(&self, case: &Case) -> Option<Map> {
+        let spec = self.spec.clone()?;
+        let items = self
+            .items
+            .iter()
+            .map(|i| i.clone().unwrap_or_else(|| Item::failed("not yet run")))
+            .collect();
+        Some(Map::new(spec, case, items))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn moving_a_mapped_field_keeps_the_map_and_anything_else_renews_it() {
+        let f111 = crate::case::builtin("f111").unwrap();
+        let mut p = MapPanel::default();
+        let req = p.want(1, &f111).unwrap();
+        assert_eq!(req.cells.len(), 99);
+        assert!(p.want(1, &f111).is_none(), "asked once per generation");
+        for i in 0..50 {
+            p.absorb(1, i, Item::failed("x"));
+        }
+        p.absorb(0, 60, Item::failed("stale"));
+        assert_eq!(p.progress(), (50, 99));
+        // A new angle: the same map, only the 49 missing cells asked again.
+        let mut moved = f111.clone();
+        moved.flight.aoa_deg = 8.0;
+        moved.pilot.cds_scale = 2.125;
+        let req = p.want(2, &moved).unwrap();
+        assert_eq!(req.cells, (50..99).collect::<Vec<_>>());
+        p.absorb(1, 70, Item::failed("from the cancelled job"));
+        assert_eq!(p.progress(), (50, 99));
+        // Another Mach: a new map.
+        let mut other = moved.clone();
+        other.flight.mach = 1.5;
+        let req = p.want(3, &other).unwrap();
+        assert_eq!(req.cells.len(), 99);
+        assert_eq!(p.progress(), (0, 99));
+    }
+}
