@@ -1,6 +1,7 @@
-//! A 300-frame sequence of the F-111 run at 1920x1080, timeline to PNG files, timed once
-//! after a warm-up frame (criterion's repetitions would take minutes on a software
-//! adapter).
+//! A 300-frame sequence of the F-111 run at 1920x1080, timeline to PNG files; then the same
+//! 300 instants at 1280x720 as PNG files and as one animated GIF (`render --animation`'s
+//! code), each timed once after a warm-up frame (criterion's repetitions would take minutes
+//! on a software adapter).
 
 use linesail::render::{encode_png, render_scene, Headless};
 use linesail::view::scene::fit_run;
@@ -42,5 +43,41 @@ fn main() {
         s,
         s * 1000.0 / 300.0,
         gpu.adapter_name()
+    );
+    let small = [1280, 720];
+    let start = Instant::now();
+    for (i, &t) in times.iter().enumerate() {
+        let scene = Scene::at_times(&out, &[t]).unwrap();
+        let img = render_scene(&mut gpu, &scene, control, small).unwrap();
+        std::fs::write(
+            dir.path().join(format!("small_{i:05}.png")),
+            encode_png(&img),
+        )
+        .unwrap();
+    }
+    let s = start.elapsed().as_secs_f64();
+    println!(
+        "sequence_300_frames_720p: {:.2} s, {:.1} ms per frame",
+        s,
+        s * 1000.0 / 300.0
+    );
+    let anim = linesail::render::animation::Animation {
+        outcome: &out,
+        times: &times,
+        control,
+        size: small,
+        delay: 4,
+    };
+    let path = dir.path().join("run.gif");
+    let start = Instant::now();
+    let file = std::io::BufWriter::new(std::fs::File::create(&path).unwrap());
+    linesail::render::animation::write_gif(file, &mut gpu, &anim, |_| {}).unwrap();
+    let s = start.elapsed().as_secs_f64();
+    println!(
+        "animation_300_frames_720p: {:.2} s, {:.1} ms per frame, {} bytes, {} threads",
+        s,
+        s * 1000.0 / 300.0,
+        std::fs::metadata(&path).unwrap().len(),
+        rayon::current_num_threads()
     );
 }

@@ -902,3 +902,63 @@ fn a_case_change_cancels_the_map_in_flight() {
         assert_eq!(map.items[i], map.spec.run_cell(&case, i), "cell {i}");
     }
 }
+
+#[test]
+fn export_animation_writes_the_run_as_a_gif_in_the_background() {
+    let mut h = harness();
+    // The ground test: a short run, few frames.
+    h.get_by_label("built-in cases").click();
+    h.step();
+    h.step();
+    h.get_by_label("ground").click();
+    h.step();
+    settle(&mut h);
+    let dir = tempfile::tempdir().unwrap();
+    let gif_path = dir.path().join("run.gif");
+    file_dialog(&mut h, "Export animation...", gif_path.to_str().unwrap());
+    // The window stays live while the frames are drawn and encoded on their own thread.
+    let start = Instant::now();
+    let mut saw_progress = false;
+    while h.state().exporting() {
+        saw_progress |= h
+            .state()
+            .status()
+            .is_some_and(|s| s.text.contains("exporting"));
+        h.step();
+        std::thread::sleep(Duration::from_millis(20));
+        assert!(
+            start.elapsed() < Duration::from_secs(120),
+            "the export never ended"
+        );
+    }
+    let status = h.state().status().unwrap().clone();
+    assert!(
+        !status.error && status.text.starts_with("wrote"),
+        "{status:?}"
+    );
+    assert!(saw_progress, "no progress was shown");
+    // One frame per millisecond of the run, each 1280 x 720, played at 25 fps.
+    let out = h.state().live().outcome.as_ref().unwrap();
+    let want = linesail::view::scene::every_times(out, 0.001).len();
+    let mut opts = gif::DecodeOptions::new();
+    opts.set_color_output(gif::ColorOutput::RGBA);
+    let mut d = opts
+        .read_info(std::fs::File::open(&gif_path).unwrap())
+        .unwrap();
+    assert_eq!((d.width(), d.height()), (1280, 720));
+    let mut frames = 0;
+    while let Some(f) = d.read_next_frame().unwrap() {
+        assert_eq!(f.delay, 4);
+        frames += 1;
+    }
+    assert_eq!(frames, want);
+    assert!(
+        status.text.contains(&format!("wrote {want} frames")),
+        "{status:?}"
+    );
+    // A wrong extension is refused on the status line, and nothing is written.
+    let bad = dir.path().join("run.png");
+    file_dialog(&mut h, "Export animation...", bad.to_str().unwrap());
+    assert!(h.state().status().unwrap().error);
+    assert!(!bad.exists());
+}

@@ -202,3 +202,121 @@ fn converge_plot_draws_each_variant_against_node_spacing() {
     );
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
 }
+
+/// The pictures a GIF shows, as RGBA, with each frame's delay (1/100 s): each frame pasted
+/// at its place over the picture before (every frame of ours keeps what it does not cover).
+fn gif_frames(path: &std::path::Path) -> Vec<(Vec<u8>, u16)> {
+    let mut opts = gif::DecodeOptions::new();
+    opts.set_color_output(gif::ColorOutput::RGBA);
+    let mut d = opts.read_info(std::fs::File::open(path).unwrap()).unwrap();
+    let (w, h) = (usize::from(d.width()), usize::from(d.height()));
+    let mut canvas = vec![0u8; w * h * 4];
+    let mut out = Vec::new();
+    while let Some(f) = d.read_next_frame().unwrap() {
+        let (fx, fy, fw) = (
+            usize::from(f.left),
+            usize::from(f.top),
+            usize::from(f.width),
+        );
+        for (row, src) in f.buffer.chunks_exact(fw * 4).enumerate() {
+            let at = ((fy + row) * w + fx) * 4;
+            canvas[at..at + fw * 4].copy_from_slice(src);
+        }
+        out.push((canvas.clone(), f.delay));
+    }
+    out
+}
+
+#[test]
+fn an_animation_has_the_frames_of_the_sequence() {
+    let dir = tempfile::tempdir().unwrap();
+    let gif_path = dir.path().join("run.gif");
+    let frames = dir.path().join("frames");
+    for extra in [
+        vec![
+            "--animation",
+            gif_path.to_str().unwrap(),
+            "--playback",
+            "20",
+        ],
+        vec!["--frames", frames.to_str().unwrap()],
+    ] {
+        let mut args = vec!["render", "ground", "--fps", "100", "--size", "320x180"];
+        args.extend(extra);
+        let o = linesail(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    let gif = gif_frames(&gif_path);
+    let mut pngs: Vec<_> = std::fs::read_dir(&frames)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    pngs.sort();
+    assert_eq!(gif.len(), pngs.len(), "one GIF frame per PNG frame");
+    assert!(gif.len() > 5);
+    for ((px, delay), png) in gif.iter().zip(&pngs) {
+        assert_eq!(*delay, 5, "20 frames per second");
+        let want = image::open(png).unwrap().to_rgba8().into_raw();
+        assert_eq!(px.len(), want.len());
+        // The same picture, but for the quantiser's rounding to 256 colours.
+        let diff: u64 = px
+            .iter()
+            .zip(&want)
+            .map(|(a, b)| u64::from(a.abs_diff(*b)))
+            .sum();
+        let mean = diff as f64 / px.len() as f64;
+        assert!(mean < 2.0, "{}: mean difference {mean}", png.display());
+    }
+    assert_ne!(gif[1].0, gif[gif.len() - 1].0, "the frames move");
+    // Each frame is its own instant: much nearer its PNG than the last instant's.
+    let mean_diff = |a: &[u8], b: &[u8]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| f64::from(x.abs_diff(*y)))
+            .sum::<f64>()
+            / a.len() as f64
+    };
+    let last = image::open(pngs.last().unwrap())
+        .unwrap()
+        .to_rgba8()
+        .into_raw();
+    let own = image::open(&pngs[1]).unwrap().to_rgba8().into_raw();
+    let (near, far) = (mean_diff(&gif[1].0, &own), mean_diff(&gif[1].0, &last));
+    assert!(far > 4.0 * near && far > 0.05, "own {near}, last {far}");
+    // Only the animation and the frame folder: no temporary file left.
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
+}
+
+#[test]
+fn bad_animation_arguments_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("a.png");
+    refused(
+        &["render", "ground", "--animation", p.to_str().unwrap()],
+        "must end in .gif",
+    );
+    let g = dir.path().join("a.gif");
+    refused(
+        &[
+            "render",
+            "ground",
+            "--animation",
+            g.to_str().unwrap(),
+            "--playback",
+            "0",
+        ],
+        "--playback 0: must be from 1 to 100",
+    );
+    refused(
+        &[
+            "render",
+            "ground",
+            "--animation",
+            g.to_str().unwrap(),
+            "--frames",
+            "x",
+        ],
+        "cannot be used with",
+    );
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+}

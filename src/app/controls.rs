@@ -35,12 +35,16 @@ impl LinesailApp {
                     }
                 }
             }
-            for action in [
+            let actions: &[FileAction] = &[
                 FileAction::OpenCase,
                 FileAction::SaveCase,
                 FileAction::ExportPng,
                 FileAction::ExportCsv,
-            ] {
+                // The animation needs the off-screen renderer: native only.
+                #[cfg(not(target_arch = "wasm32"))]
+                FileAction::ExportAnimation,
+            ];
+            for &action in actions {
                 if ui.button(format!("{}...", action.title())).clicked() {
                     self.begin(action, ui.ctx());
                 }

@@ -22,6 +22,8 @@ pub enum FileAction {
     ExportPng,
     /// Write the time history as CSV.
     ExportCsv,
+    /// Write the whole run as an animated GIF (native: it needs the off-screen renderer).
+    ExportAnimation,
 }
 
 impl FileAction {
@@ -32,6 +34,7 @@ impl FileAction {
             FileAction::SaveCase => "Save case as",
             FileAction::ExportPng => "Export PNG",
             FileAction::ExportCsv => "Export CSV",
+            FileAction::ExportAnimation => "Export animation",
         }
     }
 
@@ -42,6 +45,7 @@ impl FileAction {
             FileAction::SaveCase => "linesail_case.ron",
             FileAction::ExportPng => "linesail_view.png",
             FileAction::ExportCsv => "linesail_history.csv",
+            FileAction::ExportAnimation => "linesail_run.gif",
         }
     }
 }
@@ -61,7 +65,33 @@ pub enum Done {
     Opened(Box<Case>, String),
     /// Something was written: a message for the status line.
     Wrote(String),
+    /// An animation is being written in the background.
+    #[cfg(not(target_arch = "wasm32"))]
+    Exporting(Export),
 }
+
+/// An animation export under way on its own thread.
+#[cfg(not(target_arch = "wasm32"))]
+pub struct Export {
+    /// Where it goes.
+    pub path: String,
+    /// Frames in all.
+    pub total: usize,
+    /// Frames written so far.
+    pub done: std::sync::Arc<std::sync::atomic::AtomicUsize>,
+    /// The result, once it is over.
+    pub result: std::sync::mpsc::Receiver<Result<(), String>>,
+}
+
+/// The animation export's frame size, px.
+pub const ANIMATION_SIZE: [u32; 2] = [1280, 720];
+
+/// Frames per second of simulated time in an exported animation: one per millisecond, the
+/// instants of `linesail render --frames` by default.
+pub const ANIMATION_FPS: f64 = 1000.0;
+
+/// How fast an exported animation plays: 1/100 s per frame (25 frames per second).
+pub const ANIMATION_DELAY: u16 = 4;
 
 /// The size of exported pictures, px.
 pub const EXPORT_SIZE: [u32; 2] = [1600, 900];
@@ -99,6 +129,13 @@ pub fn perform(
                 .map_err(|e| format!("{e:#}"))?;
             Ok(Done::Wrote(format!("wrote the time history to {path}")))
         }
+        FileAction::ExportAnimation => {
+            let out = outcome.ok_or("the run has not finished yet")?.clone();
+            if !path.to_ascii_lowercase().ends_with(".gif") {
+                return Err(format!("{path}: an animation is a .gif file"));
+            }
+            Ok(Done::Exporting(export_animation(out, path, view)))
+        }
         FileAction::ExportPng => {
             let scene = scene.ok_or("nothing to draw yet")?;
             let mut gpu = Headless::new().map_err(|e| e.to_string())?;
@@ -108,4 +145,51 @@ pub fn perform(
             Ok(Done::Wrote(format!("wrote the view to {path}")))
         }
     }
+}
+
+/// Starts writing `out` to `path` as a GIF on a thread of its own, through the same code as
+/// `linesail render --animation`: its instants one per millisecond, one view box (the shown
+/// one if the view is panned or zoomed, else the whole run's).
+#[cfg(not(target_arch = "wasm32"))]
+fn export_animation(out: Outcome, path: &str, view: ViewControl) -> Export {
+    use crate::render::animation::{write_gif, Animation};
+    use crate::view::scene::{every_times, fit_run};
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let times = every_times(&out, 1.0 / ANIMATION_FPS);
+    let done = std::sync::Arc::new(AtomicUsize::new(0));
+    let (send, result) = std::sync::mpsc::channel();
+    let export = Export {
+        path: path.to_string(),
+        total: times.len(),
+        done: done.clone(),
+        result,
+    };
+    let target = std::path::PathBuf::from(path);
+    std::thread::Builder::new()
+        .name("linesail-export".into())
+        .spawn(move || {
+            let control = ViewControl {
+                view_box: Some(view.view_box.unwrap_or_else(|| fit_run(&out))),
+                fit: None,
+            };
+            let anim = Animation {
+                outcome: &out,
+                times: &times,
+                control,
+                size: ANIMATION_SIZE,
+                delay: ANIMATION_DELAY,
+            };
+            let r = Headless::new()
+                .map_err(|e| e.to_string())
+                .and_then(|mut gpu| {
+                    crate::files::write_atomic_with(&target, |w| {
+                        write_gif(w, &mut gpu, &anim, |n| done.store(n, Ordering::Relaxed))
+                            .map_err(std::io::Error::other)
+                    })
+                    .map_err(|e| format!("{e:#}"))
+                });
+            let _ = send.send(r);
+        })
+        .expect("the export thread starts");
+    export
 }

@@ -45,6 +45,9 @@ impl LinesailApp {
                 }
                 None => Err("the run has not finished yet".into()),
             },
+            FileAction::ExportAnimation => {
+                Err("Export animation needs the desktop app's off-screen renderer (or `linesail render --animation`)".into())
+            }
             FileAction::ExportPng => {
                 let slot = std::sync::Arc::new(std::sync::Mutex::new(None));
                 let fill = slot.clone();
@@ -177,6 +180,13 @@ impl LinesailApp {
                         error: false,
                     })
                 }
+                Ok(Done::Exporting(job)) => {
+                    self.status = Some(Status {
+                        text: format!("exporting {} frames to {}", job.total, job.path),
+                        error: false,
+                    });
+                    self.export = Some(job);
+                }
                 Err(e) => {
                     self.status = Some(Status {
                         text: e,
@@ -187,5 +197,49 @@ impl LinesailApp {
         } else if !open {
             self.dialog = None;
         }
+    }
+}
+
+impl LinesailApp {
+    /// Follows an animation export: its progress on the status line, then its result.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub(super) fn follow_export(&mut self, ctx: &egui::Context) {
+        let Some(job) = &self.export else {
+            return;
+        };
+        match job.result.try_recv() {
+            Ok(r) => {
+                self.status = Some(match r {
+                    Ok(()) => Status {
+                        text: format!("wrote {} frames to {}", job.total, job.path),
+                        error: false,
+                    },
+                    Err(e) => Status {
+                        text: format!("the animation failed: {e}"),
+                        error: true,
+                    },
+                });
+                self.export = None;
+            }
+            Err(_) => {
+                let n = job.done.load(std::sync::atomic::Ordering::Relaxed);
+                self.status = Some(Status {
+                    text: format!(
+                        "exporting the animation: {n} of {} frames to {}",
+                        job.total, job.path
+                    ),
+                    error: false,
+                });
+                ctx.request_repaint_after(web_time::Duration::from_millis(100));
+            }
+        }
+    }
+
+    /// Whether an animation export is under way.
+    pub fn exporting(&self) -> bool {
+        #[cfg(not(target_arch = "wasm32"))]
+        return self.export.is_some();
+        #[cfg(target_arch = "wasm32")]
+        return false;
     }
 }

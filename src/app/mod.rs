@@ -68,6 +68,9 @@ pub struct LinesailApp {
     /// The open path dialog (native; the web uses the browser's picker and downloads).
     #[cfg(not(target_arch = "wasm32"))]
     dialog: Option<FileDialog>,
+    /// An animation export under way (native).
+    #[cfg(not(target_arch = "wasm32"))]
+    export: Option<dialogs::Export>,
     editor: editor::EditorState,
     /// The line-sail map of the current case, filled in the background.
     map: map_panel::MapPanel,
@@ -159,6 +162,8 @@ impl LinesailApp {
             status: None,
             #[cfg(not(target_arch = "wasm32"))]
             dialog: None,
+            #[cfg(not(target_arch = "wasm32"))]
+            export: None,
             editor: editor::EditorState::default(),
             map: map_panel::MapPanel::default(),
             last_frame: None,
@@ -437,6 +442,8 @@ impl eframe::App for LinesailApp {
             }
         });
         self.dialog(&ctx);
+        #[cfg(not(target_arch = "wasm32"))]
+        self.follow_export(&ctx);
         self.settings.time = self.time.clone();
         if self.time.playing || self.live.busy() || (self.settings.show_map && self.map.pending()) {
             ctx.request_repaint();

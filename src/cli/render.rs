@@ -29,16 +29,25 @@ pub struct RenderArgs {
     #[arg(
         long,
         value_name = "FILE.png",
-        required_unless_present = "frames",
-        conflicts_with = "frames"
+        required_unless_present_any = ["frames", "animation"],
+        conflicts_with_all = ["frames", "animation"]
     )]
     out: Option<PathBuf>,
     /// Write the whole run as DIR/frame_00000.png, ... (one view box for all).
-    #[arg(long, value_name = "DIR")]
+    #[arg(long, value_name = "DIR", conflicts_with = "animation")]
     frames: Option<PathBuf>,
-    /// Frames per second of simulated time for --frames (1000: one per millisecond).
-    #[arg(long, default_value_t = 1000.0, requires = "frames")]
+    /// Write the whole run as one animated GIF: the instants of --frames, one view box,
+    /// the frames quantised and compressed on every core.
+    #[arg(long, value_name = "FILE.gif")]
+    animation: Option<PathBuf>,
+    /// Frames per second of simulated time for --frames and --animation (1000: one per
+    /// millisecond).
+    #[arg(long, default_value_t = 1000.0)]
     fps: f64,
+    /// How fast the animation plays, frames per wall-clock second (GIF delays are whole
+    /// hundredths of a second: 1 to 100).
+    #[arg(long, default_value_t = 25.0, requires = "animation")]
+    playback: f64,
     /// Picture size in pixels.
     #[arg(long, default_value = "1600x900", value_name = "WxH", value_parser = render::parse_size)]
     size: [u32; 2],
@@ -121,11 +130,108 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
         return Ok(());
     }
 
+    if let Some(path) = &a.animation {
+        return animation(&out, path, a.fps, a.playback, a.size, control);
+    }
     let dir = a
         .frames
         .as_deref()
-        .expect("clap requires --out or --frames");
+        .expect("clap requires --out, --frames or --animation");
     frames(&out, dir, a.fps, a.size, control)
+}
+
+/// The instants of a sequence and its one view box, checked against the frame limit.
+fn sequence(
+    out: &linesail::Outcome,
+    fps: f64,
+    flag: &str,
+    control: ViewControl,
+) -> Result<(Vec<f64>, ViewControl), Failure> {
+    let end = out.timeline.samples.last().map_or(0.0, |s| s.t_s);
+    if end * fps > MAX_FRAMES as f64 {
+        return Err(Failure::input(anyhow!(
+            "--fps {fps}: that is {:.0} frames for the {end:.3} s run; at most {MAX_FRAMES} are written by {flag}",
+            end * fps
+        )));
+    }
+    // One view box for the whole sequence, so that the picture does not jump.
+    let control = ViewControl {
+        view_box: Some(control.view_box.unwrap_or_else(|| fit_run(out))),
+        fit: None,
+    };
+    Ok((every_times(out, 1.0 / fps), control))
+}
+
+fn frame_bar(n: usize) -> ProgressBar {
+    ProgressBar::new(n as u64).with_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} frames  {elapsed} elapsed, {eta} left")
+            .expect("a valid template"),
+    )
+}
+
+fn animation(
+    out: &linesail::Outcome,
+    path: &Path,
+    fps: f64,
+    playback: f64,
+    size: [u32; 2],
+    control: ViewControl,
+) -> Result<(), Failure> {
+    if path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        != Some("gif".into())
+    {
+        return Err(Failure::input(anyhow!(
+            "--animation {}: the file must end in .gif",
+            path.display()
+        )));
+    }
+    if !(playback.is_finite() && (1.0..=100.0).contains(&playback)) {
+        return Err(Failure::input(anyhow!(
+            "--playback {playback}: must be from 1 to 100 frames per second"
+        )));
+    }
+    if size[0] > u32::from(u16::MAX) || size[1] > u32::from(u16::MAX) {
+        return Err(Failure::input(anyhow!("a GIF is at most 65535 px a side")));
+    }
+    check_writable(path).map_err(Failure::Input)?;
+    let (times, control) = sequence(out, fps, "--animation", control)?;
+    let delay = (100.0 / playback).round() as u16;
+    let mut gpu = gpu()?;
+    let bar = frame_bar(times.len());
+    let anim = linesail::render::animation::Animation {
+        outcome: out,
+        times: &times,
+        control,
+        size,
+        delay,
+    };
+    let mut failure = None;
+    linesail::files::write_atomic_with(path, |file| {
+        linesail::render::animation::write_gif(file, &mut gpu, &anim, |n| {
+            bar.set_position(n as u64)
+        })
+        .map_err(|e| {
+            let io = std::io::Error::other(e.to_string());
+            failure = Some(e);
+            io
+        })
+    })
+    .map_err(|e| match failure.take() {
+        Some(linesail::render::animation::AnimationError::Render(r)) => Failure::Run(r.into()),
+        _ => Failure::Input(e),
+    })?;
+    bar.finish_and_clear();
+    eprintln!(
+        "wrote {} frames to {} ({} fps of simulated time, played at {:.0} fps)",
+        times.len(),
+        path.display(),
+        fps,
+        100.0 / f64::from(delay)
+    );
+    Ok(())
 }
 
 fn frames(
@@ -135,27 +241,12 @@ fn frames(
     size: [u32; 2],
     control: ViewControl,
 ) -> Result<(), Failure> {
-    let end = out.timeline.samples.last().map_or(0.0, |s| s.t_s);
-    if end * fps > MAX_FRAMES as f64 {
-        return Err(Failure::input(anyhow!(
-            "--fps {fps}: that is {:.0} frames for the {end:.3} s run; at most {MAX_FRAMES} are written",
-            end * fps
-        )));
-    }
+    let (times, control) = sequence(out, fps, "--frames", control)?;
     std::fs::create_dir_all(dir)
         .with_context(|| format!("cannot create the folder {}", dir.display()))
         .map_err(Failure::Input)?;
-    let times = every_times(out, 1.0 / fps);
-    // One view box for the whole sequence, so that the picture does not jump.
-    let control = ViewControl {
-        view_box: Some(control.view_box.unwrap_or_else(|| fit_run(out))),
-        fit: None,
-    };
     let mut gpu = gpu()?;
-    let bar = ProgressBar::new(times.len() as u64).with_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} frames  {elapsed} elapsed, {eta} left")
-            .expect("a valid template"),
-    );
+    let bar = frame_bar(times.len());
     for (i, &t) in times.iter().enumerate() {
         let scene = Scene::at_times(out, &[t]).map_err(Failure::input)?;
         let img = render::render_scene(&mut gpu, &scene, control, size)

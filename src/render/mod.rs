@@ -2,6 +2,7 @@
 //! read back as an image. Works on a machine without a GPU through Mesa's software adapters
 //! (lavapipe for Vulkan, llvmpipe for GL).
 
+pub mod animation;
 mod headless;
 
 pub use crate::export::encode_png;

@@ -25,9 +25,9 @@ const browser = await chromium.launch({
   ],
 });
 // The README's budgets: the first deployment drawn within 3 s of page load (measured 1.6 to
-// 2.5 s on a 2-core machine), the module under 8 MB.
+// 2.5 s on a 2-core machine), the module (after wasm-opt -Oz: 6.36 MB) under 6.5 MB.
 const FIRST_DRAW_BUDGET_MS = 3000;
-const WASM_BUDGET_BYTES = 8_000_000;
+const WASM_BUDGET_BYTES = 6_500_000;
 const report = { url, failed: [] };
 const require = (ok, what) => { if (!ok) report.failed.push(what); };
 // The markers and chain of a single instant: dark navy (13, 26, 102).
