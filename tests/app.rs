@@ -23,6 +23,21 @@ fn harness_stepping(step_dt: f32) -> Harness<'static, LinesailApp> {
     h
 }
 
+/// A primary click at `at`: hover, press, release, a frame after each.
+fn click(h: &mut Harness<'static, LinesailApp>, at: egui::Pos2) {
+    h.hover_at(at);
+    h.step();
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: Modifiers::NONE,
+        });
+        h.step();
+    }
+}
+
 /// Steps frames until the run in flight and its resolution check have arrived.
 fn settle(h: &mut Harness<'static, LinesailApp>) {
     let start = Instant::now();
@@ -481,17 +496,7 @@ fn clicking_a_plot_sets_the_time_under_the_click() {
     let x = frame.left() + 0.6 * frame.width();
     let at = egui::pos2(x, frame.top() + 0.75 * frame.height());
     let want = t0 + f64::from((x - frame.left()) / frame.width()) * (t1 - t0);
-    h.hover_at(at);
-    h.step();
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos: at,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: Modifiers::NONE,
-        });
-        h.step();
-    }
+    click(&mut h, at);
     h.step();
     let t = h.state().time().t_s;
     assert!(
@@ -839,17 +844,7 @@ fn the_map_panel_maps_the_case_and_a_click_loads_a_cell() {
     let at = memory
         .transform()
         .position_from_point(&egui_plot::PlotPoint::new(30.0, 2.875));
-    h.hover_at(at);
-    h.step();
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos: at,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: Modifiers::NONE,
-        });
-        h.step();
-    }
+    click(&mut h, at);
     let clicked = h.state().case().clone();
     assert_eq!(
         (clicked.flight.aoa_deg, clicked.pilot.cds_scale),

@@ -318,6 +318,7 @@ fn every_subcommand_has_help() {
         "map",
         "montecarlo",
         "merge",
+        "link",
     ] {
         let o = linesail(&[sub, "--help"]);
         assert!(o.status.success(), "{sub}");
@@ -414,4 +415,28 @@ fn output_into_a_closed_pipe_ends_quietly() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
     assert!(!out.status.success(), "a closed pipe is not a success");
+}
+
+#[test]
+fn a_link_carries_the_case_and_its_overrides() {
+    let o = linesail(&[
+        "link",
+        "f111",
+        "--set",
+        "flight.aoa_deg=12",
+        "--url",
+        "https://example.org/linesail/#old",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let url = stdout(&o).trim().to_string();
+    let payload = url
+        .strip_prefix("https://example.org/linesail/#case=")
+        .unwrap_or_else(|| panic!("{url}"));
+    let c = linesail::case::link::decode(payload).unwrap();
+    let want = linesail::case::with_overrides(
+        &linesail::case::builtin("f111").unwrap(),
+        [("flight.aoa_deg", "12")],
+    )
+    .unwrap();
+    assert_eq!(c, want);
 }

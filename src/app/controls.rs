@@ -49,6 +49,26 @@ impl LinesailApp {
                     self.begin(action, ui.ctx());
                 }
             }
+            #[cfg(target_arch = "wasm32")]
+            if ui
+                .button("Copy link")
+                .on_hover_text("A link that opens this case: the case is in the address")
+                .clicked()
+            {
+                self.status = Some(match super::web::link_to(&self.case) {
+                    Ok(url) => {
+                        ui.ctx().copy_text(url.clone());
+                        Status {
+                            text: format!("link copied ({} characters); the address bar has it too", url.len()),
+                            error: false,
+                        }
+                    }
+                    Err(e) => Status {
+                        text: format!("no link: {e}"),
+                        error: true,
+                    },
+                });
+            }
             if ui
                 .button("Reset")
                 .on_hover_text("Back to the case as loaded")

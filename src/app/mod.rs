@@ -139,8 +139,27 @@ impl LinesailApp {
                 "f111".to_string(),
             ),
         };
+        // A link's case wins over the saved one; a bad link opens the default case and
+        // says why.
+        #[cfg(target_arch = "wasm32")]
+        let (case, source, link_error) = match web::linked_case() {
+            Some(Ok(c)) => (c, "link".to_string(), None),
+            Some(Err(e)) => (
+                case::builtin("f111").expect("built-in case"),
+                "f111".to_string(),
+                Some(e),
+            ),
+            None => (case, source, None),
+        };
         let mut app = Self::with_case(cc.egui_ctx.clone(), settings, case, source);
         app.adapter = adapter;
+        #[cfg(target_arch = "wasm32")]
+        if let Some(e) = link_error {
+            app.status = Some(Status {
+                text: format!("{e}; opened the default case instead"),
+                error: true,
+            });
+        }
         app
     }
 

@@ -78,6 +78,46 @@ pub fn report_first_draw(ms: f64, view: egui::Rect, nodes: &[egui::Pos2]) {
     }
 }
 
+/// The case in the page's address (`#case=...`, see [`crate::case::link`]): `None` when the
+/// address carries none. The page's body records the outcome for its check:
+/// `data-link-case` is the case's name, `data-link-error` why it could not be read.
+pub fn linked_case() -> Option<Result<crate::Case, String>> {
+    let hash = web_sys::window()?.location().hash().ok()?;
+    let payload = hash
+        .strip_prefix('#')?
+        .strip_prefix(crate::case::link::FRAGMENT_KEY)?;
+    let got = crate::case::link::decode(payload);
+    if let Some(body) = document().ok().and_then(|d| d.body()) {
+        let _ = match &got {
+            Ok(c) => body.set_attribute("data-link-case", &c.name),
+            Err(e) => body.set_attribute("data-link-error", e),
+        };
+    }
+    Some(got)
+}
+
+/// Puts `case` in the page's address (without a new history entry) and returns the link.
+pub fn link_to(case: &crate::Case) -> Result<String, String> {
+    let w = web_sys::window().ok_or("no window")?;
+    let loc = w.location();
+    let base = format!(
+        "{}{}{}",
+        loc.origin().map_err(js)?,
+        loc.pathname().map_err(js)?,
+        loc.search().map_err(js)?
+    );
+    let url = format!(
+        "{base}#{}{}",
+        crate::case::link::FRAGMENT_KEY,
+        crate::case::link::encode(case)
+    );
+    w.history()
+        .map_err(js)?
+        .replace_state_with_url(&JsValue::NULL, "", Some(&url))
+        .map_err(js)?;
+    Ok(url)
+}
+
 /// Names the page after the case shown (a case opened from a file says so in the title).
 pub fn show_case_name(name: &str) {
     if let Ok(d) = document() {

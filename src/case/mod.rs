@@ -5,6 +5,7 @@
 //! prints the resolved case with every default filled in.
 
 mod builtin;
+pub mod link;
 mod parse;
 mod set;
 mod validate;

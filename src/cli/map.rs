@@ -2,7 +2,7 @@
 //! line-sail boundary; as a table, JSON, CSV and a heat map.
 
 use super::shard::{self, csv_num, csv_text, OutKind, ShardArgs};
-use super::{check_writable, load, CaseArgs, Failure};
+use super::{load, CaseArgs, Failure};
 use anyhow::anyhow;
 use clap::Args;
 use linesail::charts::map::Mark;
@@ -109,14 +109,7 @@ pub fn map(a: &MapArgs) -> Result<(), Failure> {
         size: a.size,
     };
     let shard = a.shard.resolve()?;
-    if shard.is_some() && (a.png.is_some() || a.csv.is_some() || a.json) {
-        return Err(Failure::input(anyhow!(
-            "a shard writes only its --part; merge the parts for --png, --csv or --json"
-        )));
-    }
-    for p in [&a.png, &a.csv].into_iter().flatten() {
-        check_writable(p).map_err(Failure::Input)?;
-    }
+    shard::check_outputs(shard, &[("--png", &a.png), ("--csv", &a.csv)], a.json)?;
     let spec = &params.spec;
     let items = shard::run_items(spec.len(), shard, "mapping", |i| spec.run_cell(&case, i));
     if let (Some(s), Some(part)) = (shard, &a.shard.part) {
@@ -189,18 +182,9 @@ fn png(case: &Case, params: &Params, map: &Map) -> Result<Vec<u8>, Failure> {
             .find(|i| i.error.is_none())
             .map_or(f64::NAN, |i| i.threshold_ft)
     );
-    let mut gpu = linesail::render::Headless::new().map_err(|e| Failure::Run(e.into()))?;
-    let img = gpu
-        .render(params.size, |ui| {
-            *ui.visuals_mut() = eframe::egui::Visuals::light();
-            eframe::egui::Frame::central_panel(ui.style())
-                .fill(eframe::egui::Color32::WHITE)
-                .show(ui, |ui| {
-                    linesail::charts::map::show(ui, "cli", &title, map, &marks);
-                });
-        })
-        .map_err(|e| Failure::Run(e.into()))?;
-    Ok(linesail::export::encode_png(&img))
+    super::chart::png(params.size, |ui| {
+        linesail::charts::map::show(ui, "cli", &title, map, &marks);
+    })
 }
 
 fn csv(map: &Map) -> String {

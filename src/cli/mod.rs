@@ -1,5 +1,6 @@
 //! The `linesail` command line.
 
+mod chart;
 mod load;
 mod map;
 mod montecarlo;
@@ -85,6 +86,15 @@ pub enum Command {
     /// Reassemble the part files of a sharded sweep, map or Monte Carlo study into exactly
     /// the output of the unsharded study.
     Merge(shard::MergeArgs),
+    /// Print a link that opens the case in the web app (the case, compressed, in the URL's
+    /// fragment).
+    Link {
+        #[command(flatten)]
+        case: CaseArgs,
+        /// The web app's address.
+        #[arg(long, default_value = "http://127.0.0.1:8080/", value_name = "URL")]
+        url: String,
+    },
 }
 
 /// A failure, and the exit status it maps to.
@@ -166,6 +176,16 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
         Command::Map(args) => map::map(&args),
         Command::MonteCarlo(args) => montecarlo::montecarlo(&args),
         Command::Merge(args) => merge(&args),
+        Command::Link { case, url } => {
+            let c = load::load_case(&case.case, &case.set).map_err(Failure::input)?;
+            let base = url.split('#').next().unwrap_or(&url);
+            println!(
+                "{base}#{}{}",
+                case::link::FRAGMENT_KEY,
+                case::link::encode(&c)
+            );
+            Ok(())
+        }
         Command::Render(args) => render::render(&args),
     }
 }

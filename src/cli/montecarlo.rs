@@ -2,7 +2,7 @@
 //! file); the spread of the figures and the probability of line sail.
 
 use super::shard::{self, csv_num, csv_text, OutKind, ShardArgs};
-use super::{check_writable, load, CaseArgs, Failure};
+use super::{load, CaseArgs, Failure};
 use anyhow::{anyhow, Context};
 use clap::Args;
 use linesail::study::montecarlo::{self as mc, McSummary, Sample, MAX_SAMPLES};
@@ -76,14 +76,7 @@ pub fn montecarlo(a: &MonteCarloArgs) -> Result<(), Failure> {
         size: a.size,
     };
     let shard = a.shard.resolve()?;
-    if shard.is_some() && (a.png.is_some() || a.csv.is_some() || a.json) {
-        return Err(Failure::input(anyhow!(
-            "a shard writes only its --part; merge the parts for --png, --csv or --json"
-        )));
-    }
-    for p in [&a.png, &a.csv].into_iter().flatten() {
-        check_writable(p).map_err(Failure::Input)?;
-    }
+    shard::check_outputs(shard, &[("--png", &a.png), ("--csv", &a.csv)], a.json)?;
     let samples = shard::run_items(params.n, shard, "sampling", |i| {
         mc::run_sample(&case, &params.inputs, params.seed, i)
     });
@@ -141,18 +134,9 @@ fn write(
                 "{}: {} Monte Carlo samples of {} (seed {})",
                 case.name, params.n, params.spread, params.seed
             );
-            let mut gpu = linesail::render::Headless::new().map_err(|e| Failure::Run(e.into()))?;
-            let img = gpu
-                .render(params.size, |ui| {
-                    *ui.visuals_mut() = eframe::egui::Visuals::light();
-                    eframe::egui::Frame::central_panel(ui.style())
-                        .fill(eframe::egui::Color32::WHITE)
-                        .show(ui, |ui| {
-                            linesail::charts::histogram::show(ui, &title, samples, summary);
-                        });
-                })
-                .map_err(|e| Failure::Run(e.into()))?;
-            linesail::export::encode_png(&img)
+            super::chart::png(params.size, |ui| {
+                linesail::charts::histogram::show(ui, &title, samples, summary);
+            })?
         }
     };
     linesail::files::write_atomic(path, &bytes).map_err(Failure::Input)

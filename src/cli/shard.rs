@@ -54,6 +54,34 @@ impl ShardArgs {
     }
 }
 
+/// Checks a study's own outputs against its sharding: a shard writes only its part, so
+/// `outputs` (the files asked for, by flag) and `json` must be absent; otherwise each file
+/// asked for must be writable, before any run is spent.
+pub fn check_outputs(
+    shard: Option<Shard>,
+    outputs: &[(&str, &Option<PathBuf>)],
+    json: bool,
+) -> Result<(), Failure> {
+    let asked: Vec<&str> = outputs
+        .iter()
+        .filter(|(_, p)| p.is_some())
+        .map(|(flag, _)| *flag)
+        .chain(json.then_some("--json"))
+        .collect();
+    if shard.is_some() && !asked.is_empty() {
+        return Err(Failure::input(anyhow!(
+            "a shard writes only its --part; merge the parts for {}",
+            asked.join(", ")
+        )));
+    }
+    for (_, p) in outputs {
+        if let Some(p) = p {
+            check_writable(p).map_err(Failure::Input)?;
+        }
+    }
+    Ok(())
+}
+
 /// A progress bar on stderr counting runs (hidden when stderr is not a terminal).
 pub fn progress(total: usize, what: &str) -> ProgressBar {
     let bar = ProgressBar::new(total as u64);

@@ -133,21 +133,10 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
     let studies = run_levels(studies)?;
     if let Some(path) = &a.plot {
         let title = format!("{}: refinement study, {} levels", case.name, a.levels);
-        let mut gpu = linesail::render::Headless::new().map_err(|e| Failure::Run(e.into()))?;
-        let img = gpu
-            .render(a.size, |ui| {
-                *ui.visuals_mut() = eframe::egui::Visuals::light();
-                eframe::egui::Frame::central_panel(ui.style())
-                    .fill(eframe::egui::Color32::WHITE)
-                    .show(ui, |ui| {
-                        linesail::charts::convergence::show(ui, &title, &studies)
-                    });
-            })
-            .map_err(|e| Failure::Run(e.into()))?;
-        linesail::files::write_atomic_with(path, |w| {
-            std::io::Write::write_all(w, &linesail::export::encode_png(&img))
-        })
-        .map_err(Failure::Input)?;
+        let png = super::chart::png(a.size, |ui| {
+            linesail::charts::convergence::show(ui, &title, &studies)
+        })?;
+        linesail::files::write_atomic(path, &png).map_err(Failure::Input)?;
     }
     if a.json {
         let rows: Vec<_> = studies

@@ -2,7 +2,7 @@
 
 use super::shard::{self, csv_num, OutKind, ShardArgs};
 use super::study::fmt;
-use super::{check_writable, load, CaseArgs, Failure};
+use super::{load, CaseArgs, Failure};
 use anyhow::anyhow;
 use clap::Args;
 use linesail::study::{self, shard::Fingerprint, Item, FIGURES};
@@ -42,14 +42,7 @@ pub fn sweep(a: &SweepArgs) -> Result<(), Failure> {
         .map_err(|e| Failure::input(anyhow!("--vary {path}={spec}: {e}")))?;
     let variants = study::sweep_variants(&case, path, &values).map_err(Failure::input)?;
     let shard = a.shard.resolve()?;
-    if shard.is_some() && (a.csv.is_some() || a.json) {
-        return Err(Failure::input(anyhow!(
-            "a shard writes only its --part; merge the parts for --csv or --json"
-        )));
-    }
-    if let Some(p) = &a.csv {
-        check_writable(p).map_err(Failure::Input)?;
-    }
+    shard::check_outputs(shard, &[("--csv", &a.csv)], a.json)?;
     let items = shard::run_items(variants.len(), shard, "sweeping", |i| {
         Item::run(&variants[i].case)
     });

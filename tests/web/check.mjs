@@ -13,6 +13,7 @@
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 import fs from 'node:fs';
+import zlib from 'node:zlib';
 
 const [url, out] = process.argv.slice(2);
 const browser = await chromium.launch({
@@ -28,6 +29,8 @@ const browser = await chromium.launch({
 // 2.5 s on a 2-core machine), the module (after wasm-opt -Oz: 6.36 MB) under 6.5 MB.
 const FIRST_DRAW_BUDGET_MS = 3000;
 const WASM_BUDGET_BYTES = 6_500_000;
+// Where the 1500-wide toolbar lays out Copy link (after Export CSV...).
+const COPY_LINK_X = 640;
 const report = { url, failed: [] };
 const require = (ok, what) => { if (!ok) report.failed.push(what); };
 // The markers and chain of a single instant: dark navy (13, 26, 102).
@@ -135,6 +138,39 @@ try {
   await chooser.setFiles(picked);
   await page.waitForFunction(() => document.title === 'linesail: opened through the picker', null, { timeout: 20000 });
   report.opened = await page.title();
+
+  // A link opens its case: the case in the address's fragment (RON, raw deflate, base64url;
+  // a partial case takes the defaults). A fresh page, since a new fragment alone does not
+  // reload one.
+  const linked = 'Case(name: "Linked F-111 at 12 deg", flight: (aoa_deg: 12.0))';
+  const payload = zlib.deflateRawSync(Buffer.from(linked), { level: 9 }).toString('base64url');
+  const opened = async (address) => {
+    await page.goto('about:blank');
+    await page.goto(address);
+    await page.waitForFunction(
+      () => document.title.startsWith('linesail: first deployment drawn') || document.title.startsWith('linesail: failed'),
+      null,
+      { timeout: 120000 },
+    );
+    return page.evaluate(() => ({ name: document.body.dataset.linkCase, error: document.body.dataset.linkError, title: document.title }));
+  };
+  const good = await opened(`${url}#case=${payload}`);
+  report.link_case = good.name;
+  require(good.name === 'Linked F-111 at 12 deg' && good.title.startsWith('linesail: first deployment drawn'),
+    `the link opened ${JSON.stringify(good)}`);
+  // Copy link writes the case shown, whole, into the address: it reads back as that case.
+  await page.mouse.click(COPY_LINK_X, 12, { delay: 120 });
+  await page.waitForFunction((p) => window.location.hash !== `#case=${p}`, payload, { timeout: 20000 });
+  const copied = await page.evaluate(() => window.location.hash);
+  report.copied_link_chars = copied.length;
+  const copiedRon = zlib.inflateRawSync(Buffer.from(copied.replace('#case=', ''), 'base64url')).toString();
+  require(copiedRon.includes('name:"Linked F-111 at 12 deg"') && copiedRon.includes('aoa_deg:12.0'),
+    `Copy link wrote ${copiedRon.slice(0, 120)}`);
+  // A bad link opens the default case and says why.
+  const bad = await opened(`${url}#case=not-a-case!`);
+  report.bad_link_error = bad.error;
+  require((bad.error ?? '').includes('base64url') && bad.title.startsWith('linesail: first deployment drawn'),
+    `a bad link gave ${JSON.stringify(bad)}`);
   report.errors = errors;
   require(errors.length === 0, `page or console errors: ${errors.join(' | ')}`);
 } catch (e) {
