@@ -23,6 +23,15 @@ fn harness_stepping(step_dt: f32) -> Harness<'static, LinesailApp> {
     h
 }
 
+/// Picks a built-in case from the toolbar's list.
+fn pick_case(h: &mut Harness<'static, LinesailApp>, name: &str) {
+    h.get_by_label("built-in cases").click();
+    h.step();
+    h.step();
+    h.get_by_label(name).click();
+    h.step();
+}
+
 /// A primary click at `at`: hover, press, release, a frame after each.
 fn click(h: &mut Harness<'static, LinesailApp>, at: egui::Pos2) {
     h.hover_at(at);
@@ -94,11 +103,7 @@ fn scrubbing_changes_the_frame_shown() {
     // The paper's F-111, whose look stays put when the resolved model's numbers move (as in
     // the render goldens), with the plots closed: the snapshot is of the view and the
     // timeline, not of the model's figures.
-    h.get_by_label("built-in cases").click();
-    h.step();
-    h.step();
-    h.get_by_label("f111_paper").click();
-    h.step();
+    pick_case(&mut h, "f111_paper");
     settle(&mut h);
     h.get_by_label("Plots").click();
     h.step();
@@ -544,11 +549,7 @@ fn the_field_editor_changes_any_case_field() {
 #[test]
 fn the_case_picker_loads_a_builtin_case() {
     let mut h = harness();
-    h.get_by_label("built-in cases").click();
-    h.step();
-    h.step();
-    h.get_by_label("ground").click();
-    h.step();
+    pick_case(&mut h, "ground");
     settle(&mut h);
     assert_eq!(h.state().case().name, "Ground ejection test");
     assert_eq!(
@@ -902,11 +903,7 @@ fn a_case_change_cancels_the_map_in_flight() {
 fn export_animation_writes_the_run_as_a_gif_in_the_background() {
     let mut h = harness();
     // The ground test: a short run, few frames.
-    h.get_by_label("built-in cases").click();
-    h.step();
-    h.step();
-    h.get_by_label("ground").click();
-    h.step();
+    pick_case(&mut h, "ground");
     settle(&mut h);
     let dir = tempfile::tempdir().unwrap();
     let gif_path = dir.path().join("run.gif");
