@@ -83,6 +83,27 @@ fn every_cell_is_the_run_of_its_case() {
     // cell edge whose two ends disagree.
     let b = v["boundary"].as_array().unwrap();
     assert!(!b.is_empty());
+    let (xs, ys) = ([0.0, 10.0, 20.0, 30.0], factors);
+    let sail = |ix: usize, iy: usize| cells[iy * 4 + ix]["line_sail"].as_bool().unwrap();
+    for seg in b {
+        for p in seg.as_array().unwrap() {
+            let (x, y) = (p[0].as_f64().unwrap(), p[1].as_f64().unwrap());
+            // On a horizontal edge (y a grid value, x between two) or a vertical one.
+            let on_edge = |vals: &[f64], v: f64| vals.iter().position(|&g| (g - v).abs() < 1e-9);
+            let between = |vals: &[f64], v: f64| {
+                (0..vals.len() - 1).find(|&k| vals[k] <= v && v <= vals[k + 1])
+            };
+            let disagree = match (on_edge(&ys, y), on_edge(&xs, x)) {
+                (Some(iy), _) => between(&xs, x).is_some_and(|k| sail(k, iy) != sail(k + 1, iy)),
+                (None, Some(ix)) => between(&ys, y).is_some_and(|k| sail(ix, k) != sail(ix, k + 1)),
+                (None, None) => false,
+            };
+            assert!(
+                disagree,
+                "boundary point ({x}, {y}) is not between a sailing and a clear cell"
+            );
+        }
+    }
 }
 
 #[test]
