@@ -67,6 +67,7 @@ fn main() {
         control,
         size: small,
         delay: 4,
+        data: None,
     };
     let path = dir.path().join("run.gif");
     let start = Instant::now();

@@ -29,6 +29,7 @@ pub mod error;
 pub mod export;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod files;
+pub mod measured;
 pub mod model;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod render;

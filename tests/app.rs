@@ -5,6 +5,7 @@ use eframe::egui::{self, Key, Modifiers};
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use linesail::app::timeline_bar::SCRUB_LABEL;
+use linesail::app::picker::Backend;
 use linesail::app::LinesailApp;
 use std::time::{Duration, Instant};
 
@@ -18,7 +19,13 @@ fn harness_stepping(step_dt: f32) -> Harness<'static, LinesailApp> {
         .with_size(egui::vec2(1500.0, 900.0))
         .with_step_dt(step_dt)
         .wgpu()
-        .build_eframe(|cc| LinesailApp::new(cc));
+        .build_eframe(|cc| {
+            let mut app = LinesailApp::new(cc);
+            // The window's own file browser: the system's dialog is a process of its own
+            // that no test can drive.
+            app.set_file_dialogs(Backend::InApp);
+            app
+        });
     settle(&mut h);
     h
 }
@@ -218,16 +225,38 @@ fn the_keys_drive_the_timeline() {
     assert!(!h.state().time().playing);
 }
 
+/// Clicks a toolbar file button and chooses `path` in the file browser that opens: typed
+/// into its file-name field, then Enter.
 fn file_dialog(h: &mut Harness<'static, LinesailApp>, button: &str, path: &str) {
     h.get_by_label(button).click();
     // A new window takes a frame or two to size itself.
     h.step();
     h.step();
     h.step();
-    h.get_by_role(egui::accesskit::Role::TextInput)
+    let title = button.trim_end_matches("...");
+    assert!(
+        h.query_all_by_label_contains(title).count() >= 2,
+        "the browser's window is titled {title}, like the button"
+    );
+    // The browser has the folder field at the top and the file-name field at the bottom.
+    let field = |h: &Harness<'static, LinesailApp>| {
+        h.get_all_by_role(egui::accesskit::Role::TextInput)
+            .last()
+            .expect("the file-name field")
+            .rect()
+    };
+    let at = field(h);
+    h.get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.rect() == at)
+        .unwrap()
+        .focus();
+    h.step();
+    h.get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.rect() == at)
+        .unwrap()
         .set_text_value_accesskit(path);
     h.step();
-    h.get_by_label("OK").click();
+    h.key_press(Key::Enter);
     h.step();
     h.step();
 }
@@ -953,4 +982,126 @@ fn export_animation_writes_the_run_as_a_gif_in_the_background() {
     file_dialog(&mut h, "Export animation...", bad.to_str().unwrap());
     assert!(h.state().status().unwrap().error);
     assert!(!bad.exists());
+}
+
+fn ground_data() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/ground_test.csv")
+}
+
+#[test]
+fn measured_data_opens_from_the_toolbar_and_shows_its_fit_beside_the_model() {
+    let mut h = harness();
+    pick_case(&mut h, "ground");
+    settle(&mut h);
+    let path = ground_data();
+    file_dialog(&mut h, "Open data...", path.to_str().unwrap());
+    h.step();
+    let data = h.state().data().expect("the data is loaded").clone();
+    assert_eq!(data.frames.len(), 16);
+    assert_eq!(data.events.len(), 2);
+    // The panel's figures are the library's comparison with the run shown.
+    let out = h.state().live().outcome.clone().unwrap();
+    let want = linesail::measured::compare(&data, &out.timeline, &out.case);
+    h.step();
+    for (k, v) in want.rows() {
+        assert!(
+            h.query_all_by_label(&k).next().is_some(),
+            "row {k} on screen"
+        );
+        assert!(h.query_by_label(&v).is_some(), "value {v} on screen");
+    }
+    // The view draws the film frame nearest to the time shown (line stretch at first).
+    let t = h.state().time().t_s;
+    let scene = h.state().scene().unwrap();
+    let film = scene.film.expect("film points drawn");
+    assert_eq!(film.t_s, data.nearest_frame(t).unwrap().t_s);
+    assert!(h
+        .query_by_label_contains(&format!("film frame {:.3} s", film.t_s))
+        .is_some());
+    assert_eq!(
+        h.state().recent_files().first().map(String::as_str),
+        path.to_str()
+    );
+}
+
+#[test]
+fn a_bad_data_file_says_where_and_keeps_the_data_loaded() {
+    let mut h = harness();
+    file_dialog(&mut h, "Open data...", ground_data().to_str().unwrap());
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "t_s,x_ft,y_ft\n0.1,1,2\n0.2,1,oops\n").unwrap();
+    file_dialog(&mut h, "Open data...", bad.to_str().unwrap());
+    let status = h.state().status().unwrap().clone();
+    assert!(status.error);
+    assert!(
+        status
+            .text
+            .starts_with(&format!("{}:3: column `y_ft`: `oops` is not a number", bad.display())),
+        "{}",
+        status.text
+    );
+    assert_eq!(
+        h.state().data().unwrap().name,
+        ground_data().display().to_string(),
+        "the good file stays"
+    );
+}
+
+/// A file dropped on the window, as the desktop delivers it: a path.
+#[derive(Debug)]
+struct Dropped(std::path::PathBuf);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+#[test]
+fn case_and_data_files_dropped_on_the_window_open_and_join_the_recent_menu() {
+    let mut h = harness();
+    let case = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/ground.ron");
+    for p in [case.clone(), ground_data()] {
+        h.input_mut()
+            .dropped_files
+            .push(std::sync::Arc::new(Dropped(p)));
+    }
+    h.step();
+    settle(&mut h);
+    assert_eq!(h.state().case().name, "Ground ejection test");
+    assert!(h.state().data().is_some());
+    let recent = h.state().recent_files().to_vec();
+    assert_eq!(
+        recent,
+        vec![
+            ground_data().display().to_string(),
+            case.display().to_string()
+        ]
+    );
+    // A file of another kind is refused by name.
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped("notes.txt".into())));
+    h.step();
+    assert!(h
+        .state()
+        .status()
+        .unwrap()
+        .text
+        .contains("notes.txt: linesail opens .ron case files and .csv measured-data files"));
+
+    // The Recent menu reopens the case after another was picked.
+    pick_case(&mut h, "f111");
+    settle(&mut h);
+    h.get_by_label("Recent").click();
+    h.step();
+    h.step();
+    h.get_by_label(&case.display().to_string()).click();
+    h.step();
+    settle(&mut h);
+    assert_eq!(h.state().case().name, "Ground ejection test");
 }

@@ -37,6 +37,7 @@ impl LinesailApp {
             }
             let actions: &[FileAction] = &[
                 FileAction::OpenCase,
+                FileAction::OpenData,
                 FileAction::SaveCase,
                 FileAction::ExportPng,
                 FileAction::ExportCsv,
@@ -49,6 +50,8 @@ impl LinesailApp {
                     self.begin(action, ui.ctx());
                 }
             }
+            #[cfg(not(target_arch = "wasm32"))]
+            self.recent_menu(ui);
             #[cfg(target_arch = "wasm32")]
             if ui
                 .button("Copy link")
@@ -170,6 +173,7 @@ impl LinesailApp {
             self.live.check.as_ref(),
             self.baseline.as_ref().map(|o| &o.summary),
         );
+        self.data_section(ui);
         ui.separator();
         egui::CollapsingHeader::new("All case fields")
             .default_open(self.settings.show_editor)
@@ -178,5 +182,35 @@ impl LinesailApp {
                     self.set_case(c);
                 }
             });
+    }
+}
+
+impl LinesailApp {
+    /// The Recent menu: case and data files opened before, newest first.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn recent_menu(&mut self, ui: &mut Ui) {
+        let mut open = None;
+        ui.menu_button("Recent", |ui| {
+            if self.settings.recent_files.is_empty() {
+                ui.weak("no files opened yet");
+            }
+            for p in &self.settings.recent_files {
+                if ui.button(p).clicked() {
+                    open = Some(p.clone());
+                    ui.close();
+                }
+            }
+        });
+        if let Some(p) = open {
+            match FileAction::for_file(&p) {
+                Some(action) => self.perform(action, &p),
+                None => {
+                    self.status = Some(Status {
+                        text: format!("{p}: not a .ron case or .csv data file"),
+                        error: true,
+                    })
+                }
+            }
+        }
     }
 }

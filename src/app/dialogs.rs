@@ -16,6 +16,8 @@ use crate::{
 pub enum FileAction {
     /// Load a RON case file.
     OpenCase,
+    /// Load a measured-data CSV file (film points, histories, event times).
+    OpenData,
     /// Write the current case as RON.
     SaveCase,
     /// Write the view as PNG.
@@ -31,6 +33,7 @@ impl FileAction {
     pub fn title(self) -> &'static str {
         match self {
             FileAction::OpenCase => "Open case",
+            FileAction::OpenData => "Open data",
             FileAction::SaveCase => "Save case as",
             FileAction::ExportPng => "Export PNG",
             FileAction::ExportCsv => "Export CSV",
@@ -42,6 +45,7 @@ impl FileAction {
     pub fn default_path(self) -> &'static str {
         match self {
             FileAction::OpenCase => "cases/f111.ron",
+            FileAction::OpenData => "tests/data/ground_test.csv",
             FileAction::SaveCase => "linesail_case.ron",
             FileAction::ExportPng => "linesail_view.png",
             FileAction::ExportCsv => "linesail_history.csv",
@@ -50,19 +54,42 @@ impl FileAction {
     }
 }
 
-/// An open dialog: its action and the path typed so far.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FileDialog {
-    /// What it does.
-    pub action: FileAction,
-    /// The path.
-    pub path: String,
+impl FileAction {
+    /// Whether it reads a file (else it writes one).
+    pub fn opens(self) -> bool {
+        matches!(self, FileAction::OpenCase | FileAction::OpenData)
+    }
+
+    /// The file kind's name and extension, for the dialogs' filters.
+    pub fn filter(self) -> (&'static str, &'static str) {
+        match self {
+            FileAction::OpenCase | FileAction::SaveCase => ("linesail case (RON)", "ron"),
+            FileAction::OpenData => ("measured data (CSV)", "csv"),
+            FileAction::ExportCsv => ("time history (CSV)", "csv"),
+            FileAction::ExportPng => ("PNG picture", "png"),
+            FileAction::ExportAnimation => ("GIF animation", "gif"),
+        }
+    }
+
+    /// What a dropped or recent file of this name opens as, by its extension.
+    pub fn for_file(name: &str) -> Option<FileAction> {
+        let lower = name.to_ascii_lowercase();
+        if lower.ends_with(".ron") {
+            Some(FileAction::OpenCase)
+        } else if lower.ends_with(".csv") {
+            Some(FileAction::OpenData)
+        } else {
+            None
+        }
+    }
 }
 
 /// What an action did.
 pub enum Done {
     /// A case was opened: the case and its source.
     Opened(Box<Case>, String),
+    /// A measured-data file was opened.
+    Data(Box<crate::measured::Measured>),
     /// Something was written: a message for the status line.
     Wrote(String),
     /// An animation is being written in the background.
@@ -106,6 +133,7 @@ pub fn perform(
     outcome: Option<&Outcome>,
     scene: Option<&Scene>,
     view: ViewControl,
+    data: Option<&crate::measured::Measured>,
 ) -> Result<Done, String> {
     let p = std::path::Path::new(path);
     let write = |bytes: &[u8]| crate::files::write_atomic(p, bytes).map_err(|e| format!("{e:#}"));
@@ -118,6 +146,12 @@ pub fn perform(
                 other => other.to_string(),
             })?;
             Ok(Done::Opened(Box::new(c), path.to_string()))
+        }
+        FileAction::OpenData => {
+            let text =
+                std::fs::read_to_string(p).map_err(|e| format!("cannot read {path}: {e}"))?;
+            let m = crate::measured::from_csv(&text, path).map_err(|e| e.to_string())?;
+            Ok(Done::Data(Box::new(m)))
         }
         FileAction::SaveCase => {
             write(to_ron(case).as_bytes())?;
@@ -134,7 +168,7 @@ pub fn perform(
             if !path.to_ascii_lowercase().ends_with(".gif") {
                 return Err(format!("{path}: an animation is a .gif file"));
             }
-            Ok(Done::Exporting(export_animation(out, path, view)))
+            Ok(Done::Exporting(export_animation(out, path, view, data.cloned())))
         }
         FileAction::ExportPng => {
             let scene = scene.ok_or("nothing to draw yet")?;
@@ -151,7 +185,12 @@ pub fn perform(
 /// `linesail render --animation`: its instants one per millisecond, one view box (the shown
 /// one if the view is panned or zoomed, else the whole run's).
 #[cfg(not(target_arch = "wasm32"))]
-fn export_animation(out: Outcome, path: &str, view: ViewControl) -> Export {
+fn export_animation(
+    out: Outcome,
+    path: &str,
+    view: ViewControl,
+    data: Option<crate::measured::Measured>,
+) -> Export {
     use crate::render::animation::{write_gif, Animation};
     use crate::view::scene::{every_times, fit_run};
     use std::sync::atomic::{AtomicUsize, Ordering};
@@ -178,6 +217,7 @@ fn export_animation(out: Outcome, path: &str, view: ViewControl) -> Export {
                 control,
                 size: ANIMATION_SIZE,
                 delay: ANIMATION_DELAY,
+                data: data.as_ref(),
             };
             let r = Headless::new()
                 .map_err(|e| e.to_string())

@@ -4,37 +4,38 @@
 
 use super::dialogs::FileAction;
 #[cfg(not(target_arch = "wasm32"))]
-use super::dialogs::{self, Done, FileDialog};
+use super::dialogs::{self, Done};
 #[cfg(target_arch = "wasm32")]
 use super::web;
 use super::{LinesailApp, Status};
-#[cfg(target_arch = "wasm32")]
-use crate::case;
 use eframe::egui;
-#[cfg(not(target_arch = "wasm32"))]
-use eframe::egui::Key;
 #[cfg(target_arch = "wasm32")]
 use eframe::egui::Ui;
 
 impl LinesailApp {
-    /// Starts a file action: a path dialog on native.
+    /// Starts a file action: the system's file dialog, or the window's own browser.
     #[cfg(not(target_arch = "wasm32"))]
-    pub(super) fn begin(&mut self, action: FileAction, _ctx: &egui::Context) {
-        self.dialog = Some(FileDialog {
-            action,
-            path: action.default_path().to_string(),
-        });
+    pub(super) fn begin(&mut self, action: FileAction, ctx: &egui::Context) {
+        let dir = self
+            .settings
+            .recent_files
+            .first()
+            .and_then(|p| std::path::Path::new(p).parent())
+            .filter(|d| d.is_dir())
+            .map(std::path::Path::to_path_buf);
+        self.picker.begin(action, dir.as_deref(), ctx);
     }
 
     /// Starts a file action: the browser's picker or a download.
     #[cfg(target_arch = "wasm32")]
     pub(super) fn begin(&mut self, action: FileAction, ctx: &egui::Context) {
         let result = match action {
-            FileAction::OpenCase => web::pick_case_file(ctx.clone()),
+            FileAction::OpenCase => web::pick_file(ctx.clone(), ".ron,text/plain"),
+            FileAction::OpenData => web::pick_file(ctx.clone(), ".csv,text/csv,text/plain"),
             FileAction::SaveCase => web::download(
                 "linesail_case.ron",
                 "text/plain",
-                case::to_ron(&self.case).as_bytes(),
+                crate::case::to_ron(&self.case).as_bytes(),
             ),
             FileAction::ExportCsv => match &self.live.outcome {
                 Some(o) => {
@@ -76,19 +77,8 @@ impl LinesailApp {
     #[cfg(target_arch = "wasm32")]
     pub(super) fn web_files(&mut self, ui: &Ui) {
         if let Some(got) = web::take_opened() {
-            match got.and_then(|(name, text)| {
-                case::from_ron(&text, &name)
-                    .map(|c| (c, name))
-                    .map_err(|e| e.to_string())
-            }) {
-                Ok((c, name)) => {
-                    self.status = Some(Status {
-                        text: format!("opened {name}"),
-                        error: false,
-                    });
-                    web::show_case_name(&c.name);
-                    self.load(c, name);
-                }
+            match got {
+                Ok((name, text)) => self.open_text(&name, &text),
                 Err(e) => {
                     self.status = Some(Status {
                         text: e,
@@ -140,62 +130,63 @@ impl LinesailApp {
 
     #[cfg(not(target_arch = "wasm32"))]
     pub(super) fn dialog(&mut self, ctx: &egui::Context) {
-        let Some(d) = &mut self.dialog else {
-            return;
-        };
-        let mut open = true;
-        let mut go = false;
-        egui::Window::new(d.action.title())
-            .collapsible(false)
-            .open(&mut open)
-            .show(ctx, |ui| {
-                ui.label("File path:");
-                let r = ui.add(egui::TextEdit::singleline(&mut d.path).desired_width(360.0));
-                go = r.lost_focus() && ui.input(|i| i.key_pressed(Key::Enter));
-                if ui.button("OK").clicked() {
-                    go = true;
-                }
+        let picked = self.picker.show(ctx);
+        if let Some(note) = self.picker.take_note() {
+            self.status = Some(Status {
+                text: note,
+                error: false,
             });
-        if go {
-            let d = self.dialog.take().expect("open");
-            let scene = self.scene();
-            match dialogs::perform(
-                d.action,
-                &d.path,
-                &self.case,
-                self.live.outcome.as_ref(),
-                scene.as_ref(),
-                self.view,
-            ) {
-                Ok(Done::Opened(c, source)) => {
-                    self.status = Some(Status {
-                        text: format!("opened {source}"),
-                        error: false,
-                    });
-                    self.load(*c, source);
-                }
-                Ok(Done::Wrote(msg)) => {
-                    self.status = Some(Status {
-                        text: msg,
-                        error: false,
-                    })
-                }
-                Ok(Done::Exporting(job)) => {
-                    self.status = Some(Status {
-                        text: format!("exporting {} frames to {}", job.total, job.path),
-                        error: false,
-                    });
-                    self.export = Some(job);
-                }
-                Err(e) => {
-                    self.status = Some(Status {
-                        text: e,
-                        error: true,
-                    })
-                }
+        }
+        if let Some((action, path)) = picked {
+            self.perform(action, &path.to_string_lossy());
+        }
+    }
+
+    /// Carries out a file action on a path chosen in a dialog, dropped on the window or
+    /// picked from the recent files; a file opened is put first among the recent ones.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn perform(&mut self, action: FileAction, path: &str) {
+        let scene = self.scene();
+        let result = dialogs::perform(
+            action,
+            path,
+            &self.case,
+            self.live.outcome.as_ref(),
+            scene.as_ref(),
+            self.view,
+            self.data.as_ref(),
+        );
+        if result.is_ok() && action.opens() {
+            self.settings.remember(path);
+        }
+        match result {
+            Ok(Done::Opened(c, source)) => {
+                self.status = Some(Status {
+                    text: format!("opened {source}"),
+                    error: false,
+                });
+                self.load(*c, source);
             }
-        } else if !open {
-            self.dialog = None;
+            Ok(Done::Data(m)) => self.set_data(*m),
+            Ok(Done::Wrote(msg)) => {
+                self.status = Some(Status {
+                    text: msg,
+                    error: false,
+                })
+            }
+            Ok(Done::Exporting(job)) => {
+                self.status = Some(Status {
+                    text: format!("exporting {} frames to {}", job.total, job.path),
+                    error: false,
+                });
+                self.export = Some(job);
+            }
+            Err(e) => {
+                self.status = Some(Status {
+                    text: e,
+                    error: true,
+                })
+            }
         }
     }
 }

@@ -5,12 +5,15 @@
 //! `files`.
 
 mod controls;
+mod data_panel;
 pub mod dialogs;
 pub mod editor;
 mod files;
 pub mod live;
 pub mod map_panel;
 mod map_ui;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod picker;
 pub use map_ui::MAP_ID;
 pub mod plots;
 pub mod runner;
@@ -26,8 +29,6 @@ use crate::sim::Outcome;
 use crate::view::gpu::DeploymentPipeline;
 use crate::view::scene::timeline_every;
 use crate::view::{self, Scene, ViewControl};
-#[cfg(not(target_arch = "wasm32"))]
-use dialogs::FileDialog;
 use eframe::egui::{self, Key, Ui};
 use live::LiveRun;
 use runner::Stepper;
@@ -42,6 +43,15 @@ pub const SLIDERS: [(&str, &str, f64, f64, &str); 4] = [
     ("ties.strength_lb", "tie strength", 0.0, 2000.0, " lb"),
     ("pilot.cds_scale", "pilot drag area", 0.1, 10.0, " x table"),
 ];
+
+/// What the command line asks the desktop app to open.
+#[derive(Debug, Clone, Default)]
+pub struct Startup {
+    /// A case and its source's name, instead of the last one used.
+    pub case: Option<(Case, String)>,
+    /// Measured data to draw over the model.
+    pub data: Option<crate::measured::Measured>,
+}
 
 /// A message under the toolbar.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,9 +75,13 @@ pub struct LinesailApp {
     time: TimeControl,
     view: ViewControl,
     status: Option<Status>,
-    /// The open path dialog (native; the web uses the browser's picker and downloads).
+    /// The file dialogs (native; the web uses the browser's picker and downloads).
     #[cfg(not(target_arch = "wasm32"))]
-    dialog: Option<FileDialog>,
+    picker: picker::Picker,
+    /// Measured data drawn over the model.
+    data: Option<crate::measured::Measured>,
+    /// The comparison of the data with the run of this generation.
+    comparison: Option<(u64, crate::measured::Comparison)>,
     /// An animation export under way (native).
     #[cfg(not(target_arch = "wasm32"))]
     export: Option<dialogs::Export>,
@@ -112,6 +126,12 @@ impl LinesailApp {
     /// The app as eframe creates it: the pipeline installed, settings restored, the last
     /// case (or the F-111 case) running.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        Self::new_with(cc, Startup::default())
+    }
+
+    /// The app as eframe creates it, on the command line's case and data if given. The
+    /// file dialogs are the system's where the desktop offers them.
+    pub fn new_with(cc: &eframe::CreationContext<'_>, startup: Startup) -> Self {
         let mut adapter = String::from("no wgpu adapter");
         if let Some(rs) = cc.wgpu_render_state.as_ref() {
             DeploymentPipeline::install(&mut rs.renderer.write(), &rs.device, rs.target_format);
@@ -151,8 +171,16 @@ impl LinesailApp {
             ),
             None => (case, source, None),
         };
+        let (case, source) = startup.case.unwrap_or((case, source));
         let mut app = Self::with_case(cc.egui_ctx.clone(), settings, case, source);
         app.adapter = adapter;
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            app.picker.backend = picker::Backend::detect();
+        }
+        if let Some(d) = startup.data {
+            app.set_data(d);
+        }
         #[cfg(target_arch = "wasm32")]
         if let Some(e) = link_error {
             app.status = Some(Status {
@@ -165,6 +193,8 @@ impl LinesailApp {
 
     /// The app on `case`, with `settings`.
     pub fn with_case(ctx: egui::Context, settings: Settings, case: Case, source: String) -> Self {
+        #[cfg(not(target_arch = "wasm32"))]
+        add_symbol_font(&ctx);
         let stepper = make_stepper(ctx);
         let time = settings.time.clone();
         let mut app = Self {
@@ -180,7 +210,9 @@ impl LinesailApp {
             view: ViewControl::default(),
             status: None,
             #[cfg(not(target_arch = "wasm32"))]
-            dialog: None,
+            picker: picker::Picker::new(picker::Backend::InApp),
+            data: None,
+            comparison: None,
             #[cfg(not(target_arch = "wasm32"))]
             export: None,
             editor: editor::EditorState::default(),
@@ -221,6 +253,17 @@ impl LinesailApp {
         self.status.as_ref()
     }
 
+    /// Which file dialogs the app opens (the system's, or its own browser).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn set_file_dialogs(&mut self, backend: picker::Backend) {
+        self.picker.backend = backend;
+    }
+
+    /// The recent files, newest first.
+    pub fn recent_files(&self) -> &[String] {
+        &self.settings.recent_files
+    }
+
     /// The Map panel's state.
     pub fn map_panel(&self) -> &map_panel::MapPanel {
         &self.map
@@ -254,7 +297,9 @@ impl LinesailApp {
         } else {
             vec![self.time.t_s]
         };
-        Scene::from_timeline(&self.live.case, tl, &times).ok()
+        Scene::from_timeline(&self.live.case, tl, &times)
+            .ok()
+            .map(|s| s.with_film(self.data.as_ref()))
     }
 
     /// Applies a timeline command.
@@ -368,6 +413,37 @@ impl LinesailApp {
     }
 }
 
+/// The desktop's file browser (egui_file) titles its windows with symbols that egui's
+/// default font lacks (an open folder, a floppy disk, arrows): Noto Emoji (SIL Open Font
+/// License) and emoji-icon-font (MIT), both in assets/fonts, draw them. Native only: the web build has no such browser.
+#[cfg(not(target_arch = "wasm32"))]
+fn add_symbol_font(ctx: &egui::Context) {
+    use egui::epaint::text::{FontInsert, FontPriority, InsertFontFamily};
+    let fonts: [(&str, &'static [u8]); 2] = [
+        (
+            "NotoEmoji-Regular",
+            include_bytes!("../../assets/fonts/NotoEmoji-Regular.ttf"),
+        ),
+        (
+            "emoji-icon-font",
+            include_bytes!("../../assets/fonts/emoji-icon-font.ttf"),
+        ),
+    ];
+    for (name, bytes) in fonts {
+        ctx.add_font(FontInsert::new(
+            name,
+            egui::FontData::from_static(bytes),
+            [egui::FontFamily::Proportional, egui::FontFamily::Monospace]
+                .into_iter()
+                .map(|family| InsertFontFamily {
+                    family,
+                    priority: FontPriority::Lowest,
+                })
+                .collect(),
+        ));
+    }
+}
+
 #[cfg(not(target_arch = "wasm32"))]
 fn make_stepper(ctx: egui::Context) -> Box<dyn Stepper> {
     Box::new(runner::ThreadStepper::new(move || ctx.request_repaint()))
@@ -385,6 +461,7 @@ impl eframe::App for LinesailApp {
         self.poll();
         #[cfg(target_arch = "wasm32")]
         self.web_files(ui);
+        self.take_dropped(ui);
         self.keys(ui);
         let now = Instant::now();
         if let Some(prev) = self.last_frame {
@@ -419,6 +496,7 @@ impl eframe::App for LinesailApp {
                         base,
                         self.time.t_s,
                         case,
+                        self.data.as_ref(),
                         &mut self.settings.riser_filtered,
                     ) {
                         self.command(TimeCommand::SetTime(t));
@@ -474,9 +552,9 @@ impl eframe::App for LinesailApp {
     }
 }
 
-/// Opens the desktop app window.
+/// Opens the desktop app window on what the command line asked for.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn run_native() -> eframe::Result {
+pub fn run_native(startup: Startup) -> eframe::Result {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("linesail")
@@ -486,6 +564,6 @@ pub fn run_native() -> eframe::Result {
     eframe::run_native(
         "linesail",
         options,
-        Box::new(|cc| Ok(Box::new(LinesailApp::new(cc)))),
+        Box::new(|cc| Ok(Box::new(LinesailApp::new_with(cc, startup)))),
     )
 }

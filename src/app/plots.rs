@@ -7,7 +7,31 @@
 use crate::case::Case;
 use crate::sim::{EventKind, Sample, Timeline};
 use eframe::egui::{self, Color32, Ui};
-use egui_plot::{Legend, Line, Plot, PlotPoints, Span, VLine};
+use crate::measured::{Channel, EventName, Measured};
+use crate::view::paint::FILM_COLOR;
+use egui_plot::{Legend, Line, MarkerShape, Plot, PlotPoints, Points, Span, VLine};
+
+/// The event bands drawn: the data file's event times where it has any, else the paper's
+/// F-111 measurements.
+fn bands(data: Option<&Measured>) -> Vec<(f64, f64)> {
+    match data {
+        Some(d) if !d.events.is_empty() => [EventName::LineStretch, EventName::CanopyStretch]
+            .iter()
+            .filter_map(|&n| d.event(n).map(|e| (e.t_s, e.band_s)))
+            .collect(),
+        _ => MEASURED.to_vec(),
+    }
+}
+
+/// The measured channel a plot draws over the model's.
+fn channel_of(plot: &str) -> Option<Channel> {
+    match plot {
+        "separation" => Some(Channel::Separation),
+        "speed" => Some(Channel::SeparationSpeed),
+        "riser" | "riser filtered" => Some(Channel::RiserTension),
+        _ => None,
+    }
+}
 
 /// The paper's measured F-111 line stretch and canopy stretch, s, each with its
 /// uncertainty, s.
@@ -74,6 +98,7 @@ pub fn show(
     baseline: Option<&Timeline>,
     t_s: f64,
     case: &Case,
+    data: Option<&Measured>,
     filtered: &mut bool,
 ) -> Option<f64> {
     let mut clicked = None;
@@ -112,10 +137,18 @@ pub fn show(
             .y_axis_label(title)
             .allow_scroll(false)
             .show(ui, |p| {
-                for (mid, tol) in MEASURED {
+                for (mid, tol) in bands(data) {
                     p.span(
                         Span::new("", (mid - tol)..=(mid + tol))
                             .fill(Color32::from_rgba_unmultiplied(120, 160, 220, 40)),
+                    );
+                }
+                if let Some(h) = data.and_then(|d| d.history(channel_of(id)?)) {
+                    p.points(
+                        Points::new(format!("measured, {}", h.channel.label()), h.points.clone())
+                            .color(FILM_COLOR)
+                            .shape(MarkerShape::Cross)
+                            .radius(3.0),
                     );
                 }
                 for e in &timeline.events {

@@ -25,6 +25,20 @@ pub struct Settings {
     pub last_case_ron: Option<String>,
     /// Name of the last case's source (built-in name or file path).
     pub last_case_source: Option<String>,
+    /// Case and data files opened, newest first (at most [`RECENT_FILES`]).
+    pub recent_files: Vec<String>,
+}
+
+/// How many recent files the menu keeps.
+pub const RECENT_FILES: usize = 8;
+
+impl Settings {
+    /// Puts `path` first among the recent files (once), dropping the oldest past the limit.
+    pub fn remember(&mut self, path: &str) {
+        self.recent_files.retain(|p| p != path);
+        self.recent_files.insert(0, path.to_string());
+        self.recent_files.truncate(RECENT_FILES);
+    }
 }
 
 impl Default for Settings {
@@ -39,6 +53,27 @@ impl Default for Settings {
             riser_filtered: false,
             last_case_ron: None,
             last_case_source: None,
+            recent_files: Vec::new(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_remembered_file_goes_first_once_and_the_oldest_drop_off() {
+        let mut s = Settings::default();
+        for i in 0..10 {
+            s.remember(&format!("f{i}.ron"));
+        }
+        assert_eq!(s.recent_files.len(), RECENT_FILES);
+        assert_eq!(s.recent_files[0], "f9.ron");
+        assert_eq!(s.recent_files[RECENT_FILES - 1], "f2.ron");
+        s.remember("f5.ron");
+        assert_eq!(s.recent_files[0], "f5.ron");
+        assert_eq!(s.recent_files.iter().filter(|p| *p == "f5.ron").count(), 1);
+        assert_eq!(s.recent_files.len(), RECENT_FILES);
     }
 }

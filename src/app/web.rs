@@ -147,16 +147,37 @@ pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
     Ok(())
 }
 
-/// Opens the browser's file picker for a RON case; the file arrives later through
-/// [`take_opened`], and `ctx` is asked to repaint when it does.
-pub fn pick_case_file(ctx: egui::Context) -> Result<(), String> {
+/// Reads a file dropped on the page in the background; it arrives through
+/// [`take_opened`] like a picked one.
+pub fn read_dropped(file: egui::DroppedFileHandle, ctx: egui::Context) {
+    wasm_bindgen_futures::spawn_local(async move {
+        let name = file
+            .path()
+            .file_name()
+            .map_or_else(|| file.path().to_string_lossy(), |n| n.to_string_lossy())
+            .into_owned();
+        let got = file
+            .bytes_async()
+            .await
+            .map_err(|e| format!("could not read {name}: {e}"))
+            .and_then(|b| String::from_utf8(b).map_err(|_| format!("{name}: not UTF-8 text")))
+            .map(|t| (name, t));
+        OPENED.with(|o| *o.borrow_mut() = Some(got));
+        ctx.request_repaint();
+    });
+}
+
+/// Opens the browser's file picker for files matching `accept` (a case or a data file);
+/// the file arrives later through [`take_opened`], and `ctx` is asked to repaint when it
+/// does.
+pub fn pick_file(ctx: egui::Context, accept: &str) -> Result<(), String> {
     let input: web_sys::HtmlInputElement = document()?
         .create_element("input")
         .map_err(js)?
         .dyn_into()
         .map_err(|_| "not an input".to_string())?;
     input.set_type("file");
-    input.set_accept(".ron,text/plain");
+    input.set_accept(accept);
     let picked = input.clone();
     let on_change = Closure::<dyn FnMut()>::new(move || {
         let Some(file) = picked.files().and_then(|f| f.get(0)) else {
@@ -186,7 +207,7 @@ pub fn pick_case_file(ctx: egui::Context) -> Result<(), String> {
     Ok(())
 }
 
-/// A case file the picker has delivered: its name and text.
+/// A file the picker or a drop has delivered: its name and text.
 pub fn take_opened() -> Option<Result<(String, String), String>> {
     OPENED.with(|o| o.borrow_mut().take())
 }

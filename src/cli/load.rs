@@ -30,3 +30,10 @@ pub fn load_case(name: &str, sets: &[(String, String)]) -> Result<Case> {
     let case = case::with_overrides(&base, sets.iter().map(|(p, v)| (p.as_str(), v.as_str())))?;
     Ok(case)
 }
+
+/// The measured-data file at `path`.
+pub fn load_data(path: &Path) -> Result<linesail::measured::Measured> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    Ok(linesail::measured::from_csv(&text, &path.display().to_string())?)
+}

@@ -24,6 +24,13 @@ use std::process::ExitCode;
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// The desktop app: open this case (a built-in name or a RON file) instead of the last
+    /// one used.
+    #[arg(long, value_name = "CASE")]
+    pub case: Option<String>,
+    /// The desktop app: open this measured-data CSV file over the model.
+    #[arg(long, value_name = "FILE.csv")]
+    pub data: Option<PathBuf>,
 }
 
 /// A case and its overrides, shared by every command that runs one.
@@ -62,6 +69,10 @@ pub enum Command {
         /// Write the sampled time history to this CSV file.
         #[arg(long, value_name = "FILE")]
         csv: Option<PathBuf>,
+        /// Compare the run with this measured-data CSV file (film points, histories, event
+        /// times): the rms distances and each measured figure beside the model's.
+        #[arg(long, value_name = "FILE.csv")]
+        data: Option<PathBuf>,
     },
     /// Rerun a case at 1x, 2x, 4x, ... its node counts (the time step following the
     /// segments) and show how each figure moves: the change between the two finest levels,
@@ -130,8 +141,12 @@ pub fn main() -> ExitCode {
     }
     let cli = Cli::parse();
     let result = match cli.command {
-        None => linesail::app::run_native()
-            .map_err(|e| Failure::Run(anyhow::anyhow!("the window could not open: {e}"))),
+        None => open_app(cli.case.as_deref(), cli.data.as_deref()),
+        Some(_) if cli.case.is_some() || cli.data.is_some() => {
+            Err(Failure::input(anyhow::anyhow!(
+                "--case and --data before a command are the desktop app's; give a command's own options after it (linesail run CASE --data FILE)"
+            )))
+        }
         Some(cmd) => dispatch(cmd),
     };
     match result {
@@ -169,7 +184,8 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
             json,
             events,
             csv,
-        } => run(&case, json, events, csv),
+            data,
+        } => run(&case, json, events, csv, data.as_deref()),
         Command::Converge(args) => study::converge(&args),
         Command::Fit(args) => study::fit(&args),
         Command::Sweep(args) => sweep::sweep(&args),
@@ -212,8 +228,33 @@ fn merge(a: &shard::MergeArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-fn run(args: &CaseArgs, json: bool, events: bool, csv: Option<PathBuf>) -> Result<(), Failure> {
+/// Opens the desktop app, on a case and data file from the command line if given (both
+/// read before the window opens, so that a bad file is an error here, not a status line).
+fn open_app(case: Option<&str>, data: Option<&std::path::Path>) -> Result<(), Failure> {
+    let case = case
+        .map(|c| load::load_case(c, &[]).map(|k| (k, c.to_string())))
+        .transpose()
+        .map_err(Failure::input)?;
+    let data = data
+        .map(load::load_data)
+        .transpose()
+        .map_err(Failure::input)?;
+    linesail::app::run_native(linesail::app::Startup { case, data })
+        .map_err(|e| Failure::Run(anyhow::anyhow!("the window could not open: {e}")))
+}
+
+fn run(
+    args: &CaseArgs,
+    json: bool,
+    events: bool,
+    csv: Option<PathBuf>,
+    data: Option<&std::path::Path>,
+) -> Result<(), Failure> {
     let c = load::load_case(&args.case, &args.set).map_err(Failure::input)?;
+    let data = data
+        .map(load::load_data)
+        .transpose()
+        .map_err(Failure::input)?;
     // Check the CSV's folder before spending the run.
     if let Some(path) = &csv {
         check_writable(path).map_err(Failure::Input)?;
@@ -223,10 +264,14 @@ fn run(args: &CaseArgs, json: bool, events: bool, csv: Option<PathBuf>) -> Resul
         linesail::files::write_atomic_with(path, |w| linesail::export::write_csv(w, &out))
             .map_err(Failure::Input)?;
     }
+    let comparison = data
+        .as_ref()
+        .map(|d| linesail::measured::compare(d, &out.timeline, &out.case));
     if json {
         let r = report::RunReport {
             case: &c.name,
             summary: &out.summary,
+            measured: comparison.as_ref(),
         };
         println!(
             "{}",
@@ -236,6 +281,9 @@ fn run(args: &CaseArgs, json: bool, events: bool, csv: Option<PathBuf>) -> Resul
         print!("{}", report::summary_table(&c, &out.summary));
         if events {
             print!("{}", report::events_table(&out.summary));
+        }
+        if let Some(cmp) = &comparison {
+            print!("{}", report::comparison_table(cmp));
         }
     }
     Ok(())

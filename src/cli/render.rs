@@ -4,6 +4,7 @@ use super::{check_writable, classify, load, CaseArgs, Failure};
 use anyhow::{anyhow, Context};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use linesail::measured::Measured;
 use linesail::render::{self, encode_png, Headless};
 use linesail::view::scene::{every_times, fit_run};
 use linesail::view::{Scene, ViewBox, ViewControl};
@@ -54,6 +55,10 @@ pub struct RenderArgs {
     /// Show this part of the forebody frame instead of fitting the content: XMIN,YMIN,XMAX,YMAX in ft.
     #[arg(long, value_name = "XMIN,YMIN,XMAX,YMAX", value_parser = ViewBox::parse, allow_hyphen_values = true)]
     view_box: Option<ViewBox>,
+    /// Draw the film points of this measured-data CSV file over the model (each picture
+    /// shows the film frame nearest to its last instant).
+    #[arg(long, value_name = "FILE.csv")]
+    data: Option<PathBuf>,
 }
 
 fn gpu() -> Result<Headless, Failure> {
@@ -63,6 +68,13 @@ fn gpu() -> Result<Headless, Failure> {
 /// Runs `linesail render`.
 pub fn render(a: &RenderArgs) -> Result<(), Failure> {
     let case = load::load_case(&a.case.case, &a.case.set).map_err(Failure::input)?;
+    let data = a
+        .data
+        .as_deref()
+        .map(load::load_data)
+        .transpose()
+        .map_err(Failure::input)?;
+    let data = data.as_ref();
     if let Some(path) = &a.out {
         if a.times.is_empty() && a.every.is_none() {
             return Err(Failure::input(anyhow!(
@@ -119,7 +131,9 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
         }
         times.sort_by(f64::total_cmp);
         times.dedup();
-        let scene = Scene::at_times(&out, &times).map_err(Failure::input)?;
+        let scene = Scene::at_times(&out, &times)
+            .map_err(Failure::input)?
+            .with_film(data);
         let mut gpu = gpu()?;
         let img = render::render_scene(&mut gpu, &scene, control, a.size)
             .map_err(|e| Failure::Run(e.into()))?;
@@ -131,13 +145,13 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
     }
 
     if let Some(path) = &a.animation {
-        return animation(&out, path, a.fps, a.playback, a.size, control);
+        return animation(&out, data, path, a.fps, a.playback, a.size, control);
     }
     let dir = a
         .frames
         .as_deref()
         .expect("clap requires --out, --frames or --animation");
-    frames(&out, dir, a.fps, a.size, control)
+    frames(&out, data, dir, a.fps, a.size, control)
 }
 
 /// The instants of a sequence and its one view box, checked against the frame limit.
@@ -171,6 +185,7 @@ fn frame_bar(n: usize) -> ProgressBar {
 
 fn animation(
     out: &linesail::Outcome,
+    data: Option<&Measured>,
     path: &Path,
     fps: f64,
     playback: f64,
@@ -207,6 +222,7 @@ fn animation(
         control,
         size,
         delay,
+        data,
     };
     let mut failure = None;
     linesail::files::write_atomic_with(path, |file| {
@@ -236,6 +252,7 @@ fn animation(
 
 fn frames(
     out: &linesail::Outcome,
+    data: Option<&Measured>,
     dir: &Path,
     fps: f64,
     size: [u32; 2],
@@ -248,7 +265,9 @@ fn frames(
     let mut gpu = gpu()?;
     let bar = frame_bar(times.len());
     for (i, &t) in times.iter().enumerate() {
-        let scene = Scene::at_times(out, &[t]).map_err(Failure::input)?;
+        let scene = Scene::at_times(out, &[t])
+            .map_err(Failure::input)?
+            .with_film(data);
         let img = render::render_scene(&mut gpu, &scene, control, size)
             .map_err(|e| Failure::Run(e.into()))?;
         let path = dir.join(format!("frame_{i:05}.png"));

@@ -11,6 +11,19 @@ pub struct RunReport<'a> {
     pub case: &'a str,
     #[serde(flatten)]
     pub summary: &'a Summary,
+    /// The comparison with a measured-data file (`--data`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub measured: Option<&'a linesail::measured::Comparison>,
+}
+
+/// The comparison with measured data as an aligned table.
+pub fn comparison_table(c: &linesail::measured::Comparison) -> String {
+    let mut o = String::new();
+    let _ = writeln!(o, "against {}", c.data);
+    for (k, v) in c.rows() {
+        let _ = writeln!(o, "  {k:<26} {v}");
+    }
+    o
 }
 
 fn opt(v: Option<f64>, digits: usize, unit: &str) -> String {

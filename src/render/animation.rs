@@ -38,12 +38,16 @@ pub struct Animation<'a> {
     pub control: ViewControl,
     /// Frame size, px (each side at most 65535).
     pub size: [u32; 2],
+    /// Measured data whose film points are drawn over the model (the nearest frame).
+    pub data: Option<&'a crate::measured::Measured>,
     /// Display time of each frame, 1/100 s.
     pub delay: u16,
 }
 
 fn draw(gpu: &mut Headless, a: &Animation<'_>, t: f64) -> Result<Vec<u8>, RenderError> {
-    let scene = Scene::at_times(a.outcome, &[t]).map_err(|e| RenderError::Input(e.to_string()))?;
+    let scene = Scene::at_times(a.outcome, &[t])
+        .map_err(|e| RenderError::Input(e.to_string()))?
+        .with_film(a.data);
     Ok(render_scene(gpu, &scene, a.control, a.size)?.into_raw())
 }
 

@@ -219,9 +219,12 @@ pub fn show(
             );
         }
     }
+    if let Some(film) = &scene.film {
+        draw_film(&clipped, &map, film);
+    }
     draw_title(&painter, rect, scene, text);
     draw_wind(&painter, plot, text);
-    draw_legend(&painter, plot, text);
+    draw_legend(&painter, plot, text, scene.film.as_ref());
     draw_milestones(&painter, plot, scene, text);
     response
 }
@@ -317,10 +320,27 @@ fn draw_wind(painter: &egui::Painter, plot: Rect, color: Color32) {
     );
 }
 
+/// The colour of digitised film points: apart from every instant's colour.
+pub const FILM_COLOR: Color32 = Color32::from_rgb(0, 150, 70);
+
+/// An "x" of half-size `r` points: a digitised film point.
+fn film_mark(painter: &egui::Painter, at: Pos2, r: f32) {
+    let s = Stroke::new(2.0, FILM_COLOR);
+    painter.line_segment([at - vec2(r, r), at + vec2(r, r)], s);
+    painter.line_segment([at + vec2(-r, r), at + vec2(r, -r)], s);
+}
+
+fn draw_film(painter: &egui::Painter, map: &Mapping, film: &super::scene::FilmShown) {
+    for &p in &film.points {
+        film_mark(painter, map.to_screen(p), 4.5);
+    }
+}
+
 fn legend_glyph(painter: &egui::Painter, at: Pos2, kind: u8, ink: Color32) {
     let s = Stroke::new(1.4, ink);
     let r = 3.5;
     match kind {
+        6 => film_mark(painter, at, r),
         0 => {
             painter.line_segment([at - vec2(r, 0.0), at + vec2(r, 0.0)], s);
             painter.line_segment([at - vec2(0.0, r), at + vec2(0.0, r)], s);
@@ -355,15 +375,23 @@ fn legend_glyph(painter: &egui::Painter, at: Pos2, kind: u8, ink: Color32) {
     }
 }
 
-fn draw_legend(painter: &egui::Painter, plot: Rect, ink: Color32) {
-    let entries = [
-        (0, "suspension-line node"),
-        (1, "canopy node"),
-        (2, "bag (fill: material still packed)"),
-        (3, "pilot parachute"),
-        (4, "chord, forebody to bag"),
-        (5, "forebody"),
+fn draw_legend(
+    painter: &egui::Painter,
+    plot: Rect,
+    ink: Color32,
+    film: Option<&super::scene::FilmShown>,
+) {
+    let mut entries = vec![
+        (0, "suspension-line node".to_string()),
+        (1, "canopy node".to_string()),
+        (2, "bag (fill: material still packed)".to_string()),
+        (3, "pilot parachute".to_string()),
+        (4, "chord, forebody to bag".to_string()),
+        (5, "forebody".to_string()),
     ];
+    if let Some(f) = film {
+        entries.push((6, format!("film point, frame {:.3} s", f.t_s)));
+    }
     let font = FontId::proportional(11.0);
     let row = 15.0;
     let width = 200.0;
@@ -382,7 +410,7 @@ fn draw_legend(painter: &egui::Painter, plot: Rect, ink: Color32) {
         painter.text(
             pos2(top_left.x + 32.0, y),
             Align2::LEFT_CENTER,
-            *label,
+            label,
             font.clone(),
             ink,
         );

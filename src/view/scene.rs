@@ -3,6 +3,7 @@
 
 use super::frame::ViewBox;
 use crate::case::Case;
+use crate::measured::Measured;
 use crate::sim::{EventKind, Outcome, Sample, Timeline};
 use crate::units::rad;
 use glam::DVec2;
@@ -63,6 +64,17 @@ pub struct Scene {
     pub milestones: Vec<Milestone>,
     /// Time of the run's last sample, s.
     pub end_s: f64,
+    /// Digitised film points drawn over the model (see [`Scene::with_film`]).
+    pub film: Option<FilmShown>,
+}
+
+/// The film frame nearest to the instant shown, drawn with its own marker.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FilmShown {
+    /// The frame's time, s.
+    pub t_s: f64,
+    /// Its points in the forebody frame, ft.
+    pub points: Vec<DVec2>,
 }
 
 /// A time that is not in the run.
@@ -155,7 +167,23 @@ impl Scene {
                 },
             ],
             end_s,
+            film: None,
         })
+    }
+
+    /// The scene with the points of `data`'s film frame nearest to its last instant (none
+    /// when `data` has no film).
+    pub fn with_film(mut self, data: Option<&Measured>) -> Self {
+        let now = self.instants.last().map_or(0.0, |i| i.t_s);
+        self.film = data.and_then(|d| d.nearest_frame(now)).map(|f| FilmShown {
+            t_s: f.t_s,
+            points: f
+                .points
+                .iter()
+                .map(|p| DVec2::new(p.x_ft, p.y_ft))
+                .collect(),
+        });
+        self
     }
 
     /// Instants every `dt_s` from 0 to the end of the run (canopy stretch), the end included.
@@ -172,7 +200,8 @@ impl Scene {
     /// Every point drawn, for fitting the view.
     pub fn points(&self) -> impl Iterator<Item = DVec2> + '_ {
         let body = [DVec2::ZERO, self.forebody_nose()];
-        body.into_iter().chain(
+        let film = self.film.iter().flat_map(|f| f.points.iter().copied());
+        body.into_iter().chain(film).chain(
             self.instants
                 .iter()
                 .flat_map(|i| i.chain().chain(std::iter::once(i.pilot))),

@@ -1,0 +1,339 @@
+//! Reading a data file ([`super`] documents the format). Every error names the file, the
+//! line and the column, and says what is allowed.
+
+use super::{
+    Channel, EventName, FilmFrame, FilmPoint, History, Measured, MeasuredEvent, NodeLabel,
+    COLUMNS,
+};
+
+/// A data file that cannot be read.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{file}:{line}: {}{message}", column.as_ref().map(|c| format!("column `{c}`: ")).unwrap_or_default())]
+pub struct DataError {
+    /// The file.
+    pub file: String,
+    /// Line, from 1.
+    pub line: u64,
+    /// The column concerned, if one is.
+    pub column: Option<String>,
+    /// What is wrong, and what is allowed.
+    pub message: String,
+}
+
+struct At<'a> {
+    file: &'a str,
+    line: u64,
+}
+
+impl At<'_> {
+    fn err(&self, column: Option<&str>, message: impl Into<String>) -> DataError {
+        DataError {
+            file: self.file.to_string(),
+            line: self.line,
+            column: column.map(str::to_string),
+            message: message.into(),
+        }
+    }
+}
+
+fn node_label(s: &str) -> Option<NodeLabel> {
+    if s.eq_ignore_ascii_case("bag") {
+        return Some(NodeLabel::Bag);
+    }
+    let (kind, num) = s.split_at_checked(1)?;
+    let i: usize = num.parse().ok().filter(|&i| i >= 1)?;
+    match kind {
+        "L" | "l" => Some(NodeLabel::Line(i)),
+        "C" | "c" => Some(NodeLabel::Canopy(i)),
+        _ => None,
+    }
+}
+
+/// Reads a data file's text; `file` names it in messages and in the result.
+pub fn from_csv(text: &str, file: &str) -> Result<Measured, DataError> {
+    let mut reader = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let csv_error = |e: csv::Error| {
+        let line = e.position().map_or(1, |p| p.line());
+        let message = match e.kind() {
+            csv::ErrorKind::UnequalLengths {
+                expected_len, len, ..
+            } => format!("{len} fields, but the header has {expected_len}"),
+            csv::ErrorKind::Utf8 { .. } => "not UTF-8 text".to_string(),
+            _ => e.to_string(),
+        };
+        At { file, line }.err(None, message)
+    };
+    let header = reader.headers().map_err(csv_error)?.clone();
+    // The reader counts the header's line from the first line, comments included; the
+    // header is the first line that is neither blank nor a comment.
+    let header_line = text
+        .lines()
+        .position(|l| !l.trim().is_empty() && !l.starts_with('#'))
+        .map_or(1, |i| i as u64 + 1);
+    let at = At {
+        file,
+        line: header_line,
+    };
+    let mut index = [None; COLUMNS.len()];
+    for (i, name) in header.iter().enumerate() {
+        let Some(k) = COLUMNS.iter().position(|&c| c == name) else {
+            return Err(at.err(
+                Some(name),
+                format!("unknown column; the columns are {}", COLUMNS.join(", ")),
+            ));
+        };
+        if index[k].replace(i).is_some() {
+            return Err(at.err(Some(name), "appears twice in the header"));
+        }
+    }
+    if index[0].is_none() {
+        return Err(at.err(
+            None,
+            format!(
+                "the header has no `t_s` column (every row needs a time); the columns are {}",
+                COLUMNS.join(", ")
+            ),
+        ));
+    }
+    let col = |name: &str| index[COLUMNS.iter().position(|&c| c == name).expect("a column")];
+
+    let mut points: Vec<(f64, FilmPoint)> = Vec::new();
+    let mut histories: Vec<Vec<[f64; 2]>> = vec![Vec::new(); Channel::ALL.len()];
+    let mut events: Vec<MeasuredEvent> = Vec::new();
+    let mut record = csv::StringRecord::new();
+    while reader.read_record(&mut record).map_err(csv_error)? {
+        let at = At {
+            file,
+            line: record.position().map_or(0, |p| p.line()),
+        };
+        let cell = |name: &str| -> Option<&str> {
+            col(name)
+                .and_then(|i| record.get(i))
+                .filter(|s| !s.is_empty())
+        };
+        let number = |name: &str, what: &str| -> Result<Option<f64>, DataError> {
+            let Some(s) = cell(name) else { return Ok(None) };
+            match s.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(Some(v)),
+                _ => Err(at.err(Some(name), format!("`{s}` is not a number; {what}"))),
+            }
+        };
+        let t = number("t_s", "a time in s, >= 0")?
+            .ok_or_else(|| at.err(Some("t_s"), "empty; every row needs a time in s"))?;
+        if t < 0.0 {
+            return Err(at.err(
+                Some("t_s"),
+                format!("{t} s is before the start; times are >= 0 s"),
+            ));
+        }
+        let x = number("x_ft", "a film point's x in ft")?;
+        let y = number("y_ft", "a film point's y in ft")?;
+        let node = cell("node");
+        let values: Vec<Option<f64>> = Channel::ALL
+            .iter()
+            .map(|c| {
+                number(
+                    c.column(),
+                    &format!("the measured {} (or an empty cell)", c.label()),
+                )
+            })
+            .collect::<Result<_, _>>()?;
+        if let Some(s) = values[0].filter(|&v| v < 0.0) {
+            return Err(at.err(
+                Some("separation_ft"),
+                format!("{s} ft: a distance is >= 0"),
+            ));
+        }
+        let band = number("band_s", "an event time's uncertainty in s, >= 0")?;
+        if let Some(name) = cell("event") {
+            let name = match name {
+                "line_stretch" => EventName::LineStretch,
+                "canopy_stretch" => EventName::CanopyStretch,
+                other => {
+                    return Err(at.err(
+                        Some("event"),
+                        format!("unknown event `{other}`; the events are line_stretch and canopy_stretch"),
+                    ))
+                }
+            };
+            if x.is_some() || y.is_some() || node.is_some() || values.iter().any(Option::is_some)
+            {
+                return Err(at.err(
+                    Some("event"),
+                    "an event row holds only t_s, event and band_s; put film points and measured values on rows of their own",
+                ));
+            }
+            let band_s = band.unwrap_or(0.0);
+            if band_s < 0.0 {
+                return Err(at.err(
+                    Some("band_s"),
+                    format!("{band_s} s; a band's half-width is >= 0"),
+                ));
+            }
+            if events.iter().any(|e| e.name == name) {
+                return Err(at.err(
+                    Some("event"),
+                    format!("`{}` is timed twice; give each event once", name.key()),
+                ));
+            }
+            events.push(MeasuredEvent { name, t_s: t, band_s });
+            continue;
+        }
+        if band.is_some() {
+            return Err(at.err(
+                Some("band_s"),
+                "a band belongs to an event; this row has no `event`",
+            ));
+        }
+        match (x, y) {
+            (Some(x_ft), Some(y_ft)) => {
+                let node = match node {
+                    None => None,
+                    Some(s) => Some(node_label(s).ok_or_else(|| {
+                        at.err(
+                            Some("node"),
+                            format!("`{s}` is not a body; use bag, L1..L<n_L> (line node), C1..C<n_C> (canopy node) or leave it empty"),
+                        )
+                    })?),
+                };
+                points.push((
+                    t,
+                    FilmPoint {
+                        x_ft,
+                        y_ft,
+                        node,
+                        line: at.line as usize,
+                    },
+                ));
+            }
+            (None, None) => {
+                if node.is_some() {
+                    return Err(at.err(Some("node"), "a node label belongs to a film point; this row has no x_ft and y_ft"));
+                }
+                if values.iter().all(Option::is_none) {
+                    return Err(at.err(
+                        None,
+                        "the row holds no film point, measured value or event",
+                    ));
+                }
+            }
+            (Some(_), None) => {
+                return Err(at.err(Some("y_ft"), "empty; a film point needs both x_ft and y_ft"))
+            }
+            (None, Some(_)) => {
+                return Err(at.err(Some("x_ft"), "empty; a film point needs both x_ft and y_ft"))
+            }
+        }
+        for (h, v) in histories.iter_mut().zip(&values) {
+            if let Some(v) = v {
+                h.push([t, *v]);
+            }
+        }
+    }
+    if points.is_empty() && events.is_empty() && histories.iter().all(Vec::is_empty) {
+        return Err(At {
+            file,
+            line: header_line,
+        }
+        .err(None, "the file has a header but no data rows"));
+    }
+
+    // Frames by time; a stable sort keeps the file's order within a frame.
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut frames: Vec<FilmFrame> = Vec::new();
+    for (t_s, p) in points {
+        match frames.last_mut() {
+            Some(f) if f.t_s == t_s => f.points.push(p),
+            _ => frames.push(FilmFrame {
+                t_s,
+                points: vec![p],
+            }),
+        }
+    }
+    let histories = Channel::ALL
+        .iter()
+        .zip(histories)
+        .filter(|(_, p)| !p.is_empty())
+        .map(|(&channel, mut points)| {
+            points.sort_by(|a, b| a[0].total_cmp(&b[0]));
+            History { channel, points }
+        })
+        .collect();
+    Ok(Measured {
+        name: file.to_string(),
+        frames,
+        histories,
+        events,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn bad(text: &str) -> String {
+        from_csv(text, "d.csv").unwrap_err().to_string()
+    }
+
+    #[test]
+    fn a_file_of_every_kind_reads_into_frames_histories_and_events() {
+        let text = "# a comment\n\
+            t_s, x_ft, y_ft, node, separation_ft, event, band_s\n\
+            0.20, -5.0, 1.0, bag, 5.1, ,\n\
+            0.10, -2.0, 0.5, L3, , ,\n\
+            0.10, -1.0, 0.2, , 2.0, ,\n\
+            # another\n\
+            0.33, , , , , line_stretch, 0.02\n";
+        let m = from_csv(text, "d.csv").unwrap();
+        assert_eq!(m.frames.len(), 2);
+        assert_eq!(m.frames[0].t_s, 0.10);
+        assert_eq!(m.frames[0].points[0].node, Some(NodeLabel::Line(3)));
+        assert_eq!(m.frames[0].points[0].line, 4);
+        assert_eq!(m.frames[0].points[1].node, None);
+        assert_eq!(m.frames[1].points[0].node, Some(NodeLabel::Bag));
+        let sep = m.history(Channel::Separation).unwrap();
+        assert_eq!(sep.points, vec![[0.10, 2.0], [0.20, 5.1]]);
+        assert!(m.history(Channel::RiserTension).is_none());
+        assert_eq!(
+            m.events,
+            vec![MeasuredEvent {
+                name: EventName::LineStretch,
+                t_s: 0.33,
+                band_s: 0.02
+            }]
+        );
+    }
+
+    #[test]
+    fn bad_files_name_the_file_line_and_column_and_what_is_allowed() {
+        let h = "t_s,x_ft,y_ft,node,separation_ft,event,band_s\n";
+        let cases = [
+            ("t_s,speed\n0,1\n", "d.csv:1: column `speed`: unknown column; the columns are t_s, x_ft"),
+            ("t_s,t_s\n0,1\n", "d.csv:1: column `t_s`: appears twice"),
+            ("x_ft,y_ft\n1,2\n", "d.csv:1: the header has no `t_s` column"),
+            (&format!("{h}0.1,1,2,,,,\n0.2,abc,2,,,,\n"), "d.csv:3: column `x_ft`: `abc` is not a number"),
+            (&format!("{h},1,2,,,,\n"), "d.csv:2: column `t_s`: empty; every row needs a time"),
+            (&format!("{h}-0.1,1,2,,,,\n"), "d.csv:2: column `t_s`: -0.1 s is before the start"),
+            (&format!("{h}0.1,1,,,,,\n"), "d.csv:2: column `y_ft`: empty; a film point needs both"),
+            (&format!("{h}0.1,1,2,L0,,,\n"), "d.csv:2: column `node`: `L0` is not a body; use bag, L1"),
+            (&format!("{h}0.1,,,bag,,,\n"), "d.csv:2: column `node`: a node label belongs to a film point"),
+            (&format!("{h}0.1,,,,-3,,\n"), "d.csv:2: column `separation_ft`: -3 ft: a distance is >= 0"),
+            (&format!("{h}0.1,,,,,,\n"), "d.csv:2: the row holds no film point"),
+            (&format!("{h}0.3,,,,,stretch,\n"), "d.csv:2: column `event`: unknown event `stretch`; the events are line_stretch and canopy_stretch"),
+            (&format!("{h}0.3,1,2,,,line_stretch,\n"), "d.csv:2: column `event`: an event row holds only"),
+            (&format!("{h}0.3,,,,,line_stretch,-1\n"), "d.csv:2: column `band_s`: -1 s; a band's half-width is >= 0"),
+            (&format!("{h}0.3,,,,,line_stretch,\n0.4,,,,,line_stretch,\n"), "d.csv:3: column `event`: `line_stretch` is timed twice"),
+            (&format!("{h}0.3,,,,2,,0.1\n"), "d.csv:2: column `band_s`: a band belongs to an event"),
+            (&format!("{h}0.3,1,2\n"), "d.csv:2: 3 fields, but the header has 7"),
+            (&format!("# only\n{h}"), "d.csv:2: the file has a header but no data rows"),
+            (&format!("{h}0.1,inf,2,,,,\n"), "d.csv:2: column `x_ft`: `inf` is not a number"),
+        ];
+        for (text, want) in cases {
+            let got = bad(text);
+            assert!(got.starts_with(want), "for {text:?}\n got: {got}\nwant: {want}");
+        }
+    }
+}
