@@ -4,8 +4,8 @@
 use eframe::egui::{self, Key, Modifiers};
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
-use linesail::app::timeline_bar::SCRUB_LABEL;
 use linesail::app::picker::Backend;
+use linesail::app::timeline_bar::SCRUB_LABEL;
 use linesail::app::LinesailApp;
 use std::time::{Duration, Instant};
 
@@ -1013,7 +1013,7 @@ fn measured_data_opens_from_the_toolbar_and_shows_its_fit_beside_the_model() {
     // The view draws the film frame nearest to the time shown (line stretch at first).
     let t = h.state().time().t_s;
     let scene = h.state().scene().unwrap();
-    let film = scene.film.expect("film points drawn");
+    let film = scene.film.first().expect("film points drawn");
     assert_eq!(film.t_s, data.nearest_frame(t).unwrap().t_s);
     assert!(h
         .query_by_label_contains(&format!("film frame {:.3} s", film.t_s))
@@ -1035,9 +1035,10 @@ fn a_bad_data_file_says_where_and_keeps_the_data_loaded() {
     let status = h.state().status().unwrap().clone();
     assert!(status.error);
     assert!(
-        status
-            .text
-            .starts_with(&format!("{}:3: column `y_ft`: `oops` is not a number", bad.display())),
+        status.text.starts_with(&format!(
+            "{}:3: column `y_ft`: `oops` is not a number",
+            bad.display()
+        )),
         "{}",
         status.text
     );

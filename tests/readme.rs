@@ -1036,3 +1036,63 @@ fn the_design_study_figures() {
     );
     claims.check();
 }
+
+#[test]
+fn the_measured_data_figures() {
+    use linesail::measured::{self, Channel};
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/ground_test.csv");
+    let data = measured::from_csv(&std::fs::read_to_string(path).unwrap(), path).unwrap();
+    let ground = case::builtin("ground").unwrap();
+    let fits: Vec<measured::Comparison> = [1, 2]
+        .iter()
+        .map(|&f| {
+            let out = run(&refined(&ground, f).unwrap()).unwrap();
+            measured::compare(&data, &out.timeline, &out.case)
+        })
+        .collect();
+    let hist = |c: &measured::Comparison, ch: Channel| {
+        c.histories
+            .iter()
+            .find(|h| h.channel == ch)
+            .cloned()
+            .unwrap()
+    };
+    let event = |c: &measured::Comparison, i: usize| {
+        let e = c.events[i];
+        format!(
+            "{:+.1} ms ({} the band)",
+            e.error_s().unwrap() * 1000.0,
+            if e.within_band().unwrap() {
+                "inside"
+            } else {
+                "outside"
+            }
+        )
+    };
+    let row = |label: &str, cell: &dyn Fn(&measured::Comparison) -> String| {
+        format!("| {label} | {} | {} |", cell(&fits[0]), cell(&fits[1]))
+    };
+    let rows = [
+        row("film, all frames: rms distance", &|c| {
+            format!("{:.3} ft", c.rms_all_ft.unwrap())
+        }),
+        row("separation distance: rms / largest difference", &|c| {
+            let h = hist(c, Channel::Separation);
+            format!("{:.3} / {:.3} ft", h.rms.unwrap(), h.max_abs.unwrap())
+        }),
+        row("separation speed: rms / largest difference", &|c| {
+            let h = hist(c, Channel::SeparationSpeed);
+            format!("{:.2} / {:.2} ft/s", h.rms.unwrap(), h.max_abs.unwrap())
+        }),
+        row("line stretch, model - measured", &|c| event(c, 0)),
+        row("canopy stretch, model - measured", &|c| event(c, 1)),
+    ];
+    let mut claims = Claims::new();
+    claims.says(rows.join("\n"));
+    claims.says(format!(
+        "canopy stretch comes {:.1} ms late, outside the 5 ms band, and the speed differs by up to {:.1} ft/s",
+        fits[0].events[1].error_s().unwrap() * 1000.0,
+        hist(&fits[0], Channel::SeparationSpeed).max_abs.unwrap()
+    ));
+    claims.check();
+}

@@ -34,9 +34,12 @@ impl LinesailApp {
     /// case. A bad file leaves what is loaded as it was and says why.
     pub fn open_text(&mut self, name: &str, text: &str) {
         let result = match FileAction::for_file(name) {
-            Some(FileAction::OpenData) => measured::from_csv(text, name)
-                .map(|m| self.set_data(m))
-                .map_err(|e| e.to_string()),
+            Some(FileAction::OpenData) => {
+                let got = measured::from_csv(text, name).map_err(|e| e.to_string());
+                #[cfg(target_arch = "wasm32")]
+                super::web::report_data(got.as_ref().map(|_| name).map_err(String::as_str));
+                got.map(|m| self.set_data(m))
+            }
             Some(_) => case::from_ron(text, name)
                 .map(|c| {
                     self.status = Some(Status {

@@ -168,7 +168,12 @@ pub fn perform(
             if !path.to_ascii_lowercase().ends_with(".gif") {
                 return Err(format!("{path}: an animation is a .gif file"));
             }
-            Ok(Done::Exporting(export_animation(out, path, view, data.cloned())))
+            Ok(Done::Exporting(export_animation(
+                out,
+                path,
+                view,
+                data.cloned(),
+            )))
         }
         FileAction::ExportPng => {
             let scene = scene.ok_or("nothing to draw yet")?;

@@ -33,9 +33,8 @@ impl Backend {
             _ => {}
         }
         let bus = std::env::var_os("DBUS_SESSION_BUS_ADDRESS").is_some();
-        let zenity = std::env::var_os("PATH").is_some_and(|p| {
-            std::env::split_paths(&p).any(|d| d.join("zenity").is_file())
-        });
+        let zenity = std::env::var_os("PATH")
+            .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join("zenity").is_file()));
         if bus || zenity {
             Backend::System
         } else {

@@ -5,10 +5,10 @@
 //! shown, with its running envelope and the strength.
 
 use crate::case::Case;
-use crate::sim::{EventKind, Sample, Timeline};
-use eframe::egui::{self, Color32, Ui};
 use crate::measured::{Channel, EventName, Measured};
+use crate::sim::{EventKind, Sample, Timeline};
 use crate::view::paint::FILM_COLOR;
+use eframe::egui::{self, Color32, Ui};
 use egui_plot::{Legend, Line, MarkerShape, Plot, PlotPoints, Points, Span, VLine};
 
 /// The event bands drawn: the data file's event times where it has any, else the paper's

@@ -147,6 +147,21 @@ pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
     Ok(())
 }
 
+/// Marks the page with the data file just opened (`data-data-file`, its name) or the
+/// error a bad one gave (`data-data-error`), for the browser check.
+pub fn report_data(result: Result<&str, &str>) {
+    let Some(body) = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.body())
+    else {
+        return;
+    };
+    let _ = match result {
+        Ok(name) => body.set_attribute("data-data-file", name),
+        Err(e) => body.set_attribute("data-data-error", e),
+    };
+}
+
 /// Reads a file dropped on the page in the background; it arrives through
 /// [`take_opened`] like a picked one.
 pub fn read_dropped(file: egui::DroppedFileHandle, ctx: egui::Context) {

@@ -35,5 +35,8 @@ pub fn load_case(name: &str, sets: &[(String, String)]) -> Result<Case> {
 pub fn load_data(path: &Path) -> Result<linesail::measured::Measured> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-    Ok(linesail::measured::from_csv(&text, &path.display().to_string())?)
+    Ok(linesail::measured::from_csv(
+        &text,
+        &path.display().to_string(),
+    )?)
 }

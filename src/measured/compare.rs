@@ -174,7 +174,11 @@ impl Comparison {
 impl FrameFit {
     /// The frame's row: its rms distance and point count.
     pub fn row(&self) -> (String, String) {
-        let n = self.points.iter().filter(|p| p.distance_ft.is_some()).count();
+        let n = self
+            .points
+            .iter()
+            .filter(|p| p.distance_ft.is_some())
+            .count();
         (
             format!("film frame {:.3} s", self.t_s),
             match self.rms_ft {
@@ -403,15 +407,27 @@ mod tests {
             2.8,
         );
         let at = |p: DVec2, n| model_point(p, n, &s, 2, 3);
-        assert_eq!(at(DVec2::ZERO, Some(NodeLabel::Bag)), Some(DVec2::new(-2.0, -2.0)));
-        assert_eq!(at(DVec2::ZERO, Some(NodeLabel::Line(2))), Some(DVec2::new(-2.0, 0.0)));
+        assert_eq!(
+            at(DVec2::ZERO, Some(NodeLabel::Bag)),
+            Some(DVec2::new(-2.0, -2.0))
+        );
+        assert_eq!(
+            at(DVec2::ZERO, Some(NodeLabel::Line(2))),
+            Some(DVec2::new(-2.0, 0.0))
+        );
         // A canopy node still packed is at the bag; one the case lacks has no point.
-        assert_eq!(at(DVec2::ZERO, Some(NodeLabel::Canopy(1))), Some(DVec2::new(-2.0, -2.0)));
+        assert_eq!(
+            at(DVec2::ZERO, Some(NodeLabel::Canopy(1))),
+            Some(DVec2::new(-2.0, -2.0))
+        );
         assert_eq!(at(DVec2::ZERO, Some(NodeLabel::Line(3))), None);
         assert_eq!(at(DVec2::ZERO, Some(NodeLabel::Canopy(4))), None);
         // Unlabelled: the foot of the perpendicular on the nearest segment.
         assert_eq!(at(DVec2::new(-1.5, 0.7), None), Some(DVec2::new(-1.5, 0.0)));
-        assert_eq!(at(DVec2::new(-2.5, -1.0), None), Some(DVec2::new(-2.0, -1.0)));
+        assert_eq!(
+            at(DVec2::new(-2.5, -1.0), None),
+            Some(DVec2::new(-2.0, -1.0))
+        );
         assert_eq!(at(DVec2::new(1.0, 1.0), None), Some(DVec2::ZERO));
     }
 

@@ -2,8 +2,7 @@
 //! line and the column, and says what is allowed.
 
 use super::{
-    Channel, EventName, FilmFrame, FilmPoint, History, Measured, MeasuredEvent, NodeLabel,
-    COLUMNS,
+    Channel, EventName, FilmFrame, FilmPoint, History, Measured, MeasuredEvent, NodeLabel, COLUMNS,
 };
 
 /// A data file that cannot be read.
@@ -142,25 +141,21 @@ pub fn from_csv(text: &str, file: &str) -> Result<Measured, DataError> {
             })
             .collect::<Result<_, _>>()?;
         if let Some(s) = values[0].filter(|&v| v < 0.0) {
-            return Err(at.err(
-                Some("separation_ft"),
-                format!("{s} ft: a distance is >= 0"),
-            ));
+            return Err(at.err(Some("separation_ft"), format!("{s} ft: a distance is >= 0")));
         }
         let band = number("band_s", "an event time's uncertainty in s, >= 0")?;
         if let Some(name) = cell("event") {
             let name = match name {
                 "line_stretch" => EventName::LineStretch,
                 "canopy_stretch" => EventName::CanopyStretch,
-                other => {
-                    return Err(at.err(
-                        Some("event"),
-                        format!("unknown event `{other}`; the events are line_stretch and canopy_stretch"),
-                    ))
-                }
+                other => return Err(at.err(
+                    Some("event"),
+                    format!(
+                        "unknown event `{other}`; the events are line_stretch and canopy_stretch"
+                    ),
+                )),
             };
-            if x.is_some() || y.is_some() || node.is_some() || values.iter().any(Option::is_some)
-            {
+            if x.is_some() || y.is_some() || node.is_some() || values.iter().any(Option::is_some) {
                 return Err(at.err(
                     Some("event"),
                     "an event row holds only t_s, event and band_s; put film points and measured values on rows of their own",
@@ -179,7 +174,11 @@ pub fn from_csv(text: &str, file: &str) -> Result<Measured, DataError> {
                     format!("`{}` is timed twice; give each event once", name.key()),
                 ));
             }
-            events.push(MeasuredEvent { name, t_s: t, band_s });
+            events.push(MeasuredEvent {
+                name,
+                t_s: t,
+                band_s,
+            });
             continue;
         }
         if band.is_some() {
@@ -211,13 +210,15 @@ pub fn from_csv(text: &str, file: &str) -> Result<Measured, DataError> {
             }
             (None, None) => {
                 if node.is_some() {
-                    return Err(at.err(Some("node"), "a node label belongs to a film point; this row has no x_ft and y_ft"));
+                    return Err(at.err(
+                        Some("node"),
+                        "a node label belongs to a film point; this row has no x_ft and y_ft",
+                    ));
                 }
                 if values.iter().all(Option::is_none) {
-                    return Err(at.err(
-                        None,
-                        "the row holds no film point, measured value or event",
-                    ));
+                    return Err(
+                        at.err(None, "the row holds no film point, measured value or event")
+                    );
                 }
             }
             (Some(_), None) => {
@@ -333,7 +334,10 @@ mod tests {
         ];
         for (text, want) in cases {
             let got = bad(text);
-            assert!(got.starts_with(want), "for {text:?}\n got: {got}\nwant: {want}");
+            assert!(
+                got.starts_with(want),
+                "for {text:?}\n got: {got}\nwant: {want}"
+            );
         }
     }
 }

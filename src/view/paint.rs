@@ -219,12 +219,12 @@ pub fn show(
             );
         }
     }
-    if let Some(film) = &scene.film {
+    for film in &scene.film {
         draw_film(&clipped, &map, film);
     }
     draw_title(&painter, rect, scene, text);
     draw_wind(&painter, plot, text);
-    draw_legend(&painter, plot, text, scene.film.as_ref());
+    draw_legend(&painter, plot, text, &scene.film);
     draw_milestones(&painter, plot, scene, text);
     response
 }
@@ -379,7 +379,7 @@ fn draw_legend(
     painter: &egui::Painter,
     plot: Rect,
     ink: Color32,
-    film: Option<&super::scene::FilmShown>,
+    film: &[super::scene::FilmShown],
 ) {
     let mut entries = vec![
         (0, "suspension-line node".to_string()),
@@ -389,8 +389,10 @@ fn draw_legend(
         (4, "chord, forebody to bag".to_string()),
         (5, "forebody".to_string()),
     ];
-    if let Some(f) = film {
-        entries.push((6, format!("film point, frame {:.3} s", f.t_s)));
+    match film {
+        [] => {}
+        [one] => entries.push((6, format!("film point, frame {:.3} s", one.t_s))),
+        _ => entries.push((6, "film points, nearest frames".to_string())),
     }
     let font = FontId::proportional(11.0);
     let row = 15.0;

@@ -64,8 +64,9 @@ pub struct Scene {
     pub milestones: Vec<Milestone>,
     /// Time of the run's last sample, s.
     pub end_s: f64,
-    /// Digitised film points drawn over the model (see [`Scene::with_film`]).
-    pub film: Option<FilmShown>,
+    /// Digitised film frames drawn over the model, the one nearest to each instant (see
+    /// [`Scene::with_film`]).
+    pub film: Vec<FilmShown>,
 }
 
 /// The film frame nearest to the instant shown, drawn with its own marker.
@@ -167,22 +168,31 @@ impl Scene {
                 },
             ],
             end_s,
-            film: None,
+            film: Vec::new(),
         })
     }
 
-    /// The scene with the points of `data`'s film frame nearest to its last instant (none
-    /// when `data` has no film).
+    /// The scene with the points of `data`'s film frame nearest to each instant (each
+    /// frame once; none when `data` has no film).
     pub fn with_film(mut self, data: Option<&Measured>) -> Self {
-        let now = self.instants.last().map_or(0.0, |i| i.t_s);
-        self.film = data.and_then(|d| d.nearest_frame(now)).map(|f| FilmShown {
-            t_s: f.t_s,
-            points: f
-                .points
-                .iter()
-                .map(|p| DVec2::new(p.x_ft, p.y_ft))
-                .collect(),
-        });
+        self.film.clear();
+        let Some(d) = data else { return self };
+        for i in &self.instants {
+            let Some(f) = d.nearest_frame(i.t_s) else {
+                continue;
+            };
+            if self.film.iter().any(|s| s.t_s == f.t_s) {
+                continue;
+            }
+            self.film.push(FilmShown {
+                t_s: f.t_s,
+                points: f
+                    .points
+                    .iter()
+                    .map(|p| DVec2::new(p.x_ft, p.y_ft))
+                    .collect(),
+            });
+        }
         self
     }
 

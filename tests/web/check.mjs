@@ -26,11 +26,17 @@ const browser = await chromium.launch({
   ],
 });
 // The README's budgets: the first deployment drawn within 3 s of page load (measured 1.6 to
-// 2.5 s on a 2-core machine), the module (after wasm-opt -Oz: 6.36 MB) under 6.5 MB.
+// 2.5 s on a 2-core machine), the module (after wasm-opt -Oz: 6.40 MB before the measured-data
+// reader, about 6.49 MB with it) under 6.75 MB.
 const FIRST_DRAW_BUDGET_MS = 3000;
-const WASM_BUDGET_BYTES = 6_500_000;
-// Where the 1500-wide toolbar lays out Copy link (after Export CSV...).
-const COPY_LINK_X = 640;
+const WASM_BUDGET_BYTES = 6_750_000;
+// Where the 1500-wide toolbar lays out its buttons (their centres, px from the left).
+const OPEN_CASE_X = 240;
+const OPEN_DATA_X = 336;
+const SAVE_CASE_X = 435;
+const EXPORT_PNG_X = 536;
+const EXPORT_CSV_X = 635;
+const COPY_LINK_X = 723;
 const report = { url, failed: [] };
 const require = (ok, what) => { if (!ok) report.failed.push(what); };
 // The markers and chain of a single instant: dark navy (13, 26, 102).
@@ -111,11 +117,11 @@ try {
     const [d] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.mouse.click(x, y, { delay: 120 })]);
     return { name: d.suggestedFilename(), text: fs.readFileSync(await d.path(), 'utf8') };
   };
-  const ron = await downloaded(341, 12);
+  const ron = await downloaded(SAVE_CASE_X, 12);
   report.case_download = ron.name;
-  const csv = await downloaded(540, 12);
+  const csv = await downloaded(EXPORT_CSV_X, 12);
   report.csv_download = csv.name;
-  const [pngDownload] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.mouse.click(442, 12, { delay: 120 })]);
+  const [pngDownload] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.mouse.click(EXPORT_PNG_X, 12, { delay: 120 })]);
   const picture = PNG.sync.read(fs.readFileSync(await pngDownload.path()));
   report.png_download = `${pngDownload.suggestedFilename()} ${picture.width}x${picture.height}`;
   require(ron.name === 'linesail_case.ron' && ron.text.startsWith('Case(') && ron.text.includes('F-111'),
@@ -134,10 +140,27 @@ try {
   const renamed = ron.text.replace(/name: "[^"]*"/, 'name: "opened through the picker"');
   const picked = `${out}.case.ron`;
   fs.writeFileSync(picked, renamed);
-  const [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 20000 }), page.mouse.click(240, 12, { delay: 120 })]);
+  const [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 20000 }), page.mouse.click(OPEN_CASE_X, 12, { delay: 120 })]);
   await chooser.setFiles(picked);
   await page.waitForFunction(() => document.title === 'linesail: opened through the picker', null, { timeout: 20000 });
   report.opened = await page.title();
+
+  // Open data... takes the ground-test data file through the picker.
+  const [dataChooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 20000 }), page.mouse.click(OPEN_DATA_X, 12, { delay: 120 })]);
+  await dataChooser.setFiles(new URL('../data/ground_test.csv', import.meta.url).pathname);
+  await page.waitForFunction(() => document.body.dataset.dataFile === 'ground_test.csv', null, { timeout: 20000 });
+  report.data_opened = await page.evaluate(() => document.body.dataset.dataFile);
+  // A data file dropped on the page is read too: a bad one is refused with its place.
+  await page.evaluate(() => {
+    const dt = new DataTransfer();
+    dt.items.add(new File(['t_s,x_ft,y_ft\n0.1,1,2\n0.2,1,oops\n'], 'bad.csv', { type: 'text/csv' }));
+    const canvas = document.querySelector('canvas');
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+    }
+  });
+  await page.waitForFunction(() => (document.body.dataset.dataError ?? '').startsWith('bad.csv:3: column `y_ft`'), null, { timeout: 20000 });
+  report.dropped_bad_data = await page.evaluate(() => document.body.dataset.dataError);
 
   // A link opens its case: the case in the address's fragment (RON, raw deflate, base64url;
   // a partial case takes the defaults). A fresh page, since a new fragment alone does not
