@@ -18,10 +18,10 @@ fn ground_data() -> measured::Measured {
 #[test]
 fn the_ground_test_file_holds_the_paper_s_statements_written_out() {
     let d = ground_data();
-    let (v0, l, lc) = (190.0, 20.0, 10.0);
+    let (v0, l, lc): (f64, f64, f64) = (190.0, 20.0, 10.0);
     let a = 1700.0 / (60.0 / 32.174);
     let t_ls = l / v0;
-    let t_cs = t_ls + (v0 - (v0 * v0 - 2.0 * a * lc as f64).sqrt()) / a;
+    let t_cs = t_ls + (v0 - (v0 * v0 - 2.0 * a * lc).sqrt()) / a;
     let sep = |t: f64| {
         if t <= t_ls {
             v0 * t

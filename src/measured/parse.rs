@@ -148,12 +148,14 @@ pub fn from_csv(text: &str, file: &str) -> Result<Measured, DataError> {
             let name = match name {
                 "line_stretch" => EventName::LineStretch,
                 "canopy_stretch" => EventName::CanopyStretch,
-                other => return Err(at.err(
-                    Some("event"),
-                    format!(
+                other => {
+                    return Err(at.err(
+                        Some("event"),
+                        format!(
                         "unknown event `{other}`; the events are line_stretch and canopy_stretch"
                     ),
-                )),
+                    ))
+                }
             };
             if x.is_some() || y.is_some() || node.is_some() || values.iter().any(Option::is_some) {
                 return Err(at.err(
