@@ -193,8 +193,7 @@ impl LinesailApp {
 
     /// The app on `case`, with `settings`.
     pub fn with_case(ctx: egui::Context, settings: Settings, case: Case, source: String) -> Self {
-        #[cfg(not(target_arch = "wasm32"))]
-        add_symbol_font(&ctx);
+        crate::view::fonts::install(&ctx);
         let stepper = make_stepper(ctx);
         let time = settings.time.clone();
         let mut app = Self {
@@ -410,37 +409,6 @@ impl LinesailApp {
         for c in pressed {
             self.command(c);
         }
-    }
-}
-
-/// The desktop's file browser (egui_file) titles its windows with symbols that egui's
-/// default font lacks (an open folder, a floppy disk, arrows): Noto Emoji (SIL Open Font
-/// License) and emoji-icon-font (MIT), both in assets/fonts, draw them. Native only: the web build has no such browser.
-#[cfg(not(target_arch = "wasm32"))]
-fn add_symbol_font(ctx: &egui::Context) {
-    use egui::epaint::text::{FontInsert, FontPriority, InsertFontFamily};
-    let fonts: [(&str, &'static [u8]); 2] = [
-        (
-            "NotoEmoji-Regular",
-            include_bytes!("../../assets/fonts/NotoEmoji-Regular.ttf"),
-        ),
-        (
-            "emoji-icon-font",
-            include_bytes!("../../assets/fonts/emoji-icon-font.ttf"),
-        ),
-    ];
-    for (name, bytes) in fonts {
-        ctx.add_font(FontInsert::new(
-            name,
-            egui::FontData::from_static(bytes),
-            [egui::FontFamily::Proportional, egui::FontFamily::Monospace]
-                .into_iter()
-                .map(|family| InsertFontFamily {
-                    family,
-                    priority: FontPriority::Lowest,
-                })
-                .collect(),
-        ));
     }
 }
 

@@ -95,11 +95,13 @@ impl Headless {
         let mut renderer =
             egui_wgpu::Renderer::new(&device, FORMAT, egui_wgpu::RendererOptions::PREDICTABLE);
         DeploymentPipeline::install(&mut renderer, &device, FORMAT);
+        let ctx = egui::Context::default();
+        crate::view::fonts::install(&ctx);
         Ok(Self {
             device,
             queue,
             renderer,
-            ctx: egui::Context::default(),
+            ctx,
             target: None,
             adapter: name,
         })

@@ -2,9 +2,11 @@
 //! and canopy (circle) nodes, the bag and its pilot parachute, in the forebody's frame.
 //!
 //! [`scene`] says what is drawn (plain data), [`frame`] where (ft to pixels), [`paint`]
-//! draws it as an egui widget and [`gpu`] holds the wgpu pipeline that draws the markers.
+//! draws it as an egui widget and [`gpu`] holds the wgpu pipeline that draws the markers;
+//! [`fonts`] are the fonts it writes with.
 
 pub mod axes;
+pub mod fonts;
 pub mod frame;
 pub mod gpu;
 pub mod paint;

@@ -26,10 +26,10 @@ const browser = await chromium.launch({
   ],
 });
 // The README's budgets: the first deployment drawn within 3 s of page load (measured 1.6 to
-// 2.5 s on a 2-core machine), the module (after wasm-opt -Oz: 6.40 MB before the measured-data
-// reader, about 6.49 MB with it) under 6.75 MB.
+// 2.5 s on a 2-core machine), the module (after wasm-opt -Oz, with WebAssembly SIMD and the
+// subset fonts: 4.88 MB) at most issue 11's 5 MB.
 const FIRST_DRAW_BUDGET_MS = 3000;
-const WASM_BUDGET_BYTES = 6_750_000;
+const WASM_BUDGET_BYTES = 5_000_000;
 // Where the 1500-wide toolbar lays out its buttons (their centres, px from the left).
 const OPEN_CASE_X = 240;
 const OPEN_DATA_X = 336;
@@ -81,6 +81,10 @@ try {
     performance.getEntriesByType('resource').filter((e) => e.name.endsWith('.wasm')).map((e) => e.encodedBodySize || e.decodedBodySize)[0]);
   require(report.wasm_bytes > 0 && report.wasm_bytes <= WASM_BUDGET_BYTES,
     `wasm ${report.wasm_bytes} bytes, over the ${WASM_BUDGET_BYTES} budget`);
+  // What a server that compresses sends: the module gzipped at level 9.
+  const wasmUrl = await page.evaluate(() =>
+    performance.getEntriesByType('resource').map((e) => e.name).find((n) => n.endsWith('.wasm')));
+  report.wasm_gzip_bytes = zlib.gzipSync(Buffer.from(await (await fetch(wasmUrl)).arrayBuffer()), { level: 9 }).length;
   // Where the app says its view is and its nodes are drawn, CSS px (= screenshot px here).
   const where = await page.evaluate(() => ({
     rect: document.body.dataset.viewRect, nodes: document.body.dataset.nodePixels,

@@ -36,7 +36,7 @@ for wasm in "$TRUNK_STAGING_DIR"/*.wasm; do
     echo "wasm-opt: optimising $(basename "$wasm") ($before bytes) with binaryen $version -Oz (minutes under node)"
     start=$(date +%s)
     node "$opt" "$wasm" -Oz --enable-bulk-memory --enable-nontrapping-float-to-int \
-      --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
+      --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue --enable-simd \
       -o "$hit.tmp"
     mv "$hit.tmp" "$hit"
     echo "wasm-opt: took $(( $(date +%s) - start )) s"
