@@ -171,6 +171,7 @@ impl LinesailApp {
             ),
             None => (case, source, None),
         };
+        let from_command_line = startup.case.is_some();
         let (case, source) = startup.case.unwrap_or((case, source));
         let mut app = Self::with_case(cc.egui_ctx.clone(), settings, case, source);
         app.adapter = adapter;
@@ -178,7 +179,13 @@ impl LinesailApp {
         {
             app.picker.backend = picker::Backend::detect();
         }
+        // Files named on the command line join the recent ones, as opened files do.
+        if from_command_line && std::path::Path::new(&app.source).is_file() {
+            let source = app.source.clone();
+            app.settings.remember(&source);
+        }
         if let Some(d) = startup.data {
+            app.settings.remember(&d.name);
             app.set_data(d);
         }
         #[cfg(target_arch = "wasm32")]

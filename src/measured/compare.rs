@@ -183,7 +183,8 @@ impl FrameFit {
             format!("film frame {:.3} s", self.t_s),
             match self.rms_ft {
                 Some(r) => format!(
-                    "rms {r:.3} ft over {n} points (model at {:.4} s)",
+                    "rms {r:.3} ft over {n} point{} (model at {:.4} s)",
+                    if n == 1 { "" } else { "s" },
                     self.model_t_s
                 ),
                 None => "no point matches a node of the case".to_string(),

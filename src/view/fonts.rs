@@ -32,9 +32,10 @@ pub fn definitions() -> FontDefinitions {
         include_bytes!("../../assets/fonts/egui-icons.ttf"),
         0.90,
     );
-    let mut fallback = vec!["egui-icons"];
+    #[cfg(target_arch = "wasm32")]
+    let fallback = ["egui-icons"];
     #[cfg(not(target_arch = "wasm32"))]
-    {
+    let fallback = {
         add(
             "NotoEmoji-Regular",
             include_bytes!("../../assets/fonts/NotoEmoji-Regular.ttf"),
@@ -45,8 +46,8 @@ pub fn definitions() -> FontDefinitions {
             include_bytes!("../../assets/fonts/emoji-icon-font.ttf"),
             0.90,
         );
-        fallback.extend(["NotoEmoji-Regular", "emoji-icon-font"]);
-    }
+        ["egui-icons", "NotoEmoji-Regular", "emoji-icon-font"]
+    };
     let family = |fonts: &[&str]| -> Vec<String> {
         fonts
             .iter()
