@@ -1,7 +1,8 @@
 //! Time histories under the view (egui_plot), sharing the timeline's cursor: separation
 //! distance and speed, riser tension (raw or through the case's telemetry filter), bow and
 //! overshoot. Events are marked, the measured line-stretch and canopy-stretch times are
-//! bands, and a click sets the time. Below them, the tension along the chain at the time
+//! bands (a data file's where one is open, with its measured curves), and a click sets the
+//! time. Below them, the tension along the chain at the time
 //! shown, with its running envelope and the strength.
 
 use crate::case::Case;
@@ -144,6 +145,12 @@ pub fn show(
                     );
                 }
                 if let Some(h) = data.and_then(|d| d.history(channel_of(id)?)) {
+                    // The measured curve: its points joined, each marked.
+                    p.line(
+                        Line::new("", PlotPoints::from(h.points.clone()))
+                            .color(FILM_COLOR)
+                            .width(1.0),
+                    );
                     p.points(
                         Points::new(format!("measured, {}", h.channel.label()), h.points.clone())
                             .color(FILM_COLOR)
