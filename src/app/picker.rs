@@ -27,18 +27,46 @@ impl Backend {
     /// portal lives, or zenity on the PATH), else the in-app browser.
     /// `LINESAIL_FILE_DIALOG=system` or `=app` decides instead.
     pub fn detect() -> Self {
-        match std::env::var("LINESAIL_FILE_DIALOG").as_deref() {
-            Ok("system") => return Backend::System,
-            Ok("app") => return Backend::InApp,
-            _ => {}
-        }
         let bus = std::env::var_os("DBUS_SESSION_BUS_ADDRESS").is_some();
         let zenity = std::env::var_os("PATH")
             .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join("zenity").is_file()));
-        if bus || zenity {
-            Backend::System
-        } else {
-            Backend::InApp
+        Self::choose(
+            std::env::var("LINESAIL_FILE_DIALOG").ok().as_deref(),
+            bus,
+            zenity,
+        )
+    }
+
+    /// The choice [`Backend::detect`] makes from the override, whether there is a session
+    /// bus, and whether zenity is on the PATH.
+    pub fn choose(setting: Option<&str>, bus: bool, zenity: bool) -> Self {
+        match setting {
+            Some("system") => Backend::System,
+            Some("app") => Backend::InApp,
+            _ if bus || zenity => Backend::System,
+            _ => Backend::InApp,
+        }
+    }
+}
+
+/// What a system dialog's answer means.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Answer {
+    /// A file was chosen.
+    Chosen(PathBuf),
+    /// The person cancelled.
+    Cancelled,
+    /// It gave up at once: the desktop has no dialog to offer.
+    NoDialog,
+}
+
+impl Answer {
+    /// Reads the dialog's result, `elapsed` after it was opened.
+    pub fn read(got: Option<PathBuf>, elapsed: Duration) -> Self {
+        match got {
+            Some(p) => Answer::Chosen(p),
+            None if elapsed < GAVE_UP_WITHIN => Answer::NoDialog,
+            None => Answer::Cancelled,
         }
     }
 }
@@ -161,22 +189,25 @@ impl Picker {
                 since,
             } => {
                 let action = *action;
+                let waited = since.elapsed();
                 match chosen.try_recv() {
-                    Ok(Some(path)) => {
+                    Ok(got) => {
                         self.pending = None;
-                        Some((action, path))
+                        match Answer::read(got, waited) {
+                            Answer::Chosen(path) => Some((action, path)),
+                            Answer::Cancelled => None,
+                            Answer::NoDialog => {
+                                self.backend = Backend::InApp;
+                                self.note = Some(
+                                    "the desktop offered no file dialog (no XDG portal answered, no zenity); using linesail's own"
+                                        .into(),
+                                );
+                                self.begin(action, None, ctx);
+                                None
+                            }
+                        }
                     }
-                    Ok(None) if since.elapsed() < GAVE_UP_WITHIN => {
-                        self.pending = None;
-                        self.backend = Backend::InApp;
-                        self.note = Some(
-                            "the desktop offered no file dialog (no XDG portal answered, no zenity); using linesail's own"
-                                .into(),
-                        );
-                        self.begin(action, None, ctx);
-                        None
-                    }
-                    Ok(None) | Err(std::sync::mpsc::TryRecvError::Disconnected) => {
+                    Err(std::sync::mpsc::TryRecvError::Disconnected) => {
                         self.pending = None;
                         None
                     }
@@ -200,5 +231,40 @@ impl Picker {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_system_dialog_is_chosen_where_the_desktop_has_one_unless_overridden() {
+        assert_eq!(Backend::choose(None, true, false), Backend::System);
+        assert_eq!(Backend::choose(None, false, true), Backend::System);
+        assert_eq!(Backend::choose(None, false, false), Backend::InApp);
+        assert_eq!(Backend::choose(Some("app"), true, true), Backend::InApp);
+        assert_eq!(
+            Backend::choose(Some("system"), false, false),
+            Backend::System
+        );
+        assert_eq!(Backend::choose(Some("other"), false, false), Backend::InApp);
+    }
+
+    #[test]
+    fn a_dialog_that_answers_nothing_at_once_is_no_dialog_and_later_a_cancel() {
+        let p = PathBuf::from("d.csv");
+        assert_eq!(
+            Answer::read(Some(p.clone()), Duration::from_millis(1)),
+            Answer::Chosen(p)
+        );
+        assert_eq!(
+            Answer::read(None, Duration::from_millis(40)),
+            Answer::NoDialog
+        );
+        assert_eq!(
+            Answer::read(None, GAVE_UP_WITHIN + Duration::from_millis(1)),
+            Answer::Cancelled
+        );
     }
 }
