@@ -178,3 +178,23 @@ fn render_with_data_draws_the_film_points_in_their_own_colour() {
     assert_eq!(green(&without), 0);
     assert!(green(&with) > 20, "{} green pixels", green(&with));
 }
+
+#[test]
+fn each_instant_shows_its_nearest_film_frame_once() {
+    let d = ground_data();
+    let out = linesail::run(&linesail::case::builtin("ground").unwrap()).unwrap();
+    // 0.104 s is nearest the 0.10 s frame, like 0.1 s itself; 0.156 s is nearest 0.16 s.
+    let scene = linesail::view::Scene::at_times(&out, &[0.1, 0.104, 0.156])
+        .unwrap()
+        .with_film(Some(&d));
+    let times: Vec<f64> = scene.film.iter().map(|f| f.t_s).collect();
+    assert_eq!(times, vec![0.10, 0.16]);
+    let at = |t: f64| d.frames.iter().find(|f| f.t_s == t).unwrap();
+    assert_eq!(scene.film[1].points.len(), at(0.16).points.len());
+    assert_eq!(scene.film[1].points[0].x, at(0.16).points[0].x_ft);
+    // Without data, or with data that has no film, nothing is drawn.
+    let plain = linesail::view::Scene::at_times(&out, &[0.1]).unwrap();
+    assert!(plain.clone().with_film(None).film.is_empty());
+    let no_film = measured::from_csv("t_s,separation_ft\n0.1,2\n", "h.csv").unwrap();
+    assert!(plain.with_film(Some(&no_film)).film.is_empty());
+}

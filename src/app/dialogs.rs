@@ -1,5 +1,6 @@
-//! Open, save and export. On native the user types a path; the web build (which has the
-//! browser's file picker and downloads instead) replaces this file's `perform`.
+//! Open, save and export: what each file action does with the path a dialog, a drop or the
+//! Recent menu gave (native). The web build, which has the browser's file picker and
+//! downloads instead, does without this file's `perform`.
 
 use crate::case::Case;
 #[cfg(not(target_arch = "wasm32"))]

@@ -1,6 +1,7 @@
-//! How the app starts a file action and takes in its result. Native: a small window where
-//! the path is typed, then [`super::dialogs::perform`]. Web: the browser's file picker,
-//! downloads, and the screenshot the PNG export is cropped from.
+//! How the app starts a file action and takes in its result. Native: the file dialog of
+//! [`super::picker`] (the system's, or the window's own browser), then
+//! [`super::dialogs::perform`]. Web: the browser's file picker, downloads, and the
+//! screenshot the PNG export is cropped from.
 
 use super::dialogs::FileAction;
 #[cfg(not(target_arch = "wasm32"))]

@@ -265,3 +265,35 @@ fn chain_plot(ui: &mut Ui, timeline: &Timeline, t_s: f64, case: &Case, height: f
             );
         });
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_data_file_s_event_times_replace_the_paper_s_bands_and_its_curves_find_their_plots() {
+        assert_eq!(bands(None), MEASURED.to_vec());
+        let histories_only =
+            crate::measured::from_csv("t_s,separation_ft\n0.1,2\n", "h.csv").unwrap();
+        assert_eq!(bands(Some(&histories_only)), MEASURED.to_vec());
+        let timed = crate::measured::from_csv(
+            "t_s,event,band_s\n0.41,canopy_stretch,0.01\n0.1,line_stretch,0.005\n",
+            "e.csv",
+        )
+        .unwrap();
+        assert_eq!(bands(Some(&timed)), vec![(0.1, 0.005), (0.41, 0.01)]);
+        // Every time-history plot but the sail plot draws its measured channel.
+        for (id, _, _) in PLOTS {
+            let want = match id {
+                "separation" => Some(Channel::Separation),
+                "speed" => Some(Channel::SeparationSpeed),
+                "riser" | "riser filtered" => Some(Channel::RiserTension),
+                _ => None,
+            };
+            assert_eq!(channel_of(id), want, "{id}");
+        }
+        assert!(Channel::ALL
+            .iter()
+            .all(|c| PLOTS.iter().any(|p| channel_of(p.0) == Some(*c))));
+    }
+}
