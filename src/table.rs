@@ -1,8 +1,6 @@
 //! Piecewise-linear tables, clamped past their ends: the Mach and Reynolds tables of the
 //! model are all of this one kind.
 
-use serde::{Deserialize, Serialize};
-
 /// How a table's abscissa is interpolated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Axis {
@@ -14,29 +12,43 @@ pub enum Axis {
 
 /// A strictly increasing list of (x, y) points, interpolated linearly and held constant past
 /// both ends. Built by [`Table::new`], which checks the order.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Table {
+    /// The points' (mapped) abscissae.
     xs: Vec<f64>,
-    ys: Vec<f64>,
-    #[serde(skip, default = "linear")]
+    /// Each segment between two points, with its width and rise taken once, so that a
+    /// lookup reads one record and forms no difference again (the same differences, so the
+    /// same bits).
+    segments: Vec<Segment>,
+    /// The first and last points.
+    first: (f64, f64),
+    last: (f64, f64),
     axis: Axis,
     /// Where to start looking for x's segment: for each of [`BUCKETS`] equal slices of the
     /// (mapped) x range, a segment at or before the one holding the slice's start. A lookup
     /// is then an index and a step or two, instead of a binary search (the chain's crossflow
-    /// table is read once per node and step). Empty: search the whole table.
-    #[serde(skip)]
-    start: Vec<u16>,
+    /// table is read once per node and step). `None`: search the whole table.
+    start: Option<[u16; BUCKETS]>,
     /// BUCKETS over the mapped x range, 1/ft or per decade.
-    #[serde(skip)]
     buckets_per_x: f64,
+}
+
+/// One segment of a table, from point i to point i + 1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Segment {
+    /// x_i and x_(i+1) (mapped).
+    x0: f64,
+    x1: f64,
+    /// x_(i+1) - x_i.
+    dx: f64,
+    /// y_i.
+    y0: f64,
+    /// y_(i+1) - y_i.
+    dy: f64,
 }
 
 /// Slices of a table's x range in its lookup index.
 pub const BUCKETS: usize = 64;
-
-fn linear() -> Axis {
-    Axis::Linear
-}
 
 /// Why a list of points is not a table.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -88,23 +100,32 @@ impl Table {
         let n = xs.len();
         let (start, buckets_per_x) = if n >= 2 && n <= usize::from(u16::MAX) {
             let per = BUCKETS as f64 / (xs[n - 1] - xs[0]);
-            let start = (0..BUCKETS)
-                .map(|b| {
-                    let edge = xs[0] + b as f64 / per;
-                    // The segment holding the slice's start, less one: a lookup that
-                    // rounds into this slice from just below its start still begins at or
-                    // before its own segment.
-                    let seg = xs.partition_point(|&xi| xi <= edge).saturating_sub(1);
-                    seg.saturating_sub(1) as u16
-                })
-                .collect();
-            (start, per)
+            let start = std::array::from_fn(|b| {
+                let edge = xs[0] + b as f64 / per;
+                // The segment holding the slice's start, less one: a lookup that rounds
+                // into this slice from just below its start still begins at or before its
+                // own segment.
+                let seg = xs.partition_point(|&xi| xi <= edge).saturating_sub(1);
+                seg.saturating_sub(1) as u16
+            });
+            (Some(start), per)
         } else {
-            (Vec::new(), 0.0)
+            (None, 0.0)
         };
+        let segments = (1..n)
+            .map(|i| Segment {
+                x0: xs[i - 1],
+                x1: xs[i],
+                dx: xs[i] - xs[i - 1],
+                y0: points[i - 1].1,
+                dy: points[i].1 - points[i - 1].1,
+            })
+            .collect();
         Ok(Self {
+            first: (xs[0], points[0].1),
+            last: (xs[n - 1], points[n - 1].1),
             xs,
-            ys: points.iter().map(|p| p.1).collect(),
+            segments,
             axis,
             start,
             buckets_per_x,
@@ -113,42 +134,42 @@ impl Table {
 
     /// The segment [lo, lo + 1] holding x, for xs[0] < x < xs[n - 1]: the last point at
     /// or left of x (what a binary search for the first point right of x, less one, gives).
-    #[inline]
+    #[inline(always)]
     fn segment(&self, x: f64) -> usize {
-        if self.start.is_empty() {
+        let Some(start) = &self.start else {
             return self.xs.partition_point(|&xi| xi <= x) - 1;
-        }
-        let b = (((x - self.xs[0]) * self.buckets_per_x) as usize).min(BUCKETS - 1);
-        let mut lo = usize::from(self.start[b]);
-        while self.xs[lo + 1] <= x {
+        };
+        // x lies inside the range, so the slice is 0..=BUCKETS before the clamp (a u32
+        // conversion: cheaper than a usize one, and exact here).
+        let b = (((x - self.first.0) * self.buckets_per_x) as u32).min(BUCKETS as u32 - 1);
+        let mut lo = usize::from(start[b as usize]);
+        while self.segments[lo].x1 <= x {
             lo += 1;
         }
         lo
     }
 
     /// The value at `x`, linear between points, constant past the ends.
-    #[inline]
+    #[inline(always)]
     pub fn eval(&self, x: f64) -> f64 {
         let x = match self.axis {
             Axis::Linear => x,
             Axis::Log10 => x.max(f64::MIN_POSITIVE).log10(),
         };
-        let n = self.xs.len();
-        if x <= self.xs[0] {
-            return self.ys[0];
+        if x <= self.first.0 {
+            return self.first.1;
         }
-        if x >= self.xs[n - 1] {
-            return self.ys[n - 1];
+        if x >= self.last.0 {
+            return self.last.1;
         }
-        let lo = self.segment(x);
-        let hi = lo + 1;
-        let f = (x - self.xs[lo]) / (self.xs[hi] - self.xs[lo]);
-        self.ys[lo] + f * (self.ys[hi] - self.ys[lo])
+        let seg = &self.segments[self.segment(x)];
+        let f = (x - seg.x0) / seg.dx;
+        seg.y0 + f * seg.dy
     }
 
     /// The value at the first point (the table's left end).
     pub fn first_y(&self) -> f64 {
-        self.ys[0]
+        self.first.1
     }
 }
 
@@ -194,7 +215,7 @@ mod tests {
         }
         // A table read back without its index still searches.
         let mut bare = t.clone();
-        bare.start.clear();
+        bare.start = None;
         assert_eq!(bare.eval(1.7), t.eval(1.7));
     }
 

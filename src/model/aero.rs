@@ -75,6 +75,21 @@ impl Crossflow {
         c
     }
 
+    /// [`Crossflow::coefficient`] from the squared full speed (ft^2/s^2) and the speed of
+    /// sound (ft/s): the full Mach number is only formed when the table is read at it.
+    #[inline(always)]
+    pub fn coefficient_of_speed2(&self, m_n: f64, speed2: f64, a_ft_s: f64, re_n: f64) -> f64 {
+        let m_read = match self.read_at {
+            CrossflowMach::Normal => m_n,
+            CrossflowMach::Freestream => speed2.sqrt() / a_ft_s,
+        };
+        let mut c = self.mach_table.eval(m_read) * self.scale;
+        if let Some(re) = &self.reynolds {
+            c *= self.reynolds_factor(re, m_n, re_n);
+        }
+        c
+    }
+
     fn reynolds_factor(&self, table: &Table, m_n: f64, re_n: f64) -> f64 {
         let raw = table.eval(re_n) / self.reference_cd;
         let (lo, hi) = REYNOLDS_BLEND_MACH;

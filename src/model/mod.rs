@@ -53,6 +53,48 @@ pub struct ClassConstants {
     pub skin_friction: bool,
 }
 
+/// The factors of a class's strip force (Eq. 8-14) that do not change along the chain:
+/// the products [`Model::strip_force`] forms first, taken once per step in the same order,
+/// so a step's loop gives the same bits as a strip-by-strip call.
+#[derive(Debug, Clone, Copy)]
+pub struct StripConstants {
+    /// rho / 2, slug/ft^3.
+    pub half_rho: f64,
+    /// N K_T K_LG rho / 2 (lines) or rho / 2 (canopy), slug/ft^3.
+    pub normal_per_area: f64,
+    /// Strip width w, ft.
+    pub width_ft: f64,
+    /// A whole strip (s0 out of the bag).
+    pub whole: StripPart,
+    /// Number of strips N (1 for the canopy).
+    pub count: f64,
+    /// Crossflow normal force on.
+    pub normal_force: bool,
+    /// Skin friction on.
+    pub skin_friction: bool,
+}
+
+/// The exposed part of one strip.
+#[derive(Debug, Clone, Copy)]
+pub struct StripPart {
+    /// Exposed area w l, ft^2.
+    pub area_ft2: f64,
+    /// N K_T K_LG (rho/2) w l, slug/ft (rho/2 w l for the canopy).
+    pub normal_factor: f64,
+}
+
+impl StripConstants {
+    /// The part of a strip with `exposed_ft` of its length out of the bag.
+    #[inline]
+    pub fn part(&self, exposed_ft: f64) -> StripPart {
+        let area = self.width_ft * exposed_ft;
+        StripPart {
+            area_ft2: area,
+            normal_factor: self.normal_per_area * area,
+        }
+    }
+}
+
 /// The derived constants of one case. Built by [`Model::new`]; read-only during a run.
 #[derive(Debug, Clone)]
 pub struct Model {
@@ -483,16 +525,50 @@ impl Model {
         t: DVec2,
         exposed_ft: f64,
     ) -> DVec2 {
+        let strip = self.strip_constants(class);
+        self.strip_force_of(&strip, strip.part(exposed_ft), v, t)
+    }
+
+    /// The factors of [`Model::strip_force`] that are the same for every whole strip of
+    /// `class`, for a step's loop over the chain.
+    #[inline]
+    pub fn strip_constants(&self, class: &ClassConstants) -> StripConstants {
+        let half_rho = 0.5 * self.air.rho_slug_ft3;
+        let normal_per_area = class.normal_multiplier * half_rho;
+        let area = class.width_ft * class.elastic.s0_ft;
+        StripConstants {
+            half_rho,
+            normal_per_area,
+            width_ft: class.width_ft,
+            whole: StripPart {
+                area_ft2: area,
+                normal_factor: normal_per_area * area,
+            },
+            count: class.count,
+            normal_force: class.normal_force,
+            skin_friction: class.skin_friction,
+        }
+    }
+
+    /// [`Model::strip_force`] from a class's [`StripConstants`] and the exposed part's
+    /// [`StripPart`].
+    #[inline(always)]
+    pub fn strip_force_of(
+        &self,
+        strip: &StripConstants,
+        part: StripPart,
+        v: DVec2,
+        t: DVec2,
+    ) -> DVec2 {
         let speed2 = v.length_squared();
         if speed2 == 0.0 {
             return DVec2::ZERO;
         }
         let air = &self.air;
-        let area = class.width_ft * exposed_ft;
-        let half_rho = 0.5 * air.rho_slug_ft3;
+        let half_rho = strip.half_rho;
         let vt = v.dot(t);
         let mut f = DVec2::ZERO;
-        if class.normal_force {
+        if strip.normal_force {
             let vn = v - vt * t;
             let vn_mag = vn.length();
             let re_n = if self.crossflow.uses_reynolds() {
@@ -500,13 +576,13 @@ impl Model {
             } else {
                 0.0
             };
-            let cn =
-                self.crossflow
-                    .coefficient(vn_mag / air.a_ft_s, speed2.sqrt() / air.a_ft_s, re_n);
-            f -= class.normal_multiplier * half_rho * area * cn * vn_mag * vn;
+            let cn = self
+                .crossflow
+                .coefficient_of_speed2(vn_mag / air.a_ft_s, speed2, air.a_ft_s, re_n);
+            f -= part.normal_factor * cn * vn_mag * vn;
         }
-        if class.skin_friction {
-            f -= half_rho * vt * vt.abs() * class.count * 2.0 * area * self.c_a * t;
+        if strip.skin_friction {
+            f -= half_rho * vt * vt.abs() * strip.count * 2.0 * part.area_ft2 * self.c_a * t;
         }
         f
     }

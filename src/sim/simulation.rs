@@ -4,7 +4,8 @@
 use super::state::State;
 use crate::case::{Case, Integrator, NodeLoad, Payout};
 use crate::error::{Body, CaseError, SimError};
-use crate::model::{aero, bending, Model, SHORT_SEGMENT_FT};
+use crate::model::tension::Elastic;
+use crate::model::{aero, bending, ClassConstants, Model, StripConstants, SHORT_SEGMENT_FT};
 use glam::DVec2;
 
 mod implicit;
@@ -34,6 +35,9 @@ pub struct Simulation {
     len: Vec<f64>,
     sdot: Vec<f64>,
     tension: Vec<f64>,
+    /// Tension times direction of segments 0..=k, lb: the pull of segment i on node i, and
+    /// its opposite on node i + 1.
+    pull: Vec<DVec2>,
     /// Accelerations of nodes 0..=k, ft/s^2.
     acc: Vec<DVec2>,
     /// Largest squared speed of any body relative to the forebody so far, ft^2/s^2.
@@ -57,6 +61,7 @@ impl Simulation {
             len: vec![0.0; n],
             sdot: vec![0.0; n],
             tension: vec![0.0; n],
+            pull: vec![DVec2::ZERO; n],
             acc: vec![DVec2::ZERO; n],
             max_rel_speed2: 0.0,
         }
@@ -166,73 +171,102 @@ impl Simulation {
     }
 
     /// Direction, length, rate and tension of segments 0..=k; segment k runs to the bag.
+    /// The loops run over each class's range, so that no segment looks up its class.
     fn segments(&mut self, k: usize) {
         let st = &self.state;
-        for i in 0..=k {
-            let (p_next, v_next) = if i < k {
-                (st.pos[i + 1], st.vel[i + 1])
-            } else {
-                (st.bag_pos, st.bag_vel)
-            };
-            let d = p_next - st.pos[i];
-            let s = d.length();
-            let t = if s > SHORT_SEGMENT_FT {
-                d / s
-            } else if i == 0 {
-                self.model.deploy_dir
-            } else {
-                self.dir[i - 1]
-            };
-            let sdot = (v_next - st.vel[i]).dot(t);
-            self.dir[i] = t;
-            self.len[i] = s;
-            self.sdot[i] = sdot;
-            self.tension[i] = self.model.constants(i).elastic.tension(s, sdot);
+        let model = &self.model;
+        let (pos, vel) = (&st.pos[..=k], &st.vel[..=k]);
+        let dir = &mut self.dir[..=k];
+        let len = &mut self.len[..=k];
+        let sdot = &mut self.sdot[..=k];
+        let tension = &mut self.tension[..=k];
+        let pull = &mut self.pull[..=k];
+        let mut put = |i: usize, (t, s, rate, tn): (DVec2, f64, f64, f64)| {
+            dir[i] = t;
+            len[i] = s;
+            sdot[i] = rate;
+            tension[i] = tn;
+            pull[i] = tn * t;
+            t
+        };
+        // A segment too short to have a direction takes the one before it (the first, the
+        // deployment direction).
+        let mut prev = model.deploy_dir;
+        let split = model.n_lines.min(k);
+        for (range, el) in [
+            (0..split, &model.line.elastic),
+            (split..k, &model.canopy.elastic),
+        ] {
+            for i in range {
+                prev = put(
+                    i,
+                    segment(pos[i], vel[i], pos[i + 1], vel[i + 1], prev, el),
+                );
+            }
         }
-    }
-
-    /// Aerodynamic force on a strip of segment `seg`'s class moving at `v` along unit
-    /// direction `t` (Eq. 8-14), lb. The paying-out segment (seg = k) exposes only the part
-    /// that is out of the bag.
-    #[inline]
-    fn strip_aero(&self, seg: usize, k: usize, v: DVec2, t: DVec2) -> DVec2 {
-        let class = self.model.constants(seg);
-        let s0 = class.elastic.s0_ft;
-        let exposed = if seg == k { self.len[k].min(s0) } else { s0 };
-        self.model.strip_force(class, v, t, exposed)
+        let el = &model.constants(k).elastic;
+        put(k, segment(pos[k], vel[k], st.bag_pos, st.bag_vel, prev, el));
     }
 
     /// Adds the chain's aerodynamic load on nodes 1..=k to the forces in `self.acc`, lumped
-    /// by the case's scheme (MODEL.md section 3). Segment 0 carries none.
+    /// by the case's scheme (MODEL.md section 3). Segment 0 carries none. Segment i's strip
+    /// is whole for i < k; the paying-out segment (i = k) exposes only the part that is out
+    /// of the bag.
     fn add_chain_aero(&mut self, k: usize) {
-        match self.model.node_load {
+        if k == 0 {
+            return;
+        }
+        let model = &self.model;
+        let vel = &self.state.vel[..=k];
+        let dir = &self.dir[..=k];
+        let acc = &mut self.acc[..=k];
+        let line = model.strip_constants(&model.line);
+        let canopy = model.strip_constants(&model.canopy);
+        let split = model.n_lines.clamp(1, k);
+        let ranges = [(1..split, &line), (split..k, &canopy)];
+        let last: (&ClassConstants, StripConstants) = if k < model.n_lines {
+            (&model.line, line)
+        } else {
+            (&model.canopy, canopy)
+        };
+        let last_part = last.1.part(self.len[k].min(last.0.elastic.s0_ft));
+        match model.node_load {
             NodeLoad::Paper => {
-                for i in 1..=k {
-                    let f = self.strip_aero(i, k, self.state.vel[i], self.dir[i]);
-                    self.acc[i] += f;
+                for (range, strip) in ranges {
+                    for i in range {
+                        acc[i] += model.strip_force_of(strip, strip.whole, vel[i], dir[i]);
+                    }
                 }
+                acc[k] += model.strip_force_of(&last.1, last_part, vel[k], dir[k]);
             }
             NodeLoad::Centred => {
-                for i in 1..=k {
-                    let sum = self.dir[i - 1] + self.dir[i];
+                let centred = |i: usize| {
+                    let sum = dir[i - 1] + dir[i];
                     let len = sum.length();
-                    let t = if len < 1e-9 { self.dir[i] } else { sum / len };
-                    let f = self.strip_aero(i, k, self.state.vel[i], t);
-                    self.acc[i] += f;
+                    if len < 1e-9 {
+                        dir[i]
+                    } else {
+                        sum / len
+                    }
+                };
+                for (range, strip) in ranges {
+                    for i in range {
+                        acc[i] += model.strip_force_of(strip, strip.whole, vel[i], centred(i));
+                    }
                 }
+                acc[k] += model.strip_force_of(&last.1, last_part, vel[k], centred(k));
             }
             NodeLoad::Segment => {
-                for j in 1..k {
-                    let v = 0.5 * (self.state.vel[j] + self.state.vel[j + 1]);
-                    let half = 0.5 * self.strip_aero(j, k, v, self.dir[j]);
-                    self.acc[j] += half;
-                    self.acc[j + 1] += half;
+                for (range, strip) in ranges {
+                    for j in range {
+                        let v = 0.5 * (vel[j] + vel[j + 1]);
+                        let half = 0.5 * model.strip_force_of(strip, strip.whole, v, dir[j]);
+                        acc[j] += half;
+                        acc[j + 1] += half;
+                    }
                 }
-                if k >= 1 {
-                    // The paying-out segment: its whole load on node k (the bag has its own).
-                    let f = self.strip_aero(k, k, self.state.vel[k], self.dir[k]);
-                    self.acc[k] += f;
-                }
+                // The paying-out segment: its whole load on node k (the bag has its own).
+                acc[k] += model.strip_force_of(&last.1, last_part, vel[k], dir[k]);
             }
         }
     }
@@ -295,10 +329,11 @@ impl Simulation {
 
         // Forces first, in `self.acc`: the forebody's riser tension and drag, each node's
         // two tensions, the chain's aerodynamics, bending and hourglass damping.
-        self.acc[0] = self.tension[0] * self.dir[0]
-            + aero::drag(rho, self.state.vel[0], model.forebody_cds_ft2);
+        let pull = &self.pull[..=k];
+        let acc = &mut self.acc[..=k];
+        acc[0] = pull[0] + aero::drag(rho, self.state.vel[0], model.forebody_cds_ft2);
         for i in 1..=k {
-            self.acc[i] = self.tension[i] * self.dir[i] - self.tension[i - 1] * self.dir[i - 1];
+            acc[i] = pull[i] - pull[i - 1];
         }
         if model.chain_aero {
             self.add_chain_aero(k);
@@ -313,7 +348,7 @@ impl Simulation {
 
         // Bag: tension of the paying-out segment, pilot drag, gravity.
         let st = &self.state;
-        let mut fb = -self.tension[k] * self.dir[k];
+        let mut fb = -self.pull[k];
         if model.pilot_cds.is_some() {
             let mach = st.bag_vel.length() / model.air.a_ft_s;
             fb += aero::drag(rho, st.bag_vel, model.pilot_cds_ft2(mach));
@@ -326,8 +361,10 @@ impl Simulation {
             fb -= ff;
         }
 
+        let masses = &st.node_mass_slug[..=k];
+        let acc = &mut self.acc[..=k];
         for i in 1..=k {
-            self.acc[i] = self.acc[i] / st.node_mass_slug[i] + g;
+            acc[i] = acc[i] / masses[i] + g;
         }
         self.acc[0] = if model.forebody_fixed {
             DVec2::ZERO
@@ -364,17 +401,19 @@ impl Simulation {
         let first = usize::from(self.model.forebody_fixed);
         match self.model.integrator {
             Integrator::Euler => {
+                let (pos, vel, acc) = (&mut st.pos[..=k], &mut st.vel[..=k], &self.acc[..=k]);
                 for i in first..=k {
-                    st.pos[i] += dt * st.vel[i];
-                    st.vel[i] += dt * self.acc[i];
+                    pos[i] += dt * vel[i];
+                    vel[i] += dt * acc[i];
                 }
                 st.bag_pos += dt * st.bag_vel;
                 st.bag_vel += dt * bag_acc;
             }
             Integrator::Symplectic | Integrator::ImplicitTension => {
+                let (pos, vel, acc) = (&mut st.pos[..=k], &mut st.vel[..=k], &self.acc[..=k]);
                 for i in first..=k {
-                    st.vel[i] += dt * self.acc[i];
-                    st.pos[i] += dt * st.vel[i];
+                    vel[i] += dt * acc[i];
+                    pos[i] += dt * vel[i];
                 }
                 st.bag_vel += dt * bag_acc;
                 st.bag_pos += dt * st.bag_vel;
@@ -559,6 +598,24 @@ impl Simulation {
         self.max_rel_speed2 = self.max_rel_speed2.max(fastest);
         Ok(())
     }
+}
+
+/// Segment from body 0 (at `p0`, moving at `v0`) to body 1: unit direction (`prev` when
+/// it is too short to have one), length (ft), lengthening rate (ft/s) and tension (lb).
+#[inline(always)]
+fn segment(
+    p0: DVec2,
+    v0: DVec2,
+    p1: DVec2,
+    v1: DVec2,
+    prev: DVec2,
+    el: &Elastic,
+) -> (DVec2, f64, f64, f64) {
+    let d = p1 - p0;
+    let s = d.length();
+    let t = if s > SHORT_SEGMENT_FT { d / s } else { prev };
+    let sdot = (v1 - v0).dot(t);
+    (t, s, sdot, el.tension(s, sdot))
 }
 
 #[cfg(test)]
