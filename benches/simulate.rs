@@ -64,5 +64,46 @@ fn one_step(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, full_runs, one_step);
+fn fine_and_batch(c: &mut Criterion) {
+    let mut g = c.benchmark_group("scale");
+    g.sample_size(10);
+    // F-111 at 8x nodes (240 + 160): 8x the nodes, 8x the steps.
+    let fine = case::with_overrides(
+        &case::builtin("f111").unwrap(),
+        [("lines.nodes", "240"), ("canopy.nodes", "160")],
+    )
+    .unwrap();
+    g.bench_function("f111_8x_nodes", |b| {
+        b.iter(|| run(black_box(&fine)).unwrap())
+    });
+    // 64 F-111 variants (angle of attack 5..40 deg by Mach 1.0..1.42), one run each, on
+    // every core the machine has (rayon).
+    let base = case::builtin("f111").unwrap();
+    let variants: Vec<_> = (0..64)
+        .map(|i| {
+            let aoa = format!("{}", 5.0 + 5.0 * f64::from(i % 8));
+            let mach = format!("{}", 1.0 + 0.06 * f64::from(i / 8));
+            case::with_overrides(
+                &base,
+                [
+                    ("flight.aoa_deg", aoa.as_str()),
+                    ("flight.mach", mach.as_str()),
+                ],
+            )
+            .unwrap()
+        })
+        .collect();
+    g.bench_function("f111_batch_of_64", |b| {
+        b.iter(|| {
+            use rayon::prelude::*;
+            variants
+                .par_iter()
+                .map(|c| run(black_box(c)).unwrap().summary.canopy_stretch_s)
+                .collect::<Vec<_>>()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, full_runs, one_step, fine_and_batch);
 criterion_main!(benches);

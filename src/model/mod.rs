@@ -95,6 +95,27 @@ impl StripConstants {
     }
 }
 
+/// Scratch of [`Model::strip_forces`], one entry per strip: the along-strip speed (ft/s),
+/// the crossflow velocity and its magnitude (ft/s), and C_N.
+#[derive(Debug, Clone, Default)]
+pub struct StripWork {
+    vt: Vec<f64>,
+    vn: Vec<DVec2>,
+    vn_mag: Vec<f64>,
+    cn: Vec<f64>,
+}
+
+impl StripWork {
+    fn resize(&mut self, n: usize) {
+        if self.vt.len() < n {
+            self.vt.resize(n, 0.0);
+            self.vn.resize(n, DVec2::ZERO);
+            self.vn_mag.resize(n, 0.0);
+            self.cn.resize(n, 0.0);
+        }
+    }
+}
+
 /// The derived constants of one case. Built by [`Model::new`]; read-only during a run.
 #[derive(Debug, Clone)]
 pub struct Model {
@@ -576,15 +597,81 @@ impl Model {
             } else {
                 0.0
             };
-            let cn = self
-                .crossflow
-                .coefficient_of_speed2(vn_mag / air.a_ft_s, speed2, air.a_ft_s, re_n);
+            let cn =
+                self.crossflow
+                    .coefficient_of_speed2(vn_mag / air.a_ft_s, speed2, air.a_ft_s, re_n);
             f -= part.normal_factor * cn * vn_mag * vn;
         }
         if strip.skin_friction {
             f -= half_rho * vt * vt.abs() * strip.count * 2.0 * part.area_ft2 * self.c_a * t;
         }
         f
+    }
+
+    /// [`Model::strip_force_of`] of a run of strips of one class and part: `out[i]` the
+    /// force on a strip moving at `v[i]` along `t[i]`. The same operations in the same order
+    /// as strip by strip, taken in passes so that all but the table lookups run several
+    /// strips at once.
+    #[inline(always)]
+    pub fn strip_forces(
+        &self,
+        strip: &StripConstants,
+        part: StripPart,
+        v: &[DVec2],
+        t: &[DVec2],
+        work: &mut StripWork,
+        out: &mut [DVec2],
+    ) {
+        let n = v.len();
+        let (t, out) = (&t[..n], &mut out[..n]);
+        if !strip.normal_force && !strip.skin_friction {
+            out.fill(DVec2::ZERO);
+            return;
+        }
+        work.resize(n);
+        let StripWork { vt, vn, vn_mag, cn } = work;
+        let (vt, vn, vn_mag, cn) = (&mut vt[..n], &mut vn[..n], &mut vn_mag[..n], &mut cn[..n]);
+        let air = &self.air;
+        for i in 0..n {
+            let along = v[i].dot(t[i]);
+            let normal = v[i] - along * t[i];
+            vt[i] = along;
+            vn[i] = normal;
+            vn_mag[i] = normal.length();
+        }
+        if strip.normal_force {
+            let reynolds = self.crossflow.uses_reynolds();
+            for i in 0..n {
+                let re_n = if reynolds {
+                    air.rho_slug_ft3 * vn_mag[i] * self.bag_diameter_ft / air.mu_slug_ft_s
+                } else {
+                    0.0
+                };
+                cn[i] = self.crossflow.coefficient_of_speed2(
+                    vn_mag[i] / air.a_ft_s,
+                    v[i].length_squared(),
+                    air.a_ft_s,
+                    re_n,
+                );
+            }
+        }
+        let half_rho = strip.half_rho;
+        let skin = half_rho;
+        for i in 0..n {
+            let mut f = DVec2::ZERO;
+            if strip.normal_force {
+                f -= part.normal_factor * cn[i] * vn_mag[i] * vn[i];
+            }
+            if strip.skin_friction {
+                let vt = vt[i];
+                f -= skin * vt * vt.abs() * strip.count * 2.0 * part.area_ft2 * self.c_a * t[i];
+            }
+            out[i] = if v[i].length_squared() == 0.0 {
+                DVec2::ZERO
+            } else {
+                f
+            };
+        }
     }
 
     /// Unstretched line segment length s0_L, ft.

@@ -5,7 +5,7 @@ use super::state::State;
 use crate::case::{Case, Integrator, NodeLoad, Payout};
 use crate::error::{Body, CaseError, SimError};
 use crate::model::tension::Elastic;
-use crate::model::{aero, bending, ClassConstants, Model, StripConstants, SHORT_SEGMENT_FT};
+use crate::model::{aero, bending, Model, StripWork, SHORT_SEGMENT_FT};
 use glam::DVec2;
 
 mod implicit;
@@ -40,6 +40,13 @@ pub struct Simulation {
     pull: Vec<DVec2>,
     /// Accelerations of nodes 0..=k, ft/s^2.
     acc: Vec<DVec2>,
+    /// The chain's aerodynamic strips 1..=k of the last step: the velocity and direction
+    /// each is taken at (ft/s, unit; by the node-load scheme), its force (lb), and the
+    /// strip pass's scratch.
+    strip_v: Vec<DVec2>,
+    strip_t: Vec<DVec2>,
+    strip_f: Vec<DVec2>,
+    strip_work: StripWork,
     /// Largest squared speed of any body relative to the forebody so far, ft^2/s^2.
     max_rel_speed2: f64,
 }
@@ -63,6 +70,10 @@ impl Simulation {
             tension: vec![0.0; n],
             pull: vec![DVec2::ZERO; n],
             acc: vec![DVec2::ZERO; n],
+            strip_v: vec![DVec2::ZERO; n],
+            strip_t: vec![DVec2::ZERO; n],
+            strip_f: vec![DVec2::ZERO; n],
+            strip_work: StripWork::default(),
             max_rel_speed2: 0.0,
         }
     }
@@ -128,6 +139,24 @@ impl Simulation {
     }
 
     fn advance(&mut self, run_on: bool) -> Result<Option<Deployment>, SimError> {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, checked just above.
+            return unsafe { self.advance_avx2(run_on) };
+        }
+        self.advance_body(run_on)
+    }
+
+    /// [`Simulation::advance`] compiled for AVX2: the same operations in the same order
+    /// (no contraction into fused multiply-adds), so the same bits, in wider registers.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn advance_avx2(&mut self, run_on: bool) -> Result<Option<Deployment>, SimError> {
+        self.advance_body(run_on)
+    }
+
+    #[inline(always)]
+    fn advance_body(&mut self, run_on: bool) -> Result<Option<Deployment>, SimError> {
         let continuous = self.model.payout == Payout::Continuous;
         if run_on && continuous {
             self.vent_joins_bag();
@@ -172,6 +201,7 @@ impl Simulation {
 
     /// Direction, length, rate and tension of segments 0..=k; segment k runs to the bag.
     /// The loops run over each class's range, so that no segment looks up its class.
+    #[inline(always)]
     fn segments(&mut self, k: usize) {
         let st = &self.state;
         let model = &self.model;
@@ -181,6 +211,37 @@ impl Simulation {
         let sdot = &mut self.sdot[..=k];
         let tension = &mut self.tension[..=k];
         let pull = &mut self.pull[..=k];
+        let split = model.n_lines.min(k);
+        let ranges = [
+            (0..split, &model.line.elastic),
+            (split..k, &model.canopy.elastic),
+        ];
+        // Segments 0..k first as if each had a direction: no segment waits on the one
+        // before it, so the loop runs several segments at once.
+        let mut short = false;
+        for (range, el) in ranges.clone() {
+            for i in range {
+                let d = pos[i + 1] - pos[i];
+                let s = d.length();
+                short |= !(s > SHORT_SEGMENT_FT);
+                let t = d / s;
+                let rate = (vel[i + 1] - vel[i]).dot(t);
+                let tn = el.tension(s, rate);
+                dir[i] = t;
+                len[i] = s;
+                sdot[i] = rate;
+                tension[i] = tn;
+                pull[i] = tn * t;
+            }
+        }
+        // A segment too short to have a direction takes the one before it (the first, the
+        // deployment direction). Rare inside the chain (the segment to the bag is the
+        // short one after a release), so the pass above is redone in order when it happens.
+        let mut prev = if !short && k > 0 {
+            dir[k - 1]
+        } else {
+            model.deploy_dir
+        };
         let mut put = |i: usize, (t, s, rate, tn): (DVec2, f64, f64, f64)| {
             dir[i] = t;
             len[i] = s;
@@ -189,19 +250,11 @@ impl Simulation {
             pull[i] = tn * t;
             t
         };
-        // A segment too short to have a direction takes the one before it (the first, the
-        // deployment direction).
-        let mut prev = model.deploy_dir;
-        let split = model.n_lines.min(k);
-        for (range, el) in [
-            (0..split, &model.line.elastic),
-            (split..k, &model.canopy.elastic),
-        ] {
-            for i in range {
-                prev = put(
-                    i,
-                    segment(pos[i], vel[i], pos[i + 1], vel[i + 1], prev, el),
-                );
+        if short {
+            for (range, el) in ranges {
+                for i in range {
+                    prev = put(i, segment(pos[i], vel[i], pos[i + 1], vel[i + 1], prev, el));
+                }
             }
         }
         let el = &model.constants(k).elastic;
@@ -212,6 +265,7 @@ impl Simulation {
     /// by the case's scheme (MODEL.md section 3). Segment 0 carries none. Segment i's strip
     /// is whole for i < k; the paying-out segment (i = k) exposes only the part that is out
     /// of the bag.
+    #[inline(always)]
     fn add_chain_aero(&mut self, k: usize) {
         if k == 0 {
             return;
@@ -219,54 +273,71 @@ impl Simulation {
         let model = &self.model;
         let vel = &self.state.vel[..=k];
         let dir = &self.dir[..=k];
-        let acc = &mut self.acc[..=k];
+        // Each strip's velocity and direction, indexed by node (1..=k).
+        let (sv, st) = (&mut self.strip_v[..=k], &mut self.strip_t[..=k]);
+        match model.node_load {
+            NodeLoad::Paper => {
+                sv[1..].copy_from_slice(&vel[1..]);
+                st[1..].copy_from_slice(&dir[1..]);
+            }
+            NodeLoad::Centred => {
+                sv[1..].copy_from_slice(&vel[1..]);
+                for i in 1..=k {
+                    let sum = dir[i - 1] + dir[i];
+                    let len = sum.length();
+                    st[i] = if len < 1e-9 { dir[i] } else { sum / len };
+                }
+            }
+            NodeLoad::Segment => {
+                // Segment j's strip at its mean velocity, the paying-out one (j = k) at
+                // node k's.
+                for j in 1..k {
+                    sv[j] = 0.5 * (vel[j] + vel[j + 1]);
+                }
+                sv[k] = vel[k];
+                st[1..].copy_from_slice(&dir[1..]);
+            }
+        }
+        // Segment i's strip is whole for i < k; segment k pays out.
         let line = model.strip_constants(&model.line);
         let canopy = model.strip_constants(&model.canopy);
         let split = model.n_lines.clamp(1, k);
-        let ranges = [(1..split, &line), (split..k, &canopy)];
-        let last: (&ClassConstants, StripConstants) = if k < model.n_lines {
+        let (last_class, last) = if k < model.n_lines {
             (&model.line, line)
         } else {
             (&model.canopy, canopy)
         };
-        let last_part = last.1.part(self.len[k].min(last.0.elastic.s0_ft));
+        let last_part = last.part(self.len[k].min(last_class.elastic.s0_ft));
+        let f = &mut self.strip_f[..=k];
+        for (range, strip, part) in [
+            (1..split, &line, line.whole),
+            (split..k, &canopy, canopy.whole),
+            (k..k + 1, &last, last_part),
+        ] {
+            model.strip_forces(
+                strip,
+                part,
+                &sv[range.clone()],
+                &st[range.clone()],
+                &mut self.strip_work,
+                &mut f[range],
+            );
+        }
+        let acc = &mut self.acc[..=k];
         match model.node_load {
-            NodeLoad::Paper => {
-                for (range, strip) in ranges {
-                    for i in range {
-                        acc[i] += model.strip_force_of(strip, strip.whole, vel[i], dir[i]);
-                    }
+            NodeLoad::Paper | NodeLoad::Centred => {
+                for i in 1..=k {
+                    acc[i] += f[i];
                 }
-                acc[k] += model.strip_force_of(&last.1, last_part, vel[k], dir[k]);
-            }
-            NodeLoad::Centred => {
-                let centred = |i: usize| {
-                    let sum = dir[i - 1] + dir[i];
-                    let len = sum.length();
-                    if len < 1e-9 {
-                        dir[i]
-                    } else {
-                        sum / len
-                    }
-                };
-                for (range, strip) in ranges {
-                    for i in range {
-                        acc[i] += model.strip_force_of(strip, strip.whole, vel[i], centred(i));
-                    }
-                }
-                acc[k] += model.strip_force_of(&last.1, last_part, vel[k], centred(k));
             }
             NodeLoad::Segment => {
-                for (range, strip) in ranges {
-                    for j in range {
-                        let v = 0.5 * (vel[j] + vel[j + 1]);
-                        let half = 0.5 * model.strip_force_of(strip, strip.whole, v, dir[j]);
-                        acc[j] += half;
-                        acc[j + 1] += half;
-                    }
+                for j in 1..k {
+                    let half = 0.5 * f[j];
+                    acc[j] += half;
+                    acc[j + 1] += half;
                 }
                 // The paying-out segment: its whole load on node k (the bag has its own).
-                acc[k] += model.strip_force_of(&last.1, last_part, vel[k], dir[k]);
+                acc[k] += f[k];
             }
         }
     }
@@ -322,6 +393,7 @@ impl Simulation {
     }
 
     /// Accelerations of nodes 0..=k into `self.acc`; returns the bag's.
+    #[inline(always)]
     fn accelerations(&mut self, k: usize, paying_out: bool) -> DVec2 {
         let model = &self.model;
         let g = model.gravity;
@@ -394,6 +466,7 @@ impl Simulation {
             && (st.bag_pos - st.pos[0]).dot(self.model.deploy_dir) < self.model.extraction_stroke_ft
     }
 
+    #[inline(always)]
     fn integrate(&mut self, k: usize, bag_acc: DVec2) {
         let dt = self.model.dt_s;
         let stroke = self.in_stroke();
@@ -546,6 +619,7 @@ impl Simulation {
     }
 
     /// The state is finite and no body outruns the runaway bound relative to the forebody.
+    #[inline(always)]
     fn check_state(&mut self) -> Result<(), SimError> {
         let st = &self.state;
         let model = &self.model;
@@ -573,6 +647,22 @@ impl Simulation {
         let mut fastest = (st.bag_vel - v0).length_squared();
         if !fastest.is_finite() {
             return bad(Body::Bag);
+        }
+        // Every body at once first: (x - x) is 0 for a finite x and NaN otherwise, so the
+        // probe is 0 exactly when all four coordinates are finite. Only a run that fails
+        // it goes through the bodies one by one, to name the first bad one.
+        let (pos, vel) = (&st.pos[..=st.deployed], &st.vel[..=st.deployed]);
+        let mut all_ok = true;
+        let mut fast = fastest;
+        for (p, v) in pos.iter().zip(vel) {
+            let probe = (p.x - p.x) + (p.y - p.y) + (v.x - v.x) + (v.y - v.y);
+            let rel2 = (*v - v0).length_squared();
+            all_ok &= probe == 0.0 && rel2 <= bound2;
+            fast = if rel2 > fast { rel2 } else { fast };
+        }
+        if all_ok && fast <= bound2 {
+            self.max_rel_speed2 = self.max_rel_speed2.max(fast);
+            return Ok(());
         }
         for j in 0..=st.deployed {
             let body = if j == 0 {
