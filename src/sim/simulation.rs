@@ -223,7 +223,7 @@ impl Simulation {
             for i in range {
                 let d = pos[i + 1] - pos[i];
                 let s = d.length();
-                short |= !(s > SHORT_SEGMENT_FT);
+                short |= s <= SHORT_SEGMENT_FT || s.is_nan();
                 let t = d / s;
                 let rate = (vel[i + 1] - vel[i]).dot(t);
                 let tn = el.tension(s, rate);
@@ -648,16 +648,18 @@ impl Simulation {
         if !fastest.is_finite() {
             return bad(Body::Bag);
         }
-        // Every body at once first: (x - x) is 0 for a finite x and NaN otherwise, so the
-        // probe is 0 exactly when all four coordinates are finite. Only a run that fails
-        // it goes through the bodies one by one, to name the first bad one.
+        // Every body at once first, without a branch per body. Only a state that fails
+        // goes through the bodies one by one, to name the first bad one.
         let (pos, vel) = (&st.pos[..=st.deployed], &st.vel[..=st.deployed]);
         let mut all_ok = true;
         let mut fast = fastest;
         for (p, v) in pos.iter().zip(vel) {
-            let probe = (p.x - p.x) + (p.y - p.y) + (v.x - v.x) + (v.y - v.y);
             let rel2 = (*v - v0).length_squared();
-            all_ok &= probe == 0.0 && rel2 <= bound2;
+            all_ok &= p.x.is_finite()
+                & p.y.is_finite()
+                & v.x.is_finite()
+                & v.y.is_finite()
+                & (rel2 <= bound2);
             fast = if rel2 > fast { rel2 } else { fast };
         }
         if all_ok && fast <= bound2 {
