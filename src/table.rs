@@ -33,6 +33,44 @@ pub struct Table {
     buckets_per_x: f64,
 }
 
+/// A table's value at one place, found but not yet formed: y0 past either end (`held`),
+/// else y0 + (x - x0) / dx * dy along the segment that holds x.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lerp {
+    /// The (mapped) abscissa.
+    pub x: f64,
+    /// The segment's start (0 when held).
+    pub x0: f64,
+    /// The segment's width (1 when held).
+    pub dx: f64,
+    /// The segment's start value, or the end value when held.
+    pub y0: f64,
+    /// The segment's rise (0 when held).
+    pub dy: f64,
+    /// Past an end of the table: the value is y0.
+    pub held: bool,
+}
+
+impl Lerp {
+    /// The table's value.
+    #[inline(always)]
+    pub fn value(&self) -> f64 {
+        lerp(self.x, self.x0, self.dx, self.y0, self.dy, self.held)
+    }
+}
+
+/// [`Lerp::value`] of its parts, for a loop over many of them kept apart.
+#[inline(always)]
+pub fn lerp(x: f64, x0: f64, dx: f64, y0: f64, dy: f64, held: bool) -> f64 {
+    let f = (x - x0) / dx;
+    let along = y0 + f * dy;
+    if held {
+        y0
+    } else {
+        along
+    }
+}
+
 /// One segment of a table, from point i to point i + 1.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Segment {
@@ -152,19 +190,40 @@ impl Table {
     /// The value at `x`, linear between points, constant past the ends.
     #[inline(always)]
     pub fn eval(&self, x: f64) -> f64 {
+        self.locate(x).value()
+    }
+
+    /// Where `x` falls: what [`Table::eval`] interpolates, for callers that find many
+    /// places first and interpolate them all at once ([`Lerp::value`] gives eval's bits).
+    #[inline(always)]
+    pub fn locate(&self, x: f64) -> Lerp {
         let x = match self.axis {
             Axis::Linear => x,
             Axis::Log10 => x.max(f64::MIN_POSITIVE).log10(),
         };
+        let held = |y| Lerp {
+            x,
+            x0: 0.0,
+            dx: 1.0,
+            y0: y,
+            dy: 0.0,
+            held: true,
+        };
         if x <= self.first.0 {
-            return self.first.1;
+            return held(self.first.1);
         }
         if x >= self.last.0 {
-            return self.last.1;
+            return held(self.last.1);
         }
         let seg = &self.segments[self.segment(x)];
-        let f = (x - seg.x0) / seg.dx;
-        seg.y0 + f * seg.dy
+        Lerp {
+            x,
+            x0: seg.x0,
+            dx: seg.dx,
+            y0: seg.y0,
+            dy: seg.dy,
+            held: false,
+        }
     }
 
     /// The value at the first point (the table's left end).
@@ -186,6 +245,15 @@ mod tests {
         assert_eq!(t.eval(1.0), 3.0);
         assert_eq!(t.eval(2.0), 2.5);
         assert_eq!(t.eval(9.0), 2.0);
+        // Located, then interpolated: the segment and its parts, or the held end value.
+        let at = t.locate(2.0);
+        assert!(!at.held);
+        assert_eq!((at.x0, at.dx, at.y0, at.dy), (1.0, 2.0, 3.0, -1.0));
+        assert_eq!(at.value(), 2.5);
+        let end = t.locate(-5.0);
+        assert!(end.held);
+        assert_eq!(end.value(), 1.0);
+        assert_eq!(t.locate(9.0).value(), 2.0);
     }
 
     #[test]

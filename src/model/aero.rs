@@ -79,15 +79,38 @@ impl Crossflow {
     /// sound (ft/s): the full Mach number is only formed when the table is read at it.
     #[inline(always)]
     pub fn coefficient_of_speed2(&self, m_n: f64, speed2: f64, a_ft_s: f64, re_n: f64) -> f64 {
-        let m_read = match self.read_at {
+        let c = self.mach_table.eval(self.mach_read(m_n, speed2, a_ft_s)) * self.scale;
+        self.with_reynolds(c, m_n, re_n)
+    }
+
+    /// The Mach number the table is read at: the crossflow's `m_n`, or the full speed's
+    /// (from its square, ft^2/s^2, and the speed of sound, ft/s).
+    #[inline(always)]
+    pub fn mach_read(&self, m_n: f64, speed2: f64, a_ft_s: f64) -> f64 {
+        match self.read_at {
             CrossflowMach::Normal => m_n,
             CrossflowMach::Freestream => speed2.sqrt() / a_ft_s,
-        };
-        let mut c = self.mach_table.eval(m_read) * self.scale;
-        if let Some(re) = &self.reynolds {
-            c *= self.reynolds_factor(re, m_n, re_n);
         }
-        c
+    }
+
+    /// The Mach table (before its scale).
+    pub fn mach_table(&self) -> &Table {
+        &self.mach_table
+    }
+
+    /// flat_plate_cd over the Mach table's first value: the Mach table's factor.
+    pub fn scale(&self) -> f64 {
+        self.scale
+    }
+
+    /// `c` times the Reynolds factor at crossflow Mach `m_n` and Reynolds number `re_n`
+    /// when that is on, else `c`.
+    #[inline(always)]
+    pub fn with_reynolds(&self, c: f64, m_n: f64, re_n: f64) -> f64 {
+        match &self.reynolds {
+            Some(re) => c * self.reynolds_factor(re, m_n, re_n),
+            None => c,
+        }
     }
 
     fn reynolds_factor(&self, table: &Table, m_n: f64, re_n: f64) -> f64 {

@@ -103,6 +103,18 @@ pub struct StripWork {
     vn: Vec<DVec2>,
     vn_mag: Vec<f64>,
     cn: Vec<f64>,
+    lerp: LerpWork,
+}
+
+/// The crossflow table's [`crate::table::Lerp`] of each strip, field by field.
+#[derive(Debug, Clone, Default)]
+struct LerpWork {
+    x: Vec<f64>,
+    x0: Vec<f64>,
+    dx: Vec<f64>,
+    y0: Vec<f64>,
+    dy: Vec<f64>,
+    held: Vec<bool>,
 }
 
 impl StripWork {
@@ -112,6 +124,11 @@ impl StripWork {
             self.vn.resize(n, DVec2::ZERO);
             self.vn_mag.resize(n, 0.0);
             self.cn.resize(n, 0.0);
+            let l = &mut self.lerp;
+            for v in [&mut l.x, &mut l.x0, &mut l.dx, &mut l.y0, &mut l.dy] {
+                v.resize(n, 0.0);
+            }
+            l.held.resize(n, false);
         }
     }
 }
@@ -629,30 +646,61 @@ impl Model {
             return;
         }
         work.resize(n);
-        let StripWork { vt, vn, vn_mag, cn } = work;
+        let StripWork {
+            vt,
+            vn,
+            vn_mag,
+            cn,
+            lerp,
+        } = work;
         let (vt, vn, vn_mag, cn) = (&mut vt[..n], &mut vn[..n], &mut vn_mag[..n], &mut cn[..n]);
         let air = &self.air;
+        let crossflow = &self.crossflow;
         for i in 0..n {
             let along = v[i].dot(t[i]);
             let normal = v[i] - along * t[i];
+            let normal_mag = normal.length();
             vt[i] = along;
             vn[i] = normal;
-            vn_mag[i] = normal.length();
+            vn_mag[i] = normal_mag;
+            // The Mach number the crossflow table is read at, in cn until it is read.
+            cn[i] = crossflow.mach_read(normal_mag / air.a_ft_s, v[i].length_squared(), air.a_ft_s);
         }
         if strip.normal_force {
-            let reynolds = self.crossflow.uses_reynolds();
+            // Crossflow::coefficient_of_speed2 in three passes: find each place in the
+            // table (one by one), interpolate them all, then the Reynolds factor.
+            let table = crossflow.mach_table();
+            let LerpWork {
+                x,
+                x0,
+                dx,
+                y0,
+                dy,
+                held,
+            } = lerp;
+            let (x, x0, dx, y0, dy, held) = (
+                &mut x[..n],
+                &mut x0[..n],
+                &mut dx[..n],
+                &mut y0[..n],
+                &mut dy[..n],
+                &mut held[..n],
+            );
             for i in 0..n {
-                let re_n = if reynolds {
-                    air.rho_slug_ft3 * vn_mag[i] * self.bag_diameter_ft / air.mu_slug_ft_s
-                } else {
-                    0.0
-                };
-                cn[i] = self.crossflow.coefficient_of_speed2(
-                    vn_mag[i] / air.a_ft_s,
-                    v[i].length_squared(),
-                    air.a_ft_s,
-                    re_n,
-                );
+                let at = table.locate(cn[i]);
+                (x[i], x0[i], dx[i], y0[i], dy[i], held[i]) =
+                    (at.x, at.x0, at.dx, at.y0, at.dy, at.held);
+            }
+            let scale = crossflow.scale();
+            for i in 0..n {
+                cn[i] = crate::table::lerp(x[i], x0[i], dx[i], y0[i], dy[i], held[i]) * scale;
+            }
+            if crossflow.uses_reynolds() {
+                for i in 0..n {
+                    let re_n =
+                        air.rho_slug_ft3 * vn_mag[i] * self.bag_diameter_ft / air.mu_slug_ft_s;
+                    cn[i] = crossflow.with_reynolds(cn[i], vn_mag[i] / air.a_ft_s, re_n);
+                }
             }
         }
         let half_rho = strip.half_rho;
