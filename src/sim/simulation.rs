@@ -41,8 +41,9 @@ pub struct Simulation {
     /// Accelerations of nodes 0..=k, ft/s^2.
     acc: Vec<DVec2>,
     /// The chain's aerodynamic strips 1..=k of the last step: the velocity and direction
-    /// each is taken at (ft/s, unit; by the node-load scheme), its force (lb), and the
-    /// strip pass's scratch.
+    /// each is taken at where the node-load scheme does not take the node's own (ft/s,
+    /// unit: the segment scheme's mean velocity, the centred scheme's direction), each
+    /// strip's force (lb), and the strip pass's scratch.
     strip_v: Vec<DVec2>,
     strip_t: Vec<DVec2>,
     strip_f: Vec<DVec2>,
@@ -140,7 +141,7 @@ impl Simulation {
 
     fn advance(&mut self, run_on: bool) -> Result<Option<Deployment>, SimError> {
         #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") {
+        if avx2_step() {
             // SAFETY: the CPU has AVX2, checked just above.
             return unsafe { self.advance_avx2(run_on) };
         }
@@ -270,23 +271,46 @@ impl Simulation {
         if k == 0 {
             return;
         }
+        self.chain_strip_forces(k);
+        let f = &self.strip_f[..=k];
+        let acc = &mut self.acc[..=k];
+        match self.model.node_load {
+            NodeLoad::Paper | NodeLoad::Centred => {
+                for i in 1..=k {
+                    acc[i] += f[i];
+                }
+            }
+            NodeLoad::Segment => {
+                for j in 1..k {
+                    let half = 0.5 * f[j];
+                    acc[j] += half;
+                    acc[j + 1] += half;
+                }
+                // The paying-out segment: its whole load on node k (the bag has its own).
+                acc[k] += f[k];
+            }
+        }
+    }
+
+    /// The force of each strip 1..=k (k >= 1) into `self.strip_f`, at the velocity and
+    /// direction the node-load scheme takes it at.
+    #[inline(always)]
+    fn chain_strip_forces(&mut self, k: usize) {
         let model = &self.model;
         let vel = &self.state.vel[..=k];
         let dir = &self.dir[..=k];
-        // Each strip's velocity and direction, indexed by node (1..=k).
+        // Each strip's velocity and direction, indexed by node (1..=k): the node's own, or
+        // worked out into `strip_v` and `strip_t`.
         let (sv, st) = (&mut self.strip_v[..=k], &mut self.strip_t[..=k]);
-        match model.node_load {
-            NodeLoad::Paper => {
-                sv[1..].copy_from_slice(&vel[1..]);
-                st[1..].copy_from_slice(&dir[1..]);
-            }
+        let (sv, st): (&[DVec2], &[DVec2]) = match model.node_load {
+            NodeLoad::Paper => (vel, dir),
             NodeLoad::Centred => {
-                sv[1..].copy_from_slice(&vel[1..]);
                 for i in 1..=k {
                     let sum = dir[i - 1] + dir[i];
                     let len = sum.length();
                     st[i] = if len < 1e-9 { dir[i] } else { sum / len };
                 }
+                (vel, st)
             }
             NodeLoad::Segment => {
                 // Segment j's strip at its mean velocity, the paying-out one (j = k) at
@@ -295,9 +319,9 @@ impl Simulation {
                     sv[j] = 0.5 * (vel[j] + vel[j + 1]);
                 }
                 sv[k] = vel[k];
-                st[1..].copy_from_slice(&dir[1..]);
+                (sv, dir)
             }
-        }
+        };
         // Segment i's strip is whole for i < k; segment k pays out.
         let line = model.strip_constants(&model.line);
         let canopy = model.strip_constants(&model.canopy);
@@ -322,23 +346,6 @@ impl Simulation {
                 &mut self.strip_work,
                 &mut f[range],
             );
-        }
-        let acc = &mut self.acc[..=k];
-        match model.node_load {
-            NodeLoad::Paper | NodeLoad::Centred => {
-                for i in 1..=k {
-                    acc[i] += f[i];
-                }
-            }
-            NodeLoad::Segment => {
-                for j in 1..k {
-                    let half = 0.5 * f[j];
-                    acc[j] += half;
-                    acc[j + 1] += half;
-                }
-                // The paying-out segment: its whole load on node k (the bag has its own).
-                acc[k] += f[k];
-            }
         }
     }
 
@@ -401,20 +408,39 @@ impl Simulation {
 
         // Forces first, in `self.acc`: the forebody's riser tension and drag, each node's
         // two tensions, the chain's aerodynamics, bending and hourglass damping.
-        let pull = &self.pull[..=k];
-        let acc = &mut self.acc[..=k];
-        acc[0] = pull[0] + aero::drag(rho, self.state.vel[0], model.forebody_cds_ft2);
-        for i in 1..=k {
-            acc[i] = pull[i] - pull[i - 1];
-        }
-        if model.chain_aero {
-            self.add_chain_aero(k);
-        }
-        if self.model.bending_ei_lb_ft2 > 0.0 {
-            self.add_bending(k);
-        }
-        if self.model.hourglass_damping > 0.0 {
-            self.add_hourglass(k);
+        self.acc[0] = self.pull[0] + aero::drag(rho, self.state.vel[0], model.forebody_cds_ft2);
+        // Where each node's force is its two tensions and its own strip, nodes 1..k-1 get
+        // their acceleration in one pass (the same sums and division as the passes below).
+        let fused = k >= 1
+            && model.chain_aero
+            && model.node_load != NodeLoad::Segment
+            && model.bending_ei_lb_ft2 <= 0.0
+            && model.hourglass_damping <= 0.0;
+        if fused {
+            self.chain_strip_forces(k);
+            let pull = &self.pull[..=k];
+            let f = &self.strip_f[..=k];
+            let masses = &self.state.node_mass_slug[..=k];
+            let acc = &mut self.acc[..=k];
+            for i in 1..k {
+                acc[i] = ((pull[i] - pull[i - 1]) + f[i]) / masses[i] + g;
+            }
+            acc[k] = (pull[k] - pull[k - 1]) + f[k];
+        } else {
+            let pull = &self.pull[..=k];
+            let acc = &mut self.acc[..=k];
+            for i in 1..=k {
+                acc[i] = pull[i] - pull[i - 1];
+            }
+            if model.chain_aero {
+                self.add_chain_aero(k);
+            }
+            if self.model.bending_ei_lb_ft2 > 0.0 {
+                self.add_bending(k);
+            }
+            if self.model.hourglass_damping > 0.0 {
+                self.add_hourglass(k);
+            }
         }
         let model = &self.model;
 
@@ -435,7 +461,7 @@ impl Simulation {
 
         let masses = &st.node_mass_slug[..=k];
         let acc = &mut self.acc[..=k];
-        for i in 1..=k {
+        for i in if fused { k..=k } else { 1..=k } {
             acc[i] = acc[i] / masses[i] + g;
         }
         self.acc[0] = if model.forebody_fixed {
@@ -690,6 +716,17 @@ impl Simulation {
         self.max_rel_speed2 = self.max_rel_speed2.max(fastest);
         Ok(())
     }
+}
+
+/// Whether steps run the AVX2 copy of [`Simulation::advance`]: where the CPU has AVX2,
+/// unless `LINESAIL_PLAIN_STEP` is set (for the test that shows both copies give the same
+/// bits: `LINESAIL_PLAIN_STEP=1 cargo test --test bits`). Read once per process.
+#[cfg(target_arch = "x86_64")]
+fn avx2_step() -> bool {
+    static AVX2: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *AVX2.get_or_init(|| {
+        std::is_x86_feature_detected!("avx2") && std::env::var_os("LINESAIL_PLAIN_STEP").is_none()
+    })
 }
 
 /// Segment from body 0 (at `p0`, moving at `v0`) to body 1: unit direction (`prev` when
