@@ -13,10 +13,11 @@
 //! and says in its README note which figures moved and by how much (`tests/regression.rs`
 //! keeps the figures themselves to 1e-6).
 
+mod guard;
+
 use linesail::case::{self, BUILTIN};
 use linesail::run;
 use serde_json::{Map, Value};
-use std::path::PathBuf;
 
 /// Every named option of the model away from its default (MODEL.md's resolved ambiguities,
 /// the integrators, the controls), each on every built-in case.
@@ -66,20 +67,10 @@ fn current() -> Map<String, Value> {
 
 #[test]
 fn every_case_and_option_gives_the_bits_recorded_before_the_speed_ups() {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/regression/bits.json");
     let now = current();
-    if std::env::var_os("LINESAIL_UPDATE_BITS").is_some() {
-        let text = serde_json::to_string_pretty(&Value::Object(now)).unwrap() + "\n";
-        std::fs::write(&path, text).unwrap();
+    let Some(recorded) = guard::recorded("bits.json", "LINESAIL_UPDATE_BITS", &now) else {
         return;
-    }
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| {
-        panic!(
-            "{}: {e} (LINESAIL_UPDATE_BITS=1 records it)",
-            path.display()
-        )
-    });
-    let recorded: Map<String, Value> = serde_json::from_str(&text).unwrap();
+    };
     let mut differ: Vec<&str> = recorded
         .iter()
         .filter(|(name, want)| now.get(name.as_str()) != Some(want))

@@ -18,7 +18,6 @@ use linesail::case::{self, BUILTIN};
 use linesail::run;
 use linesail::study;
 use serde_json::{Map, Value};
-use std::path::PathBuf;
 
 /// What the guard records now: `case` -> figures, and `f111 at Nx` for the refinement levels.
 fn current() -> Map<String, Value> {
@@ -59,20 +58,10 @@ fn current() -> Map<String, Value> {
 
 #[test]
 fn every_builtin_figure_is_where_it_was_recorded() {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/regression/figures.json");
     let now = current();
-    if std::env::var_os("LINESAIL_UPDATE_REGRESSION").is_some() {
-        let text = serde_json::to_string_pretty(&Value::Object(now)).unwrap() + "\n";
-        std::fs::write(&path, text).unwrap();
+    let Some(recorded) = guard::recorded("figures.json", "LINESAIL_UPDATE_REGRESSION", &now) else {
         return;
-    }
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| {
-        panic!(
-            "{}: {e} (LINESAIL_UPDATE_REGRESSION=1 records it)",
-            path.display()
-        )
-    });
-    let recorded: Map<String, Value> = serde_json::from_str(&text).unwrap();
+    };
     let mut rows = Vec::new();
     for (run_name, want) in &recorded {
         let Some(got) = now.get(run_name) else {

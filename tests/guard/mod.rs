@@ -1,11 +1,29 @@
 //! The figures the regression guard records of a run, and what counts as a figure having
 //! moved: shared by the guard (`tests/regression.rs`) and the test that the guard notices a
-//! 1 % change of any physical constant (`tests/sensitivity.rs`).
+//! 1 % change of any physical constant (`tests/sensitivity.rs`); and the recorded file
+//! both guards (`tests/regression.rs`, `tests/bits.rs`) read or re-record.
 #![allow(dead_code)]
 
 use linesail::study::FIGURES;
 use linesail::Summary;
 use serde_json::{json, Map, Value};
+use std::path::Path;
+
+/// What `tests/regression/<file>` recorded, or `None` after recording `now` there because
+/// the environment variable `update` is set (the deliberate re-recording).
+pub fn recorded(file: &str, update: &str, now: &Map<String, Value>) -> Option<Map<String, Value>> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/regression")
+        .join(file);
+    if std::env::var_os(update).is_some() {
+        let text = serde_json::to_string_pretty(&Value::Object(now.clone())).unwrap() + "\n";
+        std::fs::write(&path, text).unwrap();
+        return None;
+    }
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{}: {e} ({update}=1 records it)", path.display()));
+    Some(serde_json::from_str(&text).unwrap())
+}
 
 /// Relative tolerance: far above the arithmetic's noise (none: runs are deterministic),
 /// far below any physical change.
