@@ -96,7 +96,8 @@ impl StripConstants {
 }
 
 /// Scratch of [`Model::strip_forces`], one entry per strip: the along-strip speed (ft/s),
-/// the crossflow velocity and its magnitude (ft/s), and C_N.
+/// the crossflow velocity and its magnitude (ft/s), C_N (the Mach number it is read at,
+/// until it is read), and where that Mach number falls in the crossflow table.
 #[derive(Debug, Clone, Default)]
 pub struct StripWork {
     vt: Vec<f64>,
@@ -704,7 +705,6 @@ impl Model {
             }
         }
         let half_rho = strip.half_rho;
-        let skin = half_rho;
         for i in 0..n {
             let mut f = DVec2::ZERO;
             if strip.normal_force {
@@ -712,7 +712,7 @@ impl Model {
             }
             if strip.skin_friction {
                 let vt = vt[i];
-                f -= skin * vt * vt.abs() * strip.count * 2.0 * part.area_ft2 * self.c_a * t[i];
+                f -= half_rho * vt * vt.abs() * strip.count * 2.0 * part.area_ft2 * self.c_a * t[i];
             }
             out[i] = if v[i].length_squared() == 0.0 {
                 DVec2::ZERO
