@@ -772,6 +772,57 @@ mod tests {
     }
 
     #[test]
+    fn a_segment_too_short_to_have_a_direction_takes_the_one_before_it() {
+        // Node 3 on node 2 (segment 2 of zero length), and node 1 on the forebody
+        // (segment 0): the pass that runs all segments at once is redone in order.
+        let mut sim = straight_chain(|_| DVec2::ZERO);
+        sim.state.pos[3] = sim.state.pos[2];
+        sim.state.pos[1] = sim.state.pos[0];
+        sim.segments(6);
+        assert_eq!(sim.dir[0], sim.model.deploy_dir);
+        assert_eq!(sim.dir[2], sim.dir[1]);
+        assert_eq!(
+            (sim.len[2], sim.tension[2], sim.pull[2]),
+            (0.0, 0.0, DVec2::ZERO)
+        );
+        for i in [1, 3, 4, 5] {
+            assert_eq!(sim.dir[i], DVec2::new(-1.0, 0.0), "segment {i}");
+            assert!(sim.tension[i] > 0.0);
+            assert_eq!(sim.pull[i], sim.tension[i] * sim.dir[i]);
+        }
+        // Segment 6 runs to the bag, half a segment beyond node 6: slack, along -x.
+        assert_eq!(sim.dir[6], DVec2::new(-1.0, 0.0));
+        assert_eq!(sim.tension[6], 0.0);
+    }
+
+    #[test]
+    fn the_state_check_names_the_first_bad_body_and_keeps_the_fastest_speed() {
+        let bad_body = |sim: &mut Simulation| match sim.check_state() {
+            Err(SimError::NonFinite { body, .. }) => ("non-finite", body),
+            Err(SimError::Runaway { body, .. }) => ("runaway", body),
+            Ok(()) => ("ok", Body::Bag),
+        };
+        let mut sim = straight_chain(|j| DVec2::new(0.0, j as f64));
+        sim.state.bag_vel = DVec2::ZERO;
+        assert_eq!(bad_body(&mut sim).0, "ok");
+        // The fastest body relative to the forebody is node 6, at 6 ft/s.
+        assert_eq!(sim.max_relative_speed_ft_s(), 6.0);
+        let bound = sim.model.runaway_speed_ft_s;
+        let mut nan = sim.clone();
+        nan.state.vel[4].x = f64::NAN;
+        nan.state.pos[5].y = f64::INFINITY;
+        assert_eq!(bad_body(&mut nan), ("non-finite", Body::Node(4)));
+        let mut fast = sim.clone();
+        fast.state.vel[2] = DVec2::new(2.0 * bound, 0.0);
+        fast.state.vel[5] = DVec2::new(3.0 * bound, 0.0);
+        assert_eq!(bad_body(&mut fast), ("runaway", Body::Node(2)));
+        let mut bag = sim.clone();
+        bag.state.bag_vel = DVec2::new(0.0, 1.5 * bound);
+        assert_eq!(bad_body(&mut bag), ("runaway", Body::Bag));
+        assert_eq!(bag.max_relative_speed_ft_s(), 6.0);
+    }
+
+    #[test]
     fn hourglass_damping_opposes_the_zigzag_ignores_a_smooth_motion_and_keeps_momentum() {
         let a = 3.0;
         let mut zig = straight_chain(|j| DVec2::new(0.0, if j % 2 == 0 { a } else { -a }));
