@@ -25,12 +25,19 @@ pub struct Table {
     last: (f64, f64),
     axis: Axis,
     /// Where to start looking for x's segment: for each of [`BUCKETS`] equal slices of the
-    /// (mapped) x range, a segment at or before the one holding the slice's start. A lookup
-    /// is then an index and a step or two, instead of a binary search (the chain's crossflow
-    /// table is read once per node and step). `None`: search the whole table.
-    start: Option<[u16; BUCKETS]>,
+    /// (mapped) x range, the segment holding the slice's lowest x (the lowest that the
+    /// lookup's own arithmetic puts in it). A lookup is then an index and a step or none,
+    /// instead of a binary search (the chain's crossflow table is read once per node and
+    /// step). `None`: search the whole table.
+    start: Option<Box<[u16; BUCKETS]>>,
     /// BUCKETS over the mapped x range, 1/ft or per decade.
     buckets_per_x: f64,
+    /// The most steps from a slice's `start` to the segment of any x in the slice:
+    /// [`Table::eval_each`] takes this many for every x instead of a loop per x.
+    steps: usize,
+    /// Each segment's right end x_(i+1), then `steps` entries of +inf, so that the steps
+    /// of an x past the table's right end stay inside.
+    x1_padded: Vec<f64>,
 }
 
 /// A table's value at one place, found but not yet formed: y0 past either end (`held`),
@@ -71,6 +78,69 @@ pub fn lerp(x: f64, x0: f64, dx: f64, y0: f64, dy: f64, held: bool) -> f64 {
     }
 }
 
+/// The slice of the lookup index that `x` falls in, for a table whose (mapped) range starts
+/// at `x_first` with `per` slices per unit x: 0 below the range and for NaN, the last above
+/// it (a u32 conversion, which saturates, is cheaper than a usize one).
+#[inline(always)]
+fn slice_of(x: f64, x_first: f64, per: f64) -> u32 {
+    (((x - x_first) * per) as u32).min(BUCKETS as u32 - 1)
+}
+
+/// A table's lookup index (see [`Table`]'s `start`, `buckets_per_x` and `steps`).
+struct SliceIndex {
+    start: Box<[u16; BUCKETS]>,
+    per: f64,
+    steps: usize,
+}
+
+/// The lookup index of a table with (mapped) abscissae `xs`, or `None` for one with fewer
+/// than two points, more than a u16 counts, a range too wide for f64, or slice edges that
+/// rounding puts far from where they belong.
+fn slice_index(xs: &[f64]) -> Option<SliceIndex> {
+    let n = xs.len();
+    if n < 2 || n > usize::from(u16::MAX) {
+        return None;
+    }
+    let (x_first, x_last) = (xs[0], xs[n - 1]);
+    let per = BUCKETS as f64 / (x_last - x_first);
+    if !(per.is_finite() && per > 0.0) {
+        return None;
+    }
+    // The segment holding x (the last point at or left of it), clamped to the table.
+    let holding = |x: f64| xs.partition_point(|&xi| xi <= x).clamp(1, n - 1) - 1;
+    // Each slice's lowest x under the lookup's own slice arithmetic (monotonic in x), so
+    // that rounding cannot put an x below it: a few ulps from the slice's edge.
+    let lowest = |b: usize| {
+        let b = b as u32;
+        let inside = |x: f64| slice_of(x, x_first, per) >= b;
+        if b == 0 {
+            return Some(x_first);
+        }
+        let mut x = (x_first + f64::from(b) / per).clamp(x_first, x_last);
+        for _ in 0..64 {
+            if !inside(x) {
+                x = x.next_up();
+            } else if x > x_first && inside(x.next_down()) {
+                x = x.next_down();
+            } else {
+                return Some(x);
+            }
+        }
+        None
+    };
+    let lows = (0..BUCKETS).map(lowest).collect::<Option<Vec<f64>>>()?;
+    let start = Box::new(std::array::from_fn(|b| holding(lows[b]) as u16));
+    // A slice's highest x in the range: just below the next one's lowest.
+    let steps = (0..BUCKETS)
+        .map(|b| {
+            let high = lows.get(b + 1).map_or(x_last, |x| x.next_down());
+            holding(high.max(lows[b])) - usize::from(start[b])
+        })
+        .max()
+        .unwrap_or(0);
+    Some(SliceIndex { start, per, steps })
+}
+
 /// One segment of a table, from point i to point i + 1.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Segment {
@@ -86,7 +156,7 @@ struct Segment {
 }
 
 /// Slices of a table's x range in its lookup index.
-pub const BUCKETS: usize = 64;
+pub const BUCKETS: usize = 256;
 
 /// Why a list of points is not a table.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -136,20 +206,15 @@ impl Table {
         };
         let xs: Vec<f64> = points.iter().map(|p| map(p.0)).collect();
         let n = xs.len();
-        let (start, buckets_per_x) = if n >= 2 && n <= usize::from(u16::MAX) {
-            let per = BUCKETS as f64 / (xs[n - 1] - xs[0]);
-            let start = std::array::from_fn(|b| {
-                let edge = xs[0] + b as f64 / per;
-                // The segment holding the slice's start, less one: a lookup that rounds
-                // into this slice from just below its start still begins at or before its
-                // own segment.
-                let seg = xs.partition_point(|&xi| xi <= edge).saturating_sub(1);
-                seg.saturating_sub(1) as u16
-            });
-            (Some(start), per)
-        } else {
-            (None, 0.0)
+        let (start, buckets_per_x, steps) = match slice_index(&xs) {
+            Some(SliceIndex { start, per, steps }) => (Some(start), per, steps),
+            None => (None, 0.0, 0),
         };
+        let x1_padded = xs[1..]
+            .iter()
+            .copied()
+            .chain(std::iter::repeat_n(f64::INFINITY, steps))
+            .collect();
         let segments = (1..n)
             .map(|i| Segment {
                 x0: xs[i - 1],
@@ -167,6 +232,8 @@ impl Table {
             axis,
             start,
             buckets_per_x,
+            steps,
+            x1_padded,
         })
     }
 
@@ -177,9 +244,7 @@ impl Table {
         let Some(start) = &self.start else {
             return self.xs.partition_point(|&xi| xi <= x) - 1;
         };
-        // x lies inside the range, so the slice is 0..=BUCKETS before the clamp (a u32
-        // conversion: cheaper than a usize one, and exact here).
-        let b = (((x - self.first.0) * self.buckets_per_x) as u32).min(BUCKETS as u32 - 1);
+        let b = slice_of(x, self.first.0, self.buckets_per_x);
         let mut lo = usize::from(start[b as usize]);
         while self.segments[lo].x1 <= x {
             lo += 1;
@@ -191,6 +256,39 @@ impl Table {
     #[inline(always)]
     pub fn eval(&self, x: f64) -> f64 {
         self.locate(x).value()
+    }
+
+    /// [`Table::eval`] of every entry of `xs`, in place, with the same bits: one pass with
+    /// no branch per entry (the same number of steps from the slice's start for every x,
+    /// the ends chosen after), so the compiler runs several entries at once. The chain's
+    /// strips read the crossflow table this way, once per node and step.
+    #[inline(always)]
+    pub fn eval_each(&self, xs: &mut [f64]) {
+        let (Some(start), Axis::Linear) = (&self.start, self.axis) else {
+            xs.iter_mut().for_each(|x| *x = self.eval(*x));
+            return;
+        };
+        let (segments, x1) = (&self.segments[..], &self.x1_padded[..]);
+        let last_segment = segments.len() - 1;
+        let ((x_first, y_first), (x_last, y_last)) = (self.first, self.last);
+        for x in xs.iter_mut() {
+            let v = *x;
+            // Below the range (and NaN) the slice is 0, above it the last: every x finds
+            // some segment, and one past an end is replaced by the end's value below.
+            let mut lo = usize::from(start[slice_of(v, x_first, self.buckets_per_x) as usize]);
+            for _ in 0..self.steps {
+                lo += usize::from(x1[lo] <= v);
+            }
+            let seg = &segments[lo.min(last_segment)];
+            let along = lerp(v, seg.x0, seg.dx, seg.y0, seg.dy, false);
+            *x = if v <= x_first {
+                y_first
+            } else if v >= x_last {
+                y_last
+            } else {
+                along
+            };
+        }
     }
 
     /// Where `x` falls: what [`Table::eval`] interpolates, for callers that find many
@@ -274,17 +372,61 @@ mod tests {
             let edge = b as f64 * 4.0 / BUCKETS as f64;
             xs.extend([edge, edge.next_down(), edge.next_up()]);
         }
-        for x in xs {
+        for &x in &xs {
             if x <= 0.0 || x >= 4.0 {
                 continue;
             }
             let want = t.xs.partition_point(|&xi| xi <= x) - 1;
             assert_eq!(t.segment(x), want, "x = {x:e}");
         }
+        // Read all at once: the same bits as one by one, past the ends and for NaN too.
+        xs.extend([-1.0, 4.5, f64::INFINITY, f64::NEG_INFINITY, f64::MAX, -f64::MAX]);
+        let mut each = xs.clone();
+        t.eval_each(&mut each);
+        for (x, y) in xs.iter().zip(&each) {
+            assert_eq!(y.to_bits(), t.eval(*x).to_bits(), "x = {x:e}");
+        }
+        let mut nan = [f64::NAN];
+        t.eval_each(&mut nan);
+        assert!(nan[0].is_nan());
         // A table read back without its index still searches.
         let mut bare = t.clone();
         bare.start = None;
         assert_eq!(bare.eval(1.7), t.eval(1.7));
+        // One too wide for its slices to be sized in f64 gets no index, and reads the same.
+        let wide = Table::new(&[(-f64::MAX, 0.0), (0.0, 1.0), (f64::MAX, 3.0)], Axis::Linear);
+        let wide = wide.unwrap();
+        assert!(wide.start.is_none());
+        let mut xs = [-1e300, 0.5e308, 1e308, f64::MAX, 0.0];
+        let want = xs.map(|x| wide.eval(x));
+        wide.eval_each(&mut xs);
+        assert_eq!(xs, want);
+        assert_eq!((want[0], want[3], want[4]), (1.0 - 1e300 / f64::MAX, 3.0, 1.0));
+    }
+
+    #[test]
+    fn points_closer_than_a_slice_take_more_steps_and_the_same_segments() {
+        // Three points inside one slice of 256, and a range off zero: a lookup steps past
+        // them, and lands where the binary search does.
+        let pts = [(-2.0, 0.0), (-1.0, 1.0), (-0.999, 5.0), (-0.9985, -2.0), (-0.998, 3.0)];
+        let pts: Vec<(f64, f64)> = pts.iter().copied().chain([(6.0, 2.0)]).collect();
+        let t = Table::new(&pts, Axis::Linear).unwrap();
+        assert!(t.steps >= 3, "steps {}", t.steps);
+        let mut xs: Vec<f64> = (0..=80_000).map(|i| -2.0 + i as f64 * 1e-4).collect();
+        for &(x, _) in &pts {
+            xs.extend([x, x.next_down(), x.next_up()]);
+        }
+        for &x in &xs {
+            if x > -2.0 && x < 6.0 {
+                let want = t.xs.partition_point(|&xi| xi <= x) - 1;
+                assert_eq!(t.segment(x), want, "x = {x:e}");
+            }
+        }
+        let mut each = xs.clone();
+        t.eval_each(&mut each);
+        for (x, y) in xs.iter().zip(&each) {
+            assert_eq!(y.to_bits(), t.eval(*x).to_bits(), "x = {x:e}");
+        }
     }
 
     #[test]

@@ -93,6 +93,12 @@ impl Crossflow {
         }
     }
 
+    /// Whether the table is read at the full speed's Mach number (`crossflow_mach:
+    /// freestream`) rather than the crossflow's.
+    pub fn reads_freestream(&self) -> bool {
+        self.read_at == CrossflowMach::Freestream
+    }
+
     /// The Mach table (before its scale).
     pub fn mach_table(&self) -> &Table {
         &self.mach_table

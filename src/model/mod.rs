@@ -3,6 +3,7 @@
 
 pub mod aero;
 pub mod bending;
+pub mod lanes;
 pub mod tension;
 pub mod ties;
 
@@ -96,26 +97,14 @@ impl StripConstants {
 }
 
 /// Scratch of [`Model::strip_forces`], one entry per strip: the along-strip speed (ft/s),
-/// the crossflow velocity and its magnitude (ft/s), C_N (the Mach number it is read at,
-/// until it is read), and where that Mach number falls in the crossflow table.
+/// the crossflow velocity and its magnitude (ft/s), and C_N (the Mach number it is read
+/// at, until it is read).
 #[derive(Debug, Clone, Default)]
 pub struct StripWork {
     vt: Vec<f64>,
     vn: Vec<DVec2>,
     vn_mag: Vec<f64>,
     cn: Vec<f64>,
-    lerp: LerpWork,
-}
-
-/// The crossflow table's [`crate::table::Lerp`] of each strip, field by field.
-#[derive(Debug, Clone, Default)]
-struct LerpWork {
-    x: Vec<f64>,
-    x0: Vec<f64>,
-    dx: Vec<f64>,
-    y0: Vec<f64>,
-    dy: Vec<f64>,
-    held: Vec<bool>,
 }
 
 impl StripWork {
@@ -125,11 +114,6 @@ impl StripWork {
             self.vn.resize(n, DVec2::ZERO);
             self.vn_mag.resize(n, 0.0);
             self.cn.resize(n, 0.0);
-            let l = &mut self.lerp;
-            for v in [&mut l.x, &mut l.x0, &mut l.dx, &mut l.y0, &mut l.dy] {
-                v.resize(n, 0.0);
-            }
-            l.held.resize(n, false);
         }
     }
 }
@@ -652,49 +636,28 @@ impl Model {
             vn,
             vn_mag,
             cn,
-            lerp,
         } = work;
         let (vt, vn, vn_mag, cn) = (&mut vt[..n], &mut vn[..n], &mut vn_mag[..n], &mut cn[..n]);
         let air = &self.air;
         let crossflow = &self.crossflow;
-        for i in 0..n {
-            let along = v[i].dot(t[i]);
-            let normal = v[i] - along * t[i];
-            let normal_mag = normal.length();
-            vt[i] = along;
-            vn[i] = normal;
-            vn_mag[i] = normal_mag;
-            // The Mach number the crossflow table is read at, in cn until it is read.
-            cn[i] = crossflow.mach_read(normal_mag / air.a_ft_s, v[i].length_squared(), air.a_ft_s);
-        }
+        let freestream = crossflow.reads_freestream();
+        lanes::in_lanes!(n, |i, W| lanes::velocities::<W>(
+            &v[i..],
+            &t[i..],
+            air.a_ft_s,
+            freestream,
+            &mut vt[i..],
+            &mut vn[i..],
+            &mut vn_mag[i..],
+            &mut cn[i..],
+        ));
         if strip.normal_force {
-            // Crossflow::coefficient_of_speed2 in three passes: find each place in the
-            // table (one by one), interpolate them all, then the Reynolds factor.
-            let table = crossflow.mach_table();
-            let LerpWork {
-                x,
-                x0,
-                dx,
-                y0,
-                dy,
-                held,
-            } = lerp;
-            let (x, x0, dx, y0, dy, held) = (
-                &mut x[..n],
-                &mut x0[..n],
-                &mut dx[..n],
-                &mut y0[..n],
-                &mut dy[..n],
-                &mut held[..n],
-            );
-            for i in 0..n {
-                let at = table.locate(cn[i]);
-                (x[i], x0[i], dx[i], y0[i], dy[i], held[i]) =
-                    (at.x, at.x0, at.dx, at.y0, at.dy, at.held);
-            }
+            // Crossflow::coefficient_of_speed2 in passes: the table read at every Mach
+            // number at once, its scale, then the Reynolds factor.
+            crossflow.mach_table().eval_each(cn);
             let scale = crossflow.scale();
-            for i in 0..n {
-                cn[i] = crate::table::lerp(x[i], x0[i], dx[i], y0[i], dy[i], held[i]) * scale;
+            for c in cn.iter_mut() {
+                *c *= scale;
             }
             if crossflow.uses_reynolds() {
                 for i in 0..n {
@@ -704,22 +667,25 @@ impl Model {
                 }
             }
         }
-        let half_rho = strip.half_rho;
-        for i in 0..n {
-            let mut f = DVec2::ZERO;
-            if strip.normal_force {
-                f -= part.normal_factor * cn[i] * vn_mag[i] * vn[i];
-            }
-            if strip.skin_friction {
-                let vt = vt[i];
-                f -= half_rho * vt * vt.abs() * strip.count * 2.0 * part.area_ft2 * self.c_a * t[i];
-            }
-            out[i] = if v[i].length_squared() == 0.0 {
-                DVec2::ZERO
-            } else {
-                f
-            };
-        }
+        let factors = lanes::ForceFactors {
+            normal: strip.normal_force,
+            friction: strip.skin_friction,
+            normal_factor: part.normal_factor,
+            half_rho: strip.half_rho,
+            count: strip.count,
+            area_ft2: part.area_ft2,
+            c_a: self.c_a,
+        };
+        lanes::in_lanes!(n, |i, W| lanes::forces::<W>(
+            &factors,
+            &v[i..],
+            &t[i..],
+            &vt[i..],
+            &vn[i..],
+            &vn_mag[i..],
+            &cn[i..],
+            &mut out[i..],
+        ));
     }
 
     /// Unstretched line segment length s0_L, ft.

@@ -5,7 +5,7 @@ use super::state::State;
 use crate::case::{Case, Integrator, NodeLoad, Payout};
 use crate::error::{Body, CaseError, SimError};
 use crate::model::tension::Elastic;
-use crate::model::{aero, bending, Model, StripWork, SHORT_SEGMENT_FT};
+use crate::model::{aero, bending, lanes, Model, StripWork, SHORT_SEGMENT_FT};
 use glam::DVec2;
 
 mod implicit;
@@ -305,11 +305,7 @@ impl Simulation {
         let (sv, st): (&[DVec2], &[DVec2]) = match model.node_load {
             NodeLoad::Paper => (vel, dir),
             NodeLoad::Centred => {
-                for i in 1..=k {
-                    let sum = dir[i - 1] + dir[i];
-                    let len = sum.length();
-                    st[i] = if len < 1e-9 { dir[i] } else { sum / len };
-                }
+                lanes::in_lanes!(k, |i, W| lanes::centred::<W>(&dir[i..], &mut st[i + 1..]));
                 (vel, st)
             }
             NodeLoad::Segment => {
@@ -676,17 +672,36 @@ impl Simulation {
         }
         // Every body at once first, without a branch per body. Only a state that fails
         // goes through the bodies one by one, to name the first bad one.
+        // Four bodies at a time (each lane keeps its own verdict and fastest speed; the
+        // largest of them is the same in any order), then the rest.
         let (pos, vel) = (&st.pos[..=st.deployed], &st.vel[..=st.deployed]);
-        let mut all_ok = true;
-        let mut fast = fastest;
-        for (p, v) in pos.iter().zip(vel) {
-            let rel2 = (*v - v0).length_squared();
-            all_ok &= p.x.is_finite()
+        let body = |p: DVec2, v: DVec2| {
+            let rel2 = (v - v0).length_squared();
+            let ok = p.x.is_finite()
                 & p.y.is_finite()
                 & v.x.is_finite()
                 & v.y.is_finite()
                 & (rel2 <= bound2);
-            fast = if rel2 > fast { rel2 } else { fast };
+            (ok, rel2)
+        };
+        let faster = |rel2: f64, fast: f64| if rel2 > fast { rel2 } else { fast };
+        let mut lane_ok = [true; lanes::LANES];
+        let mut lane_fast = [fastest; lanes::LANES];
+        let (pos4, vel4) = (pos.chunks_exact(lanes::LANES), vel.chunks_exact(lanes::LANES));
+        let (pos_rest, vel_rest) = (pos4.remainder(), vel4.remainder());
+        for (p, v) in pos4.zip(vel4) {
+            for l in 0..lanes::LANES {
+                let (ok, rel2) = body(p[l], v[l]);
+                lane_ok[l] &= ok;
+                lane_fast[l] = faster(rel2, lane_fast[l]);
+            }
+        }
+        let mut all_ok = lane_ok.iter().all(|&ok| ok);
+        let mut fast = lane_fast.iter().fold(fastest, |f, &r| faster(r, f));
+        for (p, v) in pos_rest.iter().zip(vel_rest) {
+            let (ok, rel2) = body(*p, *v);
+            all_ok &= ok;
+            fast = faster(rel2, fast);
         }
         if all_ok && fast <= bound2 {
             self.max_rel_speed2 = self.max_rel_speed2.max(fast);
