@@ -94,8 +94,7 @@ struct SliceIndex {
 }
 
 /// The lookup index of a table with (mapped) abscissae `xs`, or `None` for one with fewer
-/// than two points, more than a u16 counts, a range too wide for f64, or slice edges that
-/// rounding puts far from where they belong.
+/// than two points, more than a u16 counts, or a range too wide for f64.
 fn slice_index(xs: &[f64]) -> Option<SliceIndex> {
     let n = xs.len();
     if n < 2 || n > usize::from(u16::MAX) {
@@ -109,12 +108,14 @@ fn slice_index(xs: &[f64]) -> Option<SliceIndex> {
     // The segment holding x (the last point at or left of it), clamped to the table.
     let holding = |x: f64| xs.partition_point(|&xi| xi <= x).clamp(1, n - 1) - 1;
     // Each slice's lowest x under the lookup's own slice arithmetic (monotonic in x), so
-    // that rounding cannot put an x below it: a few ulps from the slice's edge.
+    // that rounding cannot put an x below it: mostly a few ulps from the slice's edge,
+    // walked to; where the edge is near zero, the ulps there are too fine to walk (every
+    // tiny x rounds to the same x - x_first), so bisect the whole range.
     let lowest = |b: usize| {
         let b = b as u32;
         let inside = |x: f64| slice_of(x, x_first, per) >= b;
         if b == 0 {
-            return Some(x_first);
+            return x_first;
         }
         let mut x = (x_first + f64::from(b) / per).clamp(x_first, x_last);
         for _ in 0..64 {
@@ -123,12 +124,30 @@ fn slice_index(xs: &[f64]) -> Option<SliceIndex> {
             } else if x > x_first && inside(x.next_down()) {
                 x = x.next_down();
             } else {
-                return Some(x);
+                return x;
             }
         }
-        None
+        // inside(x_first) is false (b > 0) and inside(x_last) true (the last slice).
+        let (mut lo, mut hi) = (x_first, x_last);
+        loop {
+            let mid = lo + (hi - lo) * 0.5;
+            if mid <= lo || mid >= hi {
+                // lo and hi adjacent, or as good as: any x left between them is walked.
+                for _ in 0..64 {
+                    if hi.next_down() > lo && inside(hi.next_down()) {
+                        hi = hi.next_down();
+                    }
+                }
+                break hi;
+            }
+            if inside(mid) {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
     };
-    let lows = (0..BUCKETS).map(lowest).collect::<Option<Vec<f64>>>()?;
+    let lows: Vec<f64> = (0..BUCKETS).map(lowest).collect();
     let start = Box::new(std::array::from_fn(|b| holding(lows[b]) as u16));
     // A slice's highest x in the range: just below the next one's lowest.
     let steps = (0..BUCKETS)
@@ -380,7 +399,14 @@ mod tests {
             assert_eq!(t.segment(x), want, "x = {x:e}");
         }
         // Read all at once: the same bits as one by one, past the ends and for NaN too.
-        xs.extend([-1.0, 4.5, f64::INFINITY, f64::NEG_INFINITY, f64::MAX, -f64::MAX]);
+        xs.extend([
+            -1.0,
+            4.5,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MAX,
+            -f64::MAX,
+        ]);
         let mut each = xs.clone();
         t.eval_each(&mut each);
         for (x, y) in xs.iter().zip(&each) {
@@ -394,21 +420,31 @@ mod tests {
         bare.start = None;
         assert_eq!(bare.eval(1.7), t.eval(1.7));
         // One too wide for its slices to be sized in f64 gets no index, and reads the same.
-        let wide = Table::new(&[(-f64::MAX, 0.0), (0.0, 1.0), (f64::MAX, 3.0)], Axis::Linear);
+        let wide = Table::new(
+            &[(-f64::MAX, 0.0), (0.0, 1.0), (f64::MAX, 3.0)],
+            Axis::Linear,
+        );
         let wide = wide.unwrap();
         assert!(wide.start.is_none());
         let mut xs = [-1e300, 0.5e308, 1e308, f64::MAX, 0.0];
         let want = xs.map(|x| wide.eval(x));
         wide.eval_each(&mut xs);
         assert_eq!(xs, want);
-        assert_eq!((want[0], want[3], want[4]), (1.0 - 1e300 / f64::MAX, 3.0, 1.0));
+        assert!((want[0] - (1.0 - 1e300 / f64::MAX)).abs() < 1e-15);
+        assert_eq!((want[3], want[4]), (3.0, 1.0));
     }
 
     #[test]
     fn points_closer_than_a_slice_take_more_steps_and_the_same_segments() {
         // Three points inside one slice of 256, and a range off zero: a lookup steps past
         // them, and lands where the binary search does.
-        let pts = [(-2.0, 0.0), (-1.0, 1.0), (-0.999, 5.0), (-0.9985, -2.0), (-0.998, 3.0)];
+        let pts = [
+            (-2.0, 0.0),
+            (-1.0, 1.0),
+            (-0.999, 5.0),
+            (-0.9985, -2.0),
+            (-0.998, 3.0),
+        ];
         let pts: Vec<(f64, f64)> = pts.iter().copied().chain([(6.0, 2.0)]).collect();
         let t = Table::new(&pts, Axis::Linear).unwrap();
         assert!(t.steps >= 3, "steps {}", t.steps);

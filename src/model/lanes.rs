@@ -142,3 +142,81 @@ pub fn centred<const W: usize>(dir: &[DVec2], out: &mut [DVec2]) {
     }
 }
 
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case;
+    use crate::model::{Model, StripWork};
+
+    /// `n` strips moving every way, unit directions at every angle: at rest, along the
+    /// strip, across it, from slow to a crossflow past the Mach table's end.
+    fn strips(n: usize) -> (Vec<DVec2>, Vec<DVec2>) {
+        let v = (0..n)
+            .map(|i| match i % 7 {
+                0 => DVec2::ZERO,
+                _ => DVec2::from_angle(0.37 * i as f64) * (40.0 + 350.0 * i as f64),
+            })
+            .collect();
+        let t = (0..n)
+            .map(|i| match i % 5 {
+                // Along the strip's own velocity: no crossflow.
+                3 => DVec2::from_angle(0.37 * i as f64),
+                _ => DVec2::from_angle(1.1 + 0.61 * i as f64),
+            })
+            .collect();
+        (v, t)
+    }
+
+    #[test]
+    fn a_run_of_strips_in_lanes_gives_each_strip_force_bit_for_bit() {
+        let f111 = case::builtin("f111").unwrap();
+        let (v, t) = strips(15); // three lanes and three one by one
+        let mut work = StripWork::default();
+        for options in [
+            vec![],
+            vec![("aero.reynolds_factor", "true")],
+            vec![("aero.crossflow_mach", "freestream")],
+        ] {
+            let model = Model::new(&case::with_overrides(&f111, options.clone()).unwrap()).unwrap();
+            for class in [&model.line, &model.canopy] {
+                for exposed in [class.elastic.s0_ft, 0.3 * class.elastic.s0_ft] {
+                    let strip = model.strip_constants(class);
+                    let mut out = vec![DVec2::NAN; v.len()];
+                    model.strip_forces(&strip, strip.part(exposed), &v, &t, &mut work, &mut out);
+                    for i in 0..v.len() {
+                        let one = model.strip_force(class, v[i], t[i], exposed);
+                        assert_eq!(
+                            (out[i].x.to_bits(), out[i].y.to_bits()),
+                            (one.x.to_bits(), one.y.to_bits()),
+                            "strip {i}, {options:?}, exposed {exposed} ft"
+                        );
+                    }
+                    assert_eq!(out[0], DVec2::ZERO, "a strip at rest");
+                    assert!(out[1].length() > 0.0);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn centred_directions_in_lanes_are_the_unit_sums_one_by_one() {
+        // Segments turning by every angle, and one pair that cancels (segment 6 doubles
+        // back on segment 5): node 6 takes segment 6's direction.
+        let mut dir: Vec<DVec2> = (0..11).map(|i| DVec2::from_angle(0.9 * i as f64)).collect();
+        dir[6] = -dir[5];
+        let k = dir.len() - 1;
+        let mut out = vec![DVec2::NAN; k + 1];
+        in_lanes!(k, |i, W| centred::<W>(&dir[i..], &mut out[i + 1..]));
+        for i in 1..=k {
+            let sum = dir[i - 1] + dir[i];
+            let want = if sum.length() < 1e-9 {
+                dir[i]
+            } else {
+                sum / sum.length()
+            };
+            assert_eq!(out[i], want, "node {i}");
+        }
+        assert_eq!(out[6], dir[6]);
+        assert!(out[0].is_nan(), "node 0 has no strip");
+    }
+}

@@ -631,12 +631,7 @@ impl Model {
             return;
         }
         work.resize(n);
-        let StripWork {
-            vt,
-            vn,
-            vn_mag,
-            cn,
-        } = work;
+        let StripWork { vt, vn, vn_mag, cn } = work;
         let (vt, vn, vn_mag, cn) = (&mut vt[..n], &mut vn[..n], &mut vn_mag[..n], &mut cn[..n]);
         let air = &self.air;
         let crossflow = &self.crossflow;

@@ -281,12 +281,18 @@ impl Simulation {
                 }
             }
             NodeLoad::Segment => {
-                for j in 1..k {
-                    let half = 0.5 * f[j];
-                    acc[j] += half;
-                    acc[j + 1] += half;
+                // Half of strip j on node j, the other half on node j + 1, node j's own half
+                // added after the half from strip j - 1 (the order of a loop over strips,
+                // without its chain from one strip to the next). The paying-out segment's
+                // whole load on node k (the bag has its own).
+                let half = |j: usize| 0.5 * f[j];
+                if k >= 2 {
+                    acc[1] += half(1);
+                    for j in 2..k {
+                        acc[j] = (acc[j] + half(j - 1)) + half(j);
+                    }
+                    acc[k] += half(k - 1);
                 }
-                // The paying-out segment: its whole load on node k (the bag has its own).
                 acc[k] += f[k];
             }
         }
@@ -687,7 +693,10 @@ impl Simulation {
         let faster = |rel2: f64, fast: f64| if rel2 > fast { rel2 } else { fast };
         let mut lane_ok = [true; lanes::LANES];
         let mut lane_fast = [fastest; lanes::LANES];
-        let (pos4, vel4) = (pos.chunks_exact(lanes::LANES), vel.chunks_exact(lanes::LANES));
+        let (pos4, vel4) = (
+            pos.chunks_exact(lanes::LANES),
+            vel.chunks_exact(lanes::LANES),
+        );
         let (pos_rest, vel_rest) = (pos4.remainder(), vel4.remainder());
         for (p, v) in pos4.zip(vel4) {
             for l in 0..lanes::LANES {
