@@ -5,8 +5,10 @@
 //! and canopy mass nodes paid out of a deployment bag, and the bag with its pilot parachute,
 //! integrated in the plane of flight.
 //!
-//! The library is plain computation: a [`case::Case`] in, a recorded [`sim::Timeline`] and
-//! [`sim::Summary`] out. It reads no files, starts no threads and draws nothing.
+//! The simulation is plain computation: a [`case::Case`] in, a recorded [`sim::Timeline`]
+//! and [`sim::Summary`] out. It reads no files, starts no threads and draws nothing, and
+//! lives in its own crate, `linesail-core` (crates/linesail-core), whose modules this one
+//! re-exports under the same names; the views, studies, command line and app are here.
 //!
 //! Units are the paper's: ft, s, slug, lbf, with angles in degrees in cases.
 //!
@@ -22,23 +24,18 @@
 #![warn(missing_docs)]
 
 pub mod app;
-pub mod atmosphere;
-pub mod case;
 pub mod charts;
-pub mod error;
 pub mod export;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod files;
 pub mod measured;
-pub mod model;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod render;
-pub mod signal;
-pub mod sim;
 pub mod study;
-pub mod table;
-pub mod units;
 pub mod view;
+
+// The simulation core, its own crate (crates/linesail-core), under its modules' names.
+pub use linesail_core::{atmosphere, case, error, model, signal, sim, table, units};
 
 pub use case::Case;
 pub use error::{CaseError, Error, SimError};

@@ -20,33 +20,33 @@ pub const BUILTIN: [BuiltinCase; 6] = [
         name: "f111",
         title:
             "F-111 release, Mach 1.28, 20 deg, resolved model: severe line sail (paper Fig. 1, 11)",
-        ron: include_str!("../../cases/f111.ron"),
+        ron: include_str!("../../../../cases/f111.ron"),
     },
     BuiltinCase {
         name: "f111_paper",
         title:
             "F-111 release, the paper's model at its 30 + 20 nodes, pilot fitted (paper Fig. 1, 11)",
-        ron: include_str!("../../cases/f111_paper.ron"),
+        ron: include_str!("../../../../cases/f111_paper.ron"),
     },
     BuiltinCase {
         name: "f111_pilot_x4",
         title: "F-111 release with the pilot drag area x4, resolved model (paper Fig. 12)",
-        ron: include_str!("../../cases/f111_pilot_x4.ron"),
+        ron: include_str!("../../../../cases/f111_pilot_x4.ron"),
     },
     BuiltinCase {
         name: "f111_pilot_x4_paper",
         title: "F-111 release with the pilot drag area x4, the paper's model (paper Fig. 12)",
-        ron: include_str!("../../cases/f111_pilot_x4_paper.ron"),
+        ron: include_str!("../../../../cases/f111_pilot_x4_paper.ron"),
     },
     BuiltinCase {
         name: "mach124",
         title: "Horizontal deployment, Mach 1.24, flow along the deployment (paper Fig. 9, 10)",
-        ron: include_str!("../../cases/mach124.ron"),
+        ron: include_str!("../../../../cases/mach124.ron"),
     },
     BuiltinCase {
         name: "ground",
         title: "Ground ejection test, fixed forebody, no aerodynamics (paper Fig. 7, 8)",
-        ron: include_str!("../../cases/ground.ron"),
+        ron: include_str!("../../../../cases/ground.ron"),
     },
 ];
 

@@ -9,7 +9,7 @@ use std::f64::consts::{PI, SQRT_2};
 /// each pass is designed so that the two together pass half the power at `cutoff_hz`.
 ///
 /// ```
-/// let f = linesail::signal::ZeroPhaseLowPass::new(100.0, 10_000.0).unwrap();
+/// let f = linesail_core::signal::ZeroPhaseLowPass::new(100.0, 10_000.0).unwrap();
 /// let step: Vec<f64> = (0..2000).map(|i| if i < 1000 { 0.0 } else { 1.0 }).collect();
 /// let y = f.apply(&step);
 /// assert!((y[1999] - 1.0).abs() < 1e-3 && y[0].abs() < 1e-3);

@@ -54,7 +54,8 @@ pub enum CaseError {
 }
 
 impl CaseError {
-    pub(crate) fn invalid(field: impl Into<String>, message: impl Into<String>) -> Self {
+    /// An invalid value of `field` (its path in the case, e.g. `flight.mach`), and why.
+    pub fn invalid(field: impl Into<String>, message: impl Into<String>) -> Self {
         CaseError::Invalid {
             field: field.into(),
             message: message.into(),

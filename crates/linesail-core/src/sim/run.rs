@@ -131,8 +131,8 @@ pub struct Outcome {
 /// Runs a case start to end.
 ///
 /// ```
-/// let case = linesail::case::builtin("ground").unwrap();
-/// let out = linesail::run(&case).unwrap();
+/// let case = linesail_core::case::builtin("ground").unwrap();
+/// let out = linesail_core::run(&case).unwrap();
 /// assert!(out.summary.canopy_stretch_s.is_some());
 /// println!("line stretch at {:.3} s", out.summary.line_stretch_s.unwrap());
 /// ```
