@@ -40,42 +40,11 @@ pub struct Table {
     x1_padded: Vec<f64>,
 }
 
-/// A table's value at one place, found but not yet formed: y0 past either end (`held`),
-/// else y0 + (x - x0) / dx * dy along the segment that holds x.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Lerp {
-    /// The (mapped) abscissa.
-    pub x: f64,
-    /// The segment's start (0 when held).
-    pub x0: f64,
-    /// The segment's width (1 when held).
-    pub dx: f64,
-    /// The segment's start value, or the end value when held.
-    pub y0: f64,
-    /// The segment's rise (0 when held).
-    pub dy: f64,
-    /// Past an end of the table: the value is y0.
-    pub held: bool,
-}
-
-impl Lerp {
-    /// The table's value.
-    #[inline(always)]
-    pub fn value(&self) -> f64 {
-        lerp(self.x, self.x0, self.dx, self.y0, self.dy, self.held)
-    }
-}
-
-/// [`Lerp::value`] of its parts, for a loop over many of them kept apart.
+/// y0 + (x - x0) / dx * dy: the value along a segment, in the one order both lookups use.
 #[inline(always)]
-pub fn lerp(x: f64, x0: f64, dx: f64, y0: f64, dy: f64, held: bool) -> f64 {
+fn lerp(x: f64, x0: f64, dx: f64, y0: f64, dy: f64) -> f64 {
     let f = (x - x0) / dx;
-    let along = y0 + f * dy;
-    if held {
-        y0
-    } else {
-        along
-    }
+    y0 + f * dy
 }
 
 /// The slice of the lookup index that `x` falls in, for a table whose (mapped) range starts
@@ -134,9 +103,10 @@ fn slice_index(xs: &[f64]) -> Option<SliceIndex> {
             if mid <= lo || mid >= hi {
                 // lo and hi adjacent, or as good as: any x left between them is walked.
                 for _ in 0..64 {
-                    if hi.next_down() > lo && inside(hi.next_down()) {
-                        hi = hi.next_down();
+                    if !(hi.next_down() > lo && inside(hi.next_down())) {
+                        break;
                     }
+                    hi = hi.next_down();
                 }
                 break hi;
             }
@@ -274,7 +244,18 @@ impl Table {
     /// The value at `x`, linear between points, constant past the ends.
     #[inline(always)]
     pub fn eval(&self, x: f64) -> f64 {
-        self.locate(x).value()
+        let x = match self.axis {
+            Axis::Linear => x,
+            Axis::Log10 => x.max(f64::MIN_POSITIVE).log10(),
+        };
+        if x <= self.first.0 {
+            return self.first.1;
+        }
+        if x >= self.last.0 {
+            return self.last.1;
+        }
+        let seg = &self.segments[self.segment(x)];
+        lerp(x, seg.x0, seg.dx, seg.y0, seg.dy)
     }
 
     /// [`Table::eval`] of every entry of `xs`, in place, with the same bits: one pass with
@@ -299,7 +280,7 @@ impl Table {
                 lo += usize::from(x1[lo] <= v);
             }
             let seg = &segments[lo.min(last_segment)];
-            let along = lerp(v, seg.x0, seg.dx, seg.y0, seg.dy, false);
+            let along = lerp(v, seg.x0, seg.dx, seg.y0, seg.dy);
             *x = if v <= x_first {
                 y_first
             } else if v >= x_last {
@@ -307,39 +288,6 @@ impl Table {
             } else {
                 along
             };
-        }
-    }
-
-    /// Where `x` falls: what [`Table::eval`] interpolates, for callers that find many
-    /// places first and interpolate them all at once ([`Lerp::value`] gives eval's bits).
-    #[inline(always)]
-    pub fn locate(&self, x: f64) -> Lerp {
-        let x = match self.axis {
-            Axis::Linear => x,
-            Axis::Log10 => x.max(f64::MIN_POSITIVE).log10(),
-        };
-        let held = |y| Lerp {
-            x,
-            x0: 0.0,
-            dx: 1.0,
-            y0: y,
-            dy: 0.0,
-            held: true,
-        };
-        if x <= self.first.0 {
-            return held(self.first.1);
-        }
-        if x >= self.last.0 {
-            return held(self.last.1);
-        }
-        let seg = &self.segments[self.segment(x)];
-        Lerp {
-            x,
-            x0: seg.x0,
-            dx: seg.dx,
-            y0: seg.y0,
-            dy: seg.dy,
-            held: false,
         }
     }
 
@@ -362,15 +310,6 @@ mod tests {
         assert_eq!(t.eval(1.0), 3.0);
         assert_eq!(t.eval(2.0), 2.5);
         assert_eq!(t.eval(9.0), 2.0);
-        // Located, then interpolated: the segment and its parts, or the held end value.
-        let at = t.locate(2.0);
-        assert!(!at.held);
-        assert_eq!((at.x0, at.dx, at.y0, at.dy), (1.0, 2.0, 3.0, -1.0));
-        assert_eq!(at.value(), 2.5);
-        let end = t.locate(-5.0);
-        assert!(end.held);
-        assert_eq!(end.value(), 1.0);
-        assert_eq!(t.locate(9.0).value(), 2.0);
     }
 
     #[test]
