@@ -1096,3 +1096,102 @@ fn the_measured_data_figures() {
     ));
     claims.check();
 }
+
+#[test]
+fn the_rounding_floor_figures() {
+    use linesail::study::montecarlo::{run_sample, summarise};
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/cases/rounding_probe.ron"
+    ))
+    .unwrap();
+    let spread = |s: &linesail::study::stats::Describe| 100.0 * (s.p95 - s.p5) / s.p50;
+    let mut rows = Vec::new();
+    let mut f111 = None;
+    for name in [
+        "f111",
+        "f111_paper",
+        "f111_pilot_x4",
+        "f111_pilot_x4_paper",
+        "ground",
+        "mach124",
+    ] {
+        let c = case::builtin(name).unwrap();
+        let inputs = linesail::study::spread::parse(&text, "rounding_probe.ron", &c).unwrap();
+        let samples: Vec<_> = (0..64)
+            .into_par_iter()
+            .map(|i| run_sample(&c, &inputs, 1, i))
+            .collect();
+        let s = summarise(&samples);
+        assert_eq!(s.failed, 0, "{name}");
+        let d = |k: &str| s.figures.iter().find(|f| f.0 == k).unwrap().1.unwrap();
+        let (ls, cs, rt) = (
+            d("line_stretch_s"),
+            d("canopy_stretch_s"),
+            d("peak_riser_tension_lb"),
+        );
+        rows.push(format!(
+            "| `{name}` | {} | {:.4} to {:.4} ({:.1} %) | {:.4} to {:.4} ({:.1} %) | {} to {} ({:.1} %) |",
+            s.line_sail.k,
+            ls.p5,
+            ls.p95,
+            spread(&ls),
+            cs.p5,
+            cs.p95,
+            spread(&cs),
+            thousands(rt.p5.round() as u64),
+            thousands(rt.p95.round() as u64),
+            spread(&rt)
+        ));
+        if name == "f111" {
+            f111 = Some((ls, rt));
+        }
+        // The runs that do not sail take one path whatever the rounding.
+        if name == "ground" {
+            assert!(spread(&ls) < 1e-6 && spread(&rt) < 1e-3, "{name}");
+        }
+    }
+    let (ls, rt) = f111.unwrap();
+    // The same ensemble one ulp at a time: courant 0.25 stepped up 30 times.
+    let base = case::builtin("f111").unwrap();
+    let mut courant = 0.25_f64;
+    let ulps: Vec<_> = (0..=30)
+        .map(|_| {
+            let c = with_overrides(&base, [("solver.courant", format!("{courant:?}").as_str())])
+                .unwrap();
+            courant = courant.next_up();
+            c
+        })
+        .collect::<Vec<_>>()
+        .into_par_iter()
+        .map(|c| run(&c).unwrap().summary)
+        .collect();
+    let range = |f: &dyn Fn(&Summary) -> f64| {
+        ulps.iter()
+            .map(f)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                (lo.min(x), hi.max(x))
+            })
+    };
+    let (t_lo, t_hi) = range(&|s| s.peak_riser_tension_lb);
+    let (l_lo, l_hi) = range(&|s| s.line_stretch_s.unwrap());
+    let mut claims = Claims::new();
+    claims.says(
+        "| case | line sail, of 64 | line stretch, s (5 to 95 %, and that range over the median) | canopy stretch, s | peak riser tension, lb | |---|---|---|---|---| "
+            .to_string()
+            + &rows.join(" "),
+    );
+    claims.says(format!(
+        "the sailing `f111`'s peak riser tension spans {:.0} % of its median between the 5 and 95 % points, its line stretch {:.1} %",
+        spread(&rt),
+        spread(&ls)
+    ));
+    claims.says(format!(
+        "(peak riser tension {} to {} lb, line stretch {:.4} to {:.4} s)",
+        thousands((t_lo / 100.0).round() as u64 * 100),
+        thousands((t_hi / 100.0).round() as u64 * 100),
+        l_lo,
+        l_hi
+    ));
+    claims.check();
+}

@@ -436,6 +436,75 @@ fn monte_carlo_is_reproducible_and_shards_merge_exactly() {
     assert_ne!(other.stdout, one.stdout);
 }
 
+/// The README's rounding probe: each sample's time step moved by at most 1e-12 of itself.
+#[test]
+fn the_rounding_probe_moves_only_the_rounding() {
+    let d = tmp();
+    let probe = |case: &str| {
+        let csv = d.path().join(format!("{case}.csv"));
+        let o = linesail(&[
+            "montecarlo",
+            case,
+            "--spread",
+            "cases/rounding_probe.ron",
+            "--n",
+            "16",
+            "--seed",
+            "1",
+            "--csv",
+            csv.to_str().unwrap(),
+            "--json",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let text = String::from_utf8(read(&csv)).unwrap();
+        let header: Vec<String> = text
+            .lines()
+            .next()
+            .unwrap()
+            .split(',')
+            .map(String::from)
+            .collect();
+        let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+        let courant: Vec<f64> = text
+            .lines()
+            .skip(1)
+            .map(|l| {
+                l.split(',')
+                    .nth(col("solver.courant"))
+                    .unwrap()
+                    .parse()
+                    .unwrap()
+            })
+            .collect();
+        (
+            serde_json::from_slice::<serde_json::Value>(&o.stdout).unwrap(),
+            courant,
+        )
+    };
+    let (ground, courant) = probe("ground");
+    // Every sample's step differs, by at most 1e-12 of the case's courant 0.25.
+    assert_eq!(courant.len(), 16);
+    assert!(
+        courant
+            .iter()
+            .all(|c| (c / 0.25 - 1.0).abs() <= 1.0000001e-12),
+        "{courant:?}"
+    );
+    assert!(courant.windows(2).all(|w| w[0] != w[1]));
+    assert!(courant.iter().any(|&c| c != 0.25));
+    // The ground test does not sail and takes one path: its times do not move.
+    let sd = |v: &serde_json::Value, k: &str| {
+        v["figures"][k]["sd"].as_f64().unwrap() / v["figures"][k]["mean"].as_f64().unwrap()
+    };
+    assert!(sd(&ground, "line_stretch_s") < 1e-9, "{ground}");
+    assert!(sd(&ground, "canopy_stretch_s") < 1e-9);
+    // The sailing F-111 passes its tie breaks at other steps: its peak riser tension
+    // spreads by percent (README: 25 % between 5 and 95 % over 64 samples).
+    let (f111, _) = probe("f111");
+    assert!(sd(&f111, "peak_riser_tension_lb") > 0.02, "{f111}");
+    assert!(sd(&f111, "line_stretch_s") < 0.01);
+}
+
 #[test]
 fn the_histograms_draw() {
     let d = tmp();
