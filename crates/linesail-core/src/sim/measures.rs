@@ -47,10 +47,13 @@ pub fn measure(
     } else {
         let mut off = 0.0_f64;
         let mut beyond = 0.0_f64;
+        // Selects, not f64::max: the same largest values for finite positions (a NaN one
+        // keeps the value before, as max would), and the loop runs packed.
         for &p in &nodes[..upto] {
             let r = p - forebody.0;
-            off = off.max(r.perp_dot(u).abs());
-            beyond = beyond.max(r.dot(u) - separation);
+            let (a, b) = (r.perp_dot(u).abs(), r.dot(u) - separation);
+            off = if a > off { a } else { off };
+            beyond = if b > beyond { b } else { beyond };
         }
         (Some(off / line_length_ft), Some(beyond))
     };

@@ -247,8 +247,10 @@ impl Run {
         if tensions[0] > tr.peak_riser.0 {
             tr.peak_riser = (tensions[0], t);
         }
+        // A select, not f64::max: the same largest value for the finite tensions a step
+        // gives (the step fails before a NaN reaches here), and it runs packed.
         for (peak, &ti) in tr.peak_tension.iter_mut().zip(tensions) {
-            *peak = peak.max(ti);
+            *peak = if ti > *peak { ti } else { *peak };
         }
         let before_line_stretch = tr.line_stretch.is_none();
         let mut event = false;
