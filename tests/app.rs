@@ -54,13 +54,13 @@ fn click(h: &mut Harness<'static, LinesailApp>, at: egui::Pos2) {
     }
 }
 
-/// Steps frames until the run in flight and its resolution check have arrived.
+/// Steps frames until the run in flight, its resolution check and its rounding probe have
+/// arrived.
 fn settle(h: &mut Harness<'static, LinesailApp>) {
     let start = Instant::now();
     loop {
         h.step();
-        let live = h.state().live();
-        if !live.running() && (live.check.is_some() || live.error.is_some()) {
+        if !h.state().live().busy() {
             h.step();
             return;
         }
@@ -146,8 +146,8 @@ fn scrubbing_changes_the_frame_shown() {
     h.step();
     // The picture, compared with a snapshot rendered here, with the numbers that are not
     // the view's masked: the summary (from its table's header to the line under it) and
-    // the run-time label, across the left panel.
-    let panel_right = h.get_by_label("figure").rect().left() + 320.0;
+    // the run-time label, across the left panel (which ends where the timeline begins).
+    let panel_right = h.get_by_label(SCRUB_LABEL).rect().left() - 2.0;
     let first = h.get_by_label("figure").rect();
     let last = h
         .get_by_label_contains("snatch loads: the largest riser tension")
@@ -720,6 +720,74 @@ fn the_summary_shows_the_resolution_check_at_twice_the_nodes() {
     }
     // The resolved F-111 moves under 1 % in canopy stretch at 2x: not flagged.
     assert!(!check_shown(&h, |s| s.canopy_stretch_s).1);
+}
+
+/// The rounding floor's text for a figure, as the summary shows it.
+fn probe_shown(
+    h: &Harness<'static, LinesailApp>,
+    get: fn(&linesail::Summary) -> Option<f64>,
+) -> (String, bool) {
+    let live = h.state().live();
+    let run = &live.outcome.as_ref().unwrap().summary;
+    let reruns = live.probe.as_ref().unwrap().as_ref().unwrap();
+    let values: Vec<Option<f64>> = std::iter::once(run).chain(reruns).map(get).collect();
+    linesail::app::summary::probe_text(&values)
+}
+
+#[test]
+fn the_summary_shows_the_rounding_floor_over_reruns_that_move_only_the_rounding() {
+    let h = harness();
+    let live = h.state().live();
+    let run = &live.outcome.as_ref().unwrap().summary;
+    let reruns = live.probe.as_ref().unwrap().as_ref().unwrap();
+    assert_eq!(reruns.len(), linesail::study::rounding::PROBES);
+    for r in reruns {
+        assert_eq!(
+            (r.line_nodes, r.canopy_nodes),
+            (run.line_nodes, run.canopy_nodes)
+        );
+        assert!(r.courant != run.courant && (r.courant / run.courant - 1.0).abs() <= 1.0000001e-12);
+    }
+    assert!(h
+        .query_by_label_contains("rounding floor: range over the median of the run and 12 reruns")
+        .is_some());
+    // The sailing F-111's peak riser tension is decided by which tie breaks on which step:
+    // it spreads past 5 % over the reruns (the README's 25 % over 64) and is flagged; its
+    // canopy stretch moves under 1 % and is not.
+    let (text, flagged) = probe_shown(&h, |s| Some(s.peak_riser_tension_lb));
+    assert!(flagged, "{text}");
+    assert!(text.ends_with(" %"), "{text}");
+    assert!(
+        h.query_all_by_label(&text).next().is_some(),
+        "the summary does not show {text}"
+    );
+    let (text, flagged) = probe_shown(&h, |s| s.canopy_stretch_s);
+    assert!(!flagged, "{text}");
+    assert!(
+        h.query_all_by_label(&text).next().is_some(),
+        "the summary does not show {text}"
+    );
+    // Every one of the 13 runs sails.
+    assert!(h.query_by_label("13 of 13").is_some());
+}
+
+#[test]
+fn the_ground_test_takes_one_path_whatever_the_rounding() {
+    let mut h = harness();
+    pick_case(&mut h, "ground");
+    settle(&mut h);
+    for get in [
+        (|s: &linesail::Summary| s.line_stretch_s) as fn(&linesail::Summary) -> Option<f64>,
+        |s| s.canopy_stretch_s,
+        |s| Some(s.peak_riser_tension_lb),
+    ] {
+        let (text, flagged) = probe_shown(&h, get);
+        assert!(!flagged, "{text}");
+        assert!(
+            h.query_all_by_label(&text).next().is_some(),
+            "the summary does not show {text}"
+        );
+    }
 }
 
 #[test]

@@ -1099,7 +1099,9 @@ fn the_measured_data_figures() {
 
 #[test]
 fn the_rounding_floor_figures() {
+    use linesail::app::summary::{probe_sail_text, probe_text};
     use linesail::study::montecarlo::{run_sample, summarise};
+    use linesail::study::rounding::{probe_cases, spread_of, Spread, PROBES};
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/cases/rounding_probe.ron"
@@ -1175,7 +1177,86 @@ fn the_rounding_floor_figures() {
     };
     let (t_lo, t_hi) = range(&|s| s.peak_riser_tension_lb);
     let (l_lo, l_hi) = range(&|s| s.line_stretch_s.unwrap());
+    // The app's probe: the run itself and its 12 reruns, read as the summary reads them.
+    let app_probe = |name: &str| -> Vec<Summary> {
+        let c = case::builtin(name).unwrap();
+        let mut cases = vec![c.clone()];
+        cases.extend(probe_cases(&c, PROBES).unwrap());
+        cases
+            .into_par_iter()
+            .map(|c| run(&c).unwrap().summary)
+            .collect()
+    };
+    let f = app_probe("f111");
+    let shown = |get: &dyn Fn(&Summary) -> Option<f64>| {
+        probe_text(&f.iter().map(get).collect::<Vec<_>>()).0
+    };
+    let times: Vec<f64> = [
+        (|s: &Summary| s.line_stretch_s) as fn(&Summary) -> Option<f64>,
+        |s| s.lines_taut_s,
+        |s| s.canopy_stretch_s,
+        |s| s.canopy_phase_s,
+    ]
+    .iter()
+    .map(
+        |get| match spread_of(&f.iter().map(get).collect::<Vec<_>>()) {
+            Spread::Relative(r) => 100.0 * r,
+            other => panic!("{other:?}"),
+        },
+    )
+    .collect();
+    let (times_lo, times_hi) = times
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
+            (lo.min(x), hi.max(x))
+        });
+    // The ground test: the largest range of any figure the summary shows over its 13 runs.
+    let g = app_probe("ground");
+    let ground_figures: [fn(&Summary) -> Option<f64>; 11] = [
+        |s| s.line_stretch_s,
+        |s| s.lines_taut_s,
+        |s| s.canopy_stretch_s,
+        |s| s.canopy_phase_s,
+        |s| Some(s.peak_riser_tension_lb),
+        |s| s.max_bow,
+        |s| s.max_overshoot_ft,
+        |s| s.bag_speed_at_line_stretch_ft_s,
+        |s| s.loads.raw.line_stretch_snatch.map(|p| p.lb),
+        |s| s.loads.raw.canopy_stretch_snatch.map(|p| p.lb),
+        |s| s.loads.raw.smallest_margin.map(|m| m.margin),
+    ];
+    let ground_widest = ground_figures
+        .iter()
+        .map(
+            |get| match spread_of(&g.iter().map(get).collect::<Vec<_>>()) {
+                Spread::Relative(r) => 100.0 * r,
+                Spread::Absolute(a) => {
+                    assert_eq!(a, 0.0, "a figure at 0 stays at 0");
+                    0.0
+                }
+                other => panic!("{other:?}"),
+            },
+        )
+        .fold(0.0, f64::max);
+    assert!(g.iter().all(|s| !s.line_sail));
     let mut claims = Claims::new();
+    claims.says(format!(
+        "On `f111`: peak riser tension {}, snatch load at line stretch {} and at canopy stretch {}, overshoot {}, the event times {:.1} to {:.1} %, and {} sail.",
+        shown(&|s| Some(s.peak_riser_tension_lb)),
+        shown(&|s| s.loads.raw.line_stretch_snatch.map(|p| p.lb)),
+        shown(&|s| s.loads.raw.canopy_stretch_snatch.map(|p| p.lb)),
+        shown(&|s| s.max_overshoot_ft),
+        times_lo,
+        times_hi,
+        probe_sail_text(&f.iter().map(|s| s.line_sail).collect::<Vec<_>>()).0
+    ));
+    claims.says(format!(
+        "On `ground` no figure moves by more than {ground_widest:.0e} %."
+    ));
+    claims.says(format!(
+        "shows each figure's range over the 13 runs (\"{}\")",
+        shown(&|s| Some(s.peak_riser_tension_lb))
+    ));
     claims.says(
         "| case | line sail, of 64 | line stretch, s (5 to 95 %, and that range over the median) | canopy stretch, s | peak riser tension, lb | |---|---|---|---|---| "
             .to_string()

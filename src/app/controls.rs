@@ -171,6 +171,7 @@ impl LinesailApp {
             ui,
             self.live.outcome.as_ref().map(|o| &o.summary),
             self.live.check.as_ref(),
+            self.live.probe.as_ref(),
             self.baseline.as_ref().map(|o| &o.summary),
         );
         self.data_section(ui);

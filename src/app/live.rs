@@ -26,6 +26,9 @@ pub struct LiveRun {
     pub times: Vec<f64>,
     /// The resolution check: the same case at twice the nodes (`None` until it is back).
     pub check: Option<Result<Summary, String>>,
+    /// The rounding probe: the case's reruns with the step moved by at most 1e-12 of
+    /// itself (`None` until they are back).
+    pub probe: Option<Result<Vec<Summary>, String>>,
 }
 
 impl LiveRun {
@@ -41,6 +44,7 @@ impl LiveRun {
             elapsed: None,
             times: Vec::new(),
             check: None,
+            probe: None,
         }
     }
 
@@ -78,6 +82,10 @@ impl LiveRun {
                 self.check = Some(result.map(|s| *s));
                 true
             }
+            RunUpdate::Probed { generation, result } if generation == self.generation => {
+                self.probe = Some(result);
+                true
+            }
             RunUpdate::Failed {
                 generation,
                 message,
@@ -94,10 +102,10 @@ impl LiveRun {
         self.outcome.is_none() && self.error.is_none()
     }
 
-    /// Whether the run or its resolution check is still coming in (a stepper that works
-    /// between frames needs frames until both are done).
+    /// Whether the run, its resolution check or its rounding probe is still coming in (a
+    /// stepper that works between frames needs frames until all are done).
     pub fn busy(&self) -> bool {
-        self.running() || (self.error.is_none() && self.check.is_none())
+        self.running() || (self.error.is_none() && (self.check.is_none() || self.probe.is_none()))
     }
 }
 
@@ -107,7 +115,7 @@ mod tests {
     use crate::app::runner::{FrameStepper, Stepper};
 
     #[test]
-    fn busy_until_the_run_and_its_resolution_check_are_in() {
+    fn busy_until_the_run_its_resolution_check_and_its_probe_are_in() {
         let case = crate::case::builtin("ground").unwrap();
         let mut live = LiveRun::new(1, case.clone());
         let mut stepper = FrameStepper::new(Duration::from_millis(1));
@@ -128,5 +136,7 @@ mod tests {
         assert!(!live.busy());
         let check = live.check.as_ref().unwrap().as_ref().unwrap();
         assert_eq!(check.line_nodes, 60);
+        let probe = live.probe.as_ref().unwrap().as_ref().unwrap();
+        assert_eq!(probe.len(), crate::study::rounding::PROBES);
     }
 }

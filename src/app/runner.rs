@@ -2,8 +2,9 @@
 //! Web: the same [`Run`] stepped on the main thread inside a per-frame time budget. The
 //! rest of the app sees only [`Stepper`] and [`RunUpdate`].
 //!
-//! A job runs the case, then its resolution check, then the cells of a map if one was
-//! asked for: the later work never delays the earlier, and a newer case drops all of it.
+//! A job runs the case, then its resolution check, then its rounding probe, then the cells
+//! of a map if one was asked for: the later work never delays the earlier, and a newer
+//! case drops all of it.
 
 use crate::case::Case;
 use crate::sim::{Event, Outcome, Run, Sample, Summary};
@@ -45,6 +46,15 @@ pub enum RunUpdate {
         /// The refined run's summary, or why it failed.
         result: Result<Box<Summary>, String>,
     },
+    /// The rounding probe of the run: the same case rerun
+    /// [`study::rounding::PROBES`] times with its time step moved by at most 1e-12 of
+    /// itself (after the resolution check).
+    Probed {
+        /// The run this belongs to.
+        generation: u64,
+        /// The reruns' summaries, or why one failed.
+        result: Result<Vec<Summary>, String>,
+    },
     /// One cell of the map asked for with [`Stepper::start_map`].
     MapCell {
         /// The run this belongs to.
@@ -76,8 +86,8 @@ pub struct MapRequest {
 pub trait Stepper {
     /// Starts running `case`; its updates carry `generation`.
     fn start(&mut self, generation: u64, case: Case);
-    /// Asks for cells of a map of `case`, the case of run `generation`: after that run and
-    /// its check if they are still going, at once if not. A newer [`Stepper::start`]
+    /// Asks for cells of a map of `case`, the case of run `generation`: after that run, its
+    /// check and its probe if they are still going, at once if not. A newer [`Stepper::start`]
     /// cancels it.
     fn start_map(&mut self, generation: u64, case: Case, map: MapRequest);
     /// Updates that have arrived since the last call.
@@ -95,7 +105,53 @@ struct MapJob {
 /// Node-count factor of the resolution check.
 pub const CHECK_FACTOR: u32 = 2;
 
-/// A run being stepped, with what of it has been reported, then its resolution check.
+/// The rounding probe's reruns, one at a time.
+struct Probe {
+    cases: VecDeque<Case>,
+    current: Option<Run>,
+    summaries: Vec<Summary>,
+}
+
+impl Probe {
+    /// The probe of `case`, or why its reruns cannot be made.
+    fn new(case: &Case) -> Result<Self, String> {
+        let cases = study::rounding::probe_cases(case, study::rounding::PROBES)?;
+        Ok(Self {
+            cases: cases.into(),
+            current: None,
+            summaries: Vec::new(),
+        })
+    }
+
+    /// Steps the current rerun one chunk (starting the next if none is going); the
+    /// summaries once every rerun is done, or why one failed.
+    fn chunk(&mut self) -> Option<Result<Vec<Summary>, String>> {
+        if self.current.is_none() {
+            let Some(case) = self.cases.pop_front() else {
+                return Some(Ok(std::mem::take(&mut self.summaries)));
+            };
+            match Run::new(&case) {
+                Ok(run) => self.current = Some(run),
+                Err(e) => return Some(Err(e.to_string())),
+            }
+        }
+        let run = self.current.as_mut().expect("a rerun is going");
+        if let Err(e) = run.advance(CHUNK) {
+            return Some(Err(e.to_string()));
+        }
+        if run.is_finished() {
+            self.summaries.push(run.summary());
+            self.current = None;
+            if self.cases.is_empty() {
+                return Some(Ok(std::mem::take(&mut self.summaries)));
+            }
+        }
+        None
+    }
+}
+
+/// A run being stepped, with what of it has been reported, then its resolution check and
+/// its rounding probe.
 struct Job {
     generation: u64,
     /// The run (`None` in a job of map cells only).
@@ -105,9 +161,11 @@ struct Job {
     started: Instant,
     /// The case at [`CHECK_FACTOR`] times the nodes, started once the run is done.
     check: Option<Run>,
+    /// The rounding probe, made once the run is done and stepped after the check.
+    probe: Option<Result<Probe, String>>,
     /// The run itself is done and reported.
     reported: bool,
-    /// The map's cells, computed after the check.
+    /// The map's cells, computed after the check and the probe.
     map: Option<MapJob>,
 }
 
@@ -121,6 +179,7 @@ impl Job {
                 sent_events: 0,
                 started: Instant::now(),
                 check: None,
+                probe: None,
                 reported: false,
                 map: None,
             }),
@@ -131,7 +190,7 @@ impl Job {
         }
     }
 
-    /// A job of map cells only: the run and its check are already in.
+    /// A job of map cells only: the run, its check and its probe are already in.
     fn map_only(generation: u64, case: Case, map: MapRequest) -> Self {
         let mut job = Self {
             generation,
@@ -140,6 +199,7 @@ impl Job {
             sent_events: 0,
             started: Instant::now(),
             check: None,
+            probe: None,
             reported: true,
             map: None,
         };
@@ -147,7 +207,7 @@ impl Job {
         job
     }
 
-    /// Adds cells to compute after the check.
+    /// Adds cells to compute after the check and the probe.
     fn add_map(&mut self, case: Case, map: MapRequest) {
         match &mut self.map {
             Some(m) if m.spec == map.spec && m.case == case => {
@@ -176,7 +236,11 @@ impl Job {
                 if done {
                     self.check = None;
                 }
-                return (out, done && self.map_done());
+                return (out, done && self.probe.is_none() && self.map_done());
+            }
+            if self.probe.is_some() {
+                let out = self.probe_chunk();
+                return (out, self.probe.is_none() && self.map_done());
             }
             return self.map_chunk();
         }
@@ -213,16 +277,29 @@ impl Job {
             elapsed: self.started.elapsed(),
         });
         self.reported = true;
+        self.probe = Some(Probe::new(run.case()));
         match study::refined(run.case(), CHECK_FACTOR).and_then(|c| Run::new(&c)) {
-            Ok(check) => {
-                self.check = Some(check);
-                (out, false)
-            }
-            Err(e) => {
-                out.push(self.checked(Err(e.to_string())));
-                (out, self.map_done())
-            }
+            Ok(check) => self.check = Some(check),
+            Err(e) => out.push(self.checked(Err(e.to_string()))),
         }
+        (out, false)
+    }
+
+    /// Steps the rounding probe one chunk; its update once it is done (and it is gone).
+    fn probe_chunk(&mut self) -> Vec<RunUpdate> {
+        let result = match &mut self.probe {
+            None => return Vec::new(),
+            Some(Err(e)) => Some(Err(e.clone())),
+            Some(Ok(p)) => p.chunk(),
+        };
+        let Some(result) = result else {
+            return Vec::new();
+        };
+        self.probe = None;
+        vec![RunUpdate::Probed {
+            generation: self.generation,
+            result,
+        }]
     }
 
     fn checked(&self, result: Result<Box<Summary>, String>) -> RunUpdate {
@@ -519,7 +596,7 @@ mod tests {
                         samples.extend(new);
                     }
                     RunUpdate::Done { outcome, .. } => done = Some(outcome),
-                    RunUpdate::Checked { .. } => {}
+                    RunUpdate::Checked { .. } | RunUpdate::Probed { .. } => {}
                     RunUpdate::MapCell { .. } => panic!("no map was asked for"),
                     RunUpdate::Failed { message, .. } => panic!("{message}"),
                 }
@@ -573,6 +650,47 @@ mod tests {
         assert_eq!(order, ["done", "checked"]);
         assert_eq!(*checked, fine.summary);
         assert_eq!(checked.line_nodes, 60);
+    }
+
+    #[test]
+    fn the_rounding_probe_follows_the_check_with_the_probe_s_reruns() {
+        let case = crate::case::builtin("ground").unwrap();
+        let reruns: Vec<Summary> = study::rounding::probe_cases(&case, study::rounding::PROBES)
+            .unwrap()
+            .iter()
+            .map(|c| crate::run(c).unwrap().summary)
+            .collect();
+        let mut s = FrameStepper::new(Duration::from_millis(2));
+        s.start(6, case);
+        let mut order = Vec::new();
+        let probed = loop {
+            let mut got = None;
+            for u in s.poll() {
+                match u {
+                    RunUpdate::Done { .. } => order.push("done"),
+                    RunUpdate::Checked { .. } => order.push("checked"),
+                    RunUpdate::Probed {
+                        generation: 6,
+                        result,
+                    } => {
+                        order.push("probed");
+                        got = Some(result.unwrap());
+                    }
+                    RunUpdate::Failed { message, .. } => panic!("{message}"),
+                    _ => {}
+                }
+            }
+            if let Some(p) = got {
+                break p;
+            }
+        };
+        assert_eq!(order, ["done", "checked", "probed"]);
+        assert_eq!(probed.len(), study::rounding::PROBES);
+        assert_eq!(probed, reruns);
+        // Each rerun's step differs from the run's, by at most 1e-12 of it.
+        assert!(probed
+            .iter()
+            .all(|p| p.courant != 0.25 && (p.courant / 0.25 - 1.0).abs() <= 1.0000001e-12));
     }
 
     fn small_map() -> MapRequest {

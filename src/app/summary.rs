@@ -1,7 +1,9 @@
 //! The summary panel: the run's figures, how far each moves at twice the nodes (the
-//! resolution check), and their difference from a pinned baseline.
+//! resolution check), how far it spreads over reruns that change only the rounding (the
+//! rounding floor), and their difference from a pinned baseline.
 
 use crate::sim::Summary;
+use crate::study::rounding::{spread_of, Spread, PROBES};
 use eframe::egui::{self, Ui};
 
 /// One row: label, unit, reader.
@@ -81,7 +83,8 @@ fn fmt(v: Option<f64>, unit: &str) -> String {
     }
 }
 
-/// A figure that moves more than this fraction at twice the nodes is flagged.
+/// A figure that moves more than this fraction at twice the nodes, or spreads more than
+/// this fraction of its median over the rounding probe's reruns, is flagged.
 pub const FLAG_CHANGE: f64 = 0.05;
 
 /// Colour of a flagged resolution change.
@@ -105,12 +108,50 @@ pub fn check_text(value: Option<f64>, refined: Option<f64>) -> (String, bool) {
     }
 }
 
+/// The rounding floor's text for one figure: its range over the run and its reruns (the
+/// rounding probe, `values`, one per run) as a fraction of the median, and whether that is
+/// more than [`FLAG_CHANGE`]. A figure some runs reach and others do not is flagged.
+pub fn probe_text(values: &[Option<f64>]) -> (String, bool) {
+    match spread_of(values) {
+        Spread::Absent => ("-".into(), false),
+        Spread::NotAlways => ("not always".into(), true),
+        // Every rerun gave the same bits: the run passes no branch point.
+        Spread::Relative(0.0) => ("0".into(), false),
+        Spread::Relative(r) if r < 0.001 => (format!("{:.0e} %", r * 100.0), false),
+        Spread::Relative(r) => (format!("{:.1} %", r * 100.0), r > FLAG_CHANGE),
+        Spread::Absolute(0.0) => ("0".into(), false),
+        Spread::Absolute(a) => (format!("{a:.3}"), true),
+    }
+}
+
+/// The rounding floor's text for line sail: how many of the run and its reruns sail, and
+/// whether they disagree.
+pub fn probe_sail_text(sails: &[bool]) -> (String, bool) {
+    let k = sails.iter().filter(|&&s| s).count();
+    (
+        format!("{k} of {}", sails.len()),
+        k != 0 && k != sails.len(),
+    )
+}
+
+fn flagged_text(ui: &mut Ui, (text, flagged): (String, bool)) {
+    let text = egui::RichText::new(text).monospace();
+    ui.label(if flagged {
+        text.color(FLAG_COLOR)
+    } else {
+        text
+    });
+}
+
 /// Draws the summary of `current`, the resolution check `check` (the same case at twice the
-/// nodes: `None` while it runs), and `baseline` with the difference, if pinned.
+/// nodes: `None` while it runs), the rounding probe `probe` (the case's reruns with the
+/// step moved by at most 1e-12 of itself: `None` while they run), and `baseline` with the
+/// difference, if pinned.
 pub fn show(
     ui: &mut Ui,
     current: Option<&Summary>,
     check: Option<&Result<Summary, String>>,
+    probe: Option<&Result<Vec<Summary>, String>>,
     baseline: Option<&Summary>,
 ) {
     let Some(s) = current else {
@@ -131,14 +172,39 @@ pub fn show(
             ));
         }
     }
+    match probe {
+        None => {
+            ui.label(format!(
+                "rounding floor: rerunning the case {PROBES} times with the step moved by at \
+                 most 1e-12 of itself..."
+            ));
+        }
+        Some(Err(e)) => {
+            ui.colored_label(FLAG_COLOR, format!("rounding probe failed: {e}"));
+        }
+        Some(Ok(reruns)) => {
+            ui.label(format!(
+                "rounding floor: range over the median of the run and {} reruns with the \
+                 step moved by at most 1e-12 of itself (line sail: how many sail); over {:.0} \
+                 % in red",
+                reruns.len(),
+                FLAG_CHANGE * 100.0
+            ));
+        }
+    }
     let refined = check.and_then(|c| c.as_ref().ok());
+    // The run itself first, then its reruns.
+    let probed: Option<Vec<&Summary>> = probe
+        .and_then(|p| p.as_ref().ok())
+        .map(|reruns| std::iter::once(s).chain(reruns).collect());
     egui::Grid::new("summary")
         .striped(true)
-        .num_columns(if baseline.is_some() { 5 } else { 3 })
+        .num_columns(if baseline.is_some() { 6 } else { 4 })
         .show(ui, |ui| {
             ui.strong("figure");
             ui.strong("value");
             ui.strong("resolution");
+            ui.strong("rounding");
             if baseline.is_some() {
                 ui.strong("baseline");
                 ui.strong("change");
@@ -153,14 +219,15 @@ pub fn show(
                 ui.label(format!("{label}, {unit}"));
                 ui.monospace(fmt(get(s), unit));
                 match refined {
-                    Some(r) => {
-                        let (text, flagged) = check_text(get(s), get(r));
-                        let text = egui::RichText::new(text).monospace();
-                        ui.label(if flagged {
-                            text.color(FLAG_COLOR)
-                        } else {
-                            text
-                        });
+                    Some(r) => flagged_text(ui, check_text(get(s), get(r))),
+                    None => {
+                        ui.label("");
+                    }
+                }
+                match &probed {
+                    Some(runs) => {
+                        let values: Vec<Option<f64>> = runs.iter().map(|r| get(r)).collect();
+                        flagged_text(ui, probe_text(&values));
                     }
                     None => {
                         ui.label("");
@@ -184,6 +251,15 @@ pub fn show(
                 }
                 Some(_) => {
                     ui.monospace("2x: same");
+                }
+                None => {
+                    ui.label("");
+                }
+            }
+            match &probed {
+                Some(runs) => {
+                    let sails: Vec<bool> = runs.iter().map(|r| r.line_sail).collect();
+                    flagged_text(ui, probe_sail_text(&sails));
                 }
                 None => {
                     ui.label("");
@@ -224,5 +300,41 @@ mod tests {
             ("2x: not reached".into(), true)
         );
         assert_eq!(check_text(None, None), ("-".into(), false));
+    }
+
+    #[test]
+    fn the_probe_text_gives_the_range_over_the_median_and_flags_past_five_percent() {
+        // 60 200 to 76 746 lb about a median of 66 000: 25.1 %.
+        assert_eq!(
+            probe_text(&[Some(66_000.0), Some(60_200.0), Some(76_746.0)]),
+            ("25.1 %".into(), true)
+        );
+        // 0.1804 to 0.1814 s about 0.1810: 0.55 %.
+        assert_eq!(
+            probe_text(&[Some(0.1804), Some(0.1810), Some(0.1814)]),
+            ("0.6 %".into(), false)
+        );
+        assert_eq!(
+            probe_text(&[Some(2.0), Some(2.0 + 1e-6), Some(2.0)]),
+            ("5e-5 %".into(), false)
+        );
+        assert_eq!(probe_text(&[Some(2.0), Some(2.0)]), ("0".into(), false));
+        assert_eq!(probe_text(&[Some(0.0), Some(0.0)]), ("0".into(), false));
+        assert_eq!(
+            probe_text(&[Some(0.0), Some(0.2), Some(0.0)]),
+            ("0.200".into(), true)
+        );
+        assert_eq!(probe_text(&[Some(1.0), None]), ("not always".into(), true));
+        assert_eq!(probe_text(&[None, None]), ("-".into(), false));
+    }
+
+    #[test]
+    fn the_probe_sail_text_counts_the_runs_that_sail() {
+        assert_eq!(
+            probe_sail_text(&[true, false, false, true]),
+            ("2 of 4".into(), true)
+        );
+        assert_eq!(probe_sail_text(&[false; 13]), ("0 of 13".into(), false));
+        assert_eq!(probe_sail_text(&[true; 3]), ("3 of 3".into(), false));
     }
 }

@@ -11,7 +11,9 @@ pub const SCRUB_LABEL: &str = "Timeline scrub bar";
 /// Draws the timeline; returns the commands the user gave.
 pub fn show(ui: &mut Ui, time: &TimeControl, timeline: &Timeline, end_s: f64) -> Vec<TimeCommand> {
     let mut cmds = Vec::new();
-    ui.horizontal(|ui| {
+    // Wrapped: a narrow window (or a wide left panel) moves the last controls to a second
+    // row instead of cutting them off.
+    ui.horizontal_wrapped(|ui| {
         if ui
             .button("Start")
             .on_hover_text("Jump to the start (Home)")
@@ -100,7 +102,11 @@ pub fn show(ui: &mut Ui, time: &TimeControl, timeline: &Timeline, end_s: f64) ->
                 }
             });
         ui.separator();
-        ui.monospace(format!("t = {:.4} s", time.t_s));
+        // Whole, on the next row if it does not fit on this one.
+        ui.add(
+            egui::Label::new(egui::RichText::new(format!("t = {:.4} s", time.t_s)).monospace())
+                .extend(),
+        );
     });
     scrub_bar(ui, time, timeline, end_s, &mut cmds);
     cmds

@@ -9,6 +9,7 @@ mod grid;
 mod item;
 pub mod map;
 pub mod montecarlo;
+pub mod rounding;
 pub mod shard;
 pub mod spread;
 pub mod stats;

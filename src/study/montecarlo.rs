@@ -44,31 +44,39 @@ pub struct Sample {
     pub item: Item,
 }
 
-/// Draws and runs sample `index` of `case`.
-pub fn run_sample(case: &Case, inputs: &[Resolved], seed: u64, index: usize) -> Sample {
-    let values = match draw(inputs, seed, index) {
-        Ok(v) => v,
-        Err(e) => {
-            return Sample {
-                inputs: Vec::new(),
-                item: Item::failed(e),
-            }
-        }
-    };
+/// The drawn inputs of sample `index` and its case: `case` with each input set to its draw
+/// (written as the CSV and a `--set` would write it).
+pub fn sample_case(
+    case: &Case,
+    inputs: &[Resolved],
+    seed: u64,
+    index: usize,
+) -> Result<(Vec<f64>, Case), (Vec<f64>, String)> {
+    let values = draw(inputs, seed, index).map_err(|e| (Vec::new(), e))?;
     let texts: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
-    let item = match with_overrides(
+    match with_overrides(
         case,
         inputs
             .iter()
             .zip(&texts)
             .map(|(r, t)| (r.path.as_str(), t.as_str())),
     ) {
-        Ok(c) => Item::run(&c),
-        Err(e) => Item::failed(e.to_string()),
-    };
-    Sample {
-        inputs: values,
-        item,
+        Ok(c) => Ok((values, c)),
+        Err(e) => Err((values, e.to_string())),
+    }
+}
+
+/// Draws and runs sample `index` of `case`.
+pub fn run_sample(case: &Case, inputs: &[Resolved], seed: u64, index: usize) -> Sample {
+    match sample_case(case, inputs, seed, index) {
+        Ok((inputs, c)) => Sample {
+            inputs,
+            item: Item::run(&c),
+        },
+        Err((inputs, e)) => Sample {
+            inputs,
+            item: Item::failed(e),
+        },
     }
 }
 
