@@ -15,7 +15,14 @@ fn harness() -> Harness<'static, LinesailApp> {
 
 /// The app with frames `step_dt` seconds apart in its input clock.
 fn harness_stepping(step_dt: f32) -> Harness<'static, LinesailApp> {
-    let mut h = Harness::builder()
+    let mut h = harness_unsettled(step_dt);
+    settle(&mut h);
+    h
+}
+
+/// The app before its first frame, its run not yet started.
+fn harness_unsettled(step_dt: f32) -> Harness<'static, LinesailApp> {
+    Harness::builder()
         .with_size(egui::vec2(1500.0, 900.0))
         .with_step_dt(step_dt)
         .wgpu()
@@ -25,9 +32,7 @@ fn harness_stepping(step_dt: f32) -> Harness<'static, LinesailApp> {
             // that no test can drive.
             app.set_file_dialogs(Backend::InApp);
             app
-        });
-    settle(&mut h);
-    h
+        })
 }
 
 /// Picks a built-in case from the toolbar's list.
@@ -712,7 +717,7 @@ fn the_summary_shows_the_resolution_check_at_twice_the_nodes() {
         |s| s.max_overshoot_ft,
     ] {
         let (text, _) = check_shown(&h, get);
-        assert!(text.starts_with("2x: "), "{text}");
+        assert!(text.ends_with(" %"), "{text}");
         assert!(
             h.query_by_label(&text).is_some(),
             "the summary does not show {text}"
@@ -769,6 +774,37 @@ fn the_summary_shows_the_rounding_floor_over_reruns_that_move_only_the_rounding(
     );
     // Every one of the 13 runs sails.
     assert!(h.query_by_label("13 of 13").is_some());
+}
+
+#[test]
+fn the_check_and_the_probe_arriving_do_not_move_the_view() {
+    // The summary's 2x and rounding columns fill in after the run is shown: the layout
+    // must not jump when they do (a wider left panel would narrow the view, and a
+    // picture exported then would not be the size of the view seen before).
+    let mut h = harness_unsettled(0.25);
+    let start = Instant::now();
+    let mut frames_shown = 0;
+    let before = loop {
+        h.step();
+        let live = h.state().live();
+        if live.outcome.is_some() && live.probe.is_none() {
+            frames_shown += 1;
+            if frames_shown == 2 {
+                break h.get_by_label(SCRUB_LABEL).rect();
+            }
+        } else {
+            frames_shown = 0;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "the run never came in before its probe"
+        );
+        std::thread::sleep(Duration::from_millis(1));
+    };
+    settle(&mut h);
+    assert!(h.state().live().probe.as_ref().unwrap().is_ok());
+    let after = h.get_by_label(SCRUB_LABEL).rect();
+    assert_eq!(before, after, "the timeline (and the view above it) moved");
 }
 
 #[test]

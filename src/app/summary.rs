@@ -96,15 +96,12 @@ pub fn check_text(value: Option<f64>, refined: Option<f64>) -> (String, bool) {
     match (value, refined) {
         (Some(a), Some(b)) if a != 0.0 => {
             let rel = (b - a) / a.abs();
-            (
-                format!("2x: {:+.1} %", rel * 100.0),
-                rel.abs() > FLAG_CHANGE,
-            )
+            (format!("{:+.1} %", rel * 100.0), rel.abs() > FLAG_CHANGE)
         }
-        (Some(a), Some(b)) => (format!("2x: {:+.3}", b - a), b != a),
+        (Some(a), Some(b)) => (format!("{:+.3}", b - a), b != a),
         (None, None) => ("-".into(), false),
         // Reached at one resolution and not the other: as bad as a resolution check gets.
-        _ => ("2x: not reached".into(), true),
+        _ => ("not reached".into(), true),
     }
 }
 
@@ -203,7 +200,7 @@ pub fn show(
         .show(ui, |ui| {
             ui.strong("figure");
             ui.strong("value");
-            ui.strong("resolution");
+            ui.strong("2x nodes");
             ui.strong("rounding");
             if baseline.is_some() {
                 ui.strong("baseline");
@@ -244,13 +241,10 @@ pub fn show(
             ui.monospace(if s.line_sail { "yes" } else { "no" });
             match refined {
                 Some(r) if r.line_sail != s.line_sail => {
-                    ui.colored_label(
-                        FLAG_COLOR,
-                        format!("2x: {}", if r.line_sail { "yes" } else { "no" }),
-                    );
+                    ui.colored_label(FLAG_COLOR, if r.line_sail { "yes" } else { "no" });
                 }
                 Some(_) => {
-                    ui.monospace("2x: same");
+                    ui.monospace("same");
                 }
                 None => {
                     ui.label("");
@@ -289,16 +283,10 @@ mod tests {
     fn the_check_text_gives_the_change_and_flags_past_five_percent() {
         assert_eq!(
             check_text(Some(0.175), Some(0.175 * 0.988)),
-            ("2x: -1.2 %".into(), false)
+            ("-1.2 %".into(), false)
         );
-        assert_eq!(
-            check_text(Some(2.0), Some(2.2)),
-            ("2x: +10.0 %".into(), true)
-        );
-        assert_eq!(
-            check_text(Some(0.1), None),
-            ("2x: not reached".into(), true)
-        );
+        assert_eq!(check_text(Some(2.0), Some(2.2)), ("+10.0 %".into(), true));
+        assert_eq!(check_text(Some(0.1), None), ("not reached".into(), true));
         assert_eq!(check_text(None, None), ("-".into(), false));
     }
 
