@@ -620,33 +620,42 @@ mod tests {
         assert_eq!(out.case, ground);
     }
 
+    /// Polls `s` until an update of kind `last` (done, checked or probed) comes: the kinds
+    /// in the order they came, and that last update.
+    fn poll_until(s: &mut FrameStepper, last: &str) -> (Vec<&'static str>, RunUpdate) {
+        let mut kinds = Vec::new();
+        loop {
+            for u in s.poll() {
+                let kind = match &u {
+                    RunUpdate::Done { .. } => "done",
+                    RunUpdate::Checked { .. } => "checked",
+                    RunUpdate::Probed { .. } => "probed",
+                    RunUpdate::Failed { message, .. } => panic!("{message}"),
+                    _ => continue,
+                };
+                kinds.push(kind);
+                if kind == last {
+                    return (kinds, u);
+                }
+            }
+        }
+    }
+
     #[test]
     fn the_resolution_check_follows_the_run_at_twice_the_nodes() {
         let case = crate::case::builtin("ground").unwrap();
         let fine = crate::run(&study::refined(&case, CHECK_FACTOR).unwrap()).unwrap();
         let mut s = FrameStepper::new(Duration::from_millis(2));
         s.start(5, case);
-        let mut order = Vec::new();
-        let checked = loop {
-            let mut got = None;
-            for u in s.poll() {
-                match u {
-                    RunUpdate::Done { .. } => order.push("done"),
-                    RunUpdate::Checked {
-                        generation: 5,
-                        result,
-                    } => {
-                        order.push("checked");
-                        got = Some(result.unwrap());
-                    }
-                    RunUpdate::Failed { message, .. } => panic!("{message}"),
-                    _ => {}
-                }
-            }
-            if let Some(c) = got {
-                break c;
-            }
+        let (order, last) = poll_until(&mut s, "checked");
+        let RunUpdate::Checked {
+            generation: 5,
+            result,
+        } = last
+        else {
+            panic!("not the check of run 5");
         };
+        let checked = result.unwrap();
         assert_eq!(order, ["done", "checked"]);
         assert_eq!(*checked, fine.summary);
         assert_eq!(checked.line_nodes, 60);
@@ -662,28 +671,15 @@ mod tests {
             .collect();
         let mut s = FrameStepper::new(Duration::from_millis(2));
         s.start(6, case);
-        let mut order = Vec::new();
-        let probed = loop {
-            let mut got = None;
-            for u in s.poll() {
-                match u {
-                    RunUpdate::Done { .. } => order.push("done"),
-                    RunUpdate::Checked { .. } => order.push("checked"),
-                    RunUpdate::Probed {
-                        generation: 6,
-                        result,
-                    } => {
-                        order.push("probed");
-                        got = Some(result.unwrap());
-                    }
-                    RunUpdate::Failed { message, .. } => panic!("{message}"),
-                    _ => {}
-                }
-            }
-            if let Some(p) = got {
-                break p;
-            }
+        let (order, last) = poll_until(&mut s, "probed");
+        let RunUpdate::Probed {
+            generation: 6,
+            result,
+        } = last
+        else {
+            panic!("not the probe of run 6");
         };
+        let probed = result.unwrap();
         assert_eq!(order, ["done", "checked", "probed"]);
         assert_eq!(probed.len(), study::rounding::PROBES);
         assert_eq!(probed, reruns);
