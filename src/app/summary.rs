@@ -112,7 +112,7 @@ pub fn probe_text(values: &[Option<f64>]) -> (String, bool) {
     match spread_of(values) {
         Spread::Absent => ("-".into(), false),
         Spread::NotAlways => ("not always".into(), true),
-        // Every rerun gave the same bits: the run passes no branch point.
+        // Every run gave the same value: the run passes no branch point.
         Spread::Relative(0.0) => ("0".into(), false),
         Spread::Relative(r) if r < 0.001 => (format!("{:.0e} %", r * 100.0), false),
         Spread::Relative(r) => (format!("{:.1} %", r * 100.0), r > FLAG_CHANGE),
