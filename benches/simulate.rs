@@ -105,5 +105,52 @@ fn fine_and_batch(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, full_runs, one_step, fine_and_batch);
+/// The divider's floor under the step. A node-step of the default scheme takes 9 divisions
+/// and 3 square roots (the segment's length, direction and strain; the centred direction;
+/// the crossflow speed and Mach number; the table's interpolation; the acceleration), and a
+/// step that keeps the model's arithmetic bit for bit keeps every one of them. The CPU has
+/// one divider, shared by divisions and square roots. This times those 12 operations
+/// alone, for 1000 node-steps four to a register (the best case: no other work and no
+/// dependence between node-steps), so its time over 1000 is a lower bound on the time of
+/// a node-step: no step that keeps the arithmetic runs faster on this machine.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn divider_only(node_steps: usize, x: f64) -> f64 {
+    use std::arch::x86_64::*;
+    let mut ops = [_mm256_set1_pd(x); 12];
+    let (d, c) = (_mm256_set1_pd(1.000_000_1), _mm256_set1_pd(1.7));
+    for _ in 0..node_steps / 4 {
+        for (j, a) in ops.iter_mut().enumerate() {
+            // Twelve chains that never wait on each other; the square roots' add keeps
+            // their values away from 1 (a fixed point of its own).
+            *a = if j < 9 {
+                _mm256_div_pd(*a, d)
+            } else {
+                _mm256_sqrt_pd(_mm256_add_pd(*a, c))
+            };
+        }
+    }
+    let mut sum = [0.0; 4];
+    let total = ops
+        .iter()
+        .fold(_mm256_setzero_pd(), |s, a| _mm256_add_pd(s, *a));
+    _mm256_storeu_pd(sum.as_mut_ptr(), total);
+    sum.iter().sum()
+}
+
+fn divider_floor(c: &mut Criterion) {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") {
+        let mut g = c.benchmark_group("floor");
+        g.bench_function("divider_per_1000_node_steps", |b| {
+            // SAFETY: the CPU has AVX2, checked above.
+            b.iter(|| unsafe { divider_only(1000, black_box(1.3)) })
+        });
+        g.finish();
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = c;
+}
+
+criterion_group!(benches, full_runs, one_step, fine_and_batch, divider_floor);
 criterion_main!(benches);

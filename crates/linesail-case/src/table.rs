@@ -38,6 +38,33 @@ pub struct Table {
     /// Each segment's right end x_(i+1), then `steps` entries of +inf, so that the steps
     /// of an x past the table's right end stay inside.
     x1_padded: Vec<f64>,
+    /// Each segment's x_i, width, y_i and rise side by side, for a lookup that reads four
+    /// segments at once into one register each ([`Table::lanes`]).
+    quads: Vec<[f64; 4]>,
+}
+
+/// What a lookup of several x at once reads of a table with a lookup index and a linear
+/// axis ([`Table::lanes`]): the same numbers [`Table::eval_each`] reads, laid out for
+/// lanes. A lookup of x is: slice `b` = ((x - first.0) * per) as u32, at most
+/// [`BUCKETS`] - 1; segment `lo` = start\[b\], plus 1 for each of `steps` steps where
+/// x1\[lo\] <= x; at most `quads.len()` - 1; then y0 + (x - x0) / dx * dy from its quad, or
+/// an end's value at or past that end.
+#[derive(Debug, Clone, Copy)]
+pub struct TableLanes<'a> {
+    /// The segment holding each slice's lowest x.
+    pub start: &'a [u16; BUCKETS],
+    /// Slices per unit x.
+    pub per: f64,
+    /// Steps every lookup takes from its slice's start.
+    pub steps: usize,
+    /// Each segment's right end, then `steps` entries of +inf.
+    pub x1: &'a [f64],
+    /// Each segment's [x_i, x_(i+1) - x_i, y_i, y_(i+1) - y_i].
+    pub quads: &'a [[f64; 4]],
+    /// The first point (x, y).
+    pub first: (f64, f64),
+    /// The last point (x, y).
+    pub last: (f64, f64),
 }
 
 /// y0 + (x - x0) / dx * dy: the value along a segment, in the one order both lookups use.
@@ -204,7 +231,7 @@ impl Table {
             .copied()
             .chain(std::iter::repeat_n(f64::INFINITY, steps))
             .collect();
-        let segments = (1..n)
+        let segments: Vec<Segment> = (1..n)
             .map(|i| Segment {
                 x0: xs[i - 1],
                 x1: xs[i],
@@ -217,13 +244,31 @@ impl Table {
             first: (xs[0], points[0].1),
             last: (xs[n - 1], points[n - 1].1),
             xs,
-            segments,
             axis,
             start,
             buckets_per_x,
             steps,
             x1_padded,
+            quads: segments.iter().map(|s| [s.x0, s.dx, s.y0, s.dy]).collect(),
+            segments,
         })
+    }
+
+    /// The table as a lookup of several x at once reads it, for a table on a linear axis
+    /// with a lookup index (`None` otherwise: read it with [`Table::eval_each`]).
+    pub fn lanes(&self) -> Option<TableLanes<'_>> {
+        match (&self.start, self.axis) {
+            (Some(start), Axis::Linear) => Some(TableLanes {
+                start,
+                per: self.buckets_per_x,
+                steps: self.steps,
+                x1: &self.x1_padded,
+                quads: &self.quads,
+                first: self.first,
+                last: self.last,
+            }),
+            _ => None,
+        }
     }
 
     /// The segment [lo, lo + 1] holding x, for xs[0] < x < xs[n - 1]: the last point at

@@ -9,6 +9,10 @@ use crate::model::{aero, bending, lanes, Model, StripWork, SHORT_SEGMENT_FT};
 use glam::DVec2;
 
 mod implicit;
+#[cfg(target_arch = "x86_64")]
+mod interior;
+#[cfg(target_arch = "x86_64")]
+mod segments_avx2;
 
 /// A node leaving the bag during a step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -19,6 +23,15 @@ pub struct Deployment {
     pub tension_lb: f64,
     /// Strength of the tie it broke, lb (`None` for an untied node).
     pub tie_lb: Option<f64>,
+}
+
+/// The state check's verdict over the bodies the interior pass stepped: all finite and
+/// inside the runaway bound, and the largest squared speed relative to the forebody,
+/// ft^2/s^2.
+#[derive(Debug, Clone, Copy)]
+struct Verdict {
+    ok: bool,
+    fastest: f64,
 }
 
 /// A deployment simulation: the model's constants and the evolving state. Advance it with
@@ -38,7 +51,8 @@ pub struct Simulation {
     /// Tension times direction of segments 0..=k, lb: the pull of segment i on node i, and
     /// its opposite on node i + 1.
     pull: Vec<DVec2>,
-    /// Accelerations of nodes 0..=k, ft/s^2.
+    /// Accelerations of nodes 0..=k, ft/s^2 (but 1..k-1 where the interior pass steps
+    /// them: it keeps none).
     acc: Vec<DVec2>,
     /// The chain's aerodynamic strips 1..=k of the last step: the velocity and direction
     /// each is taken at where the node-load scheme does not take the node's own (ft/s,
@@ -50,6 +64,12 @@ pub struct Simulation {
     strip_work: StripWork,
     /// Largest squared speed of any body relative to the forebody so far, ft^2/s^2.
     max_rel_speed2: f64,
+    /// Whether the case takes the interior pass (`interior.rs`) where the CPU has AVX2:
+    /// the fused path's options, and a crossflow table with a lanes view.
+    interior_pass: bool,
+    /// The interior pass's scratch.
+    #[cfg(target_arch = "x86_64")]
+    interior_work: interior::Work,
 }
 
 impl Simulation {
@@ -61,7 +81,18 @@ impl Simulation {
     /// A simulation of an already derived model at t = 0.
     pub fn from_model(model: Model) -> Self {
         let n = model.m + 1;
+        let interior_pass = cfg!(target_arch = "x86_64")
+            && model.chain_aero
+            && matches!(model.node_load, NodeLoad::Paper | NodeLoad::Centred)
+            && model.bending_ei_lb_ft2 <= 0.0
+            && model.hourglass_damping <= 0.0
+            && matches!(model.integrator, Integrator::Euler | Integrator::Symplectic)
+            && !model.crossflow.uses_reynolds()
+            && model.crossflow.mach_table().lanes().is_some();
         Self {
+            interior_pass,
+            #[cfg(target_arch = "x86_64")]
+            interior_work: interior::Work::default(),
             state: State::initial(&model),
             model,
             last_k: 0,
@@ -145,7 +176,7 @@ impl Simulation {
             // SAFETY: the CPU has AVX2, checked just above.
             return unsafe { self.advance_avx2(run_on) };
         }
-        self.advance_body(run_on)
+        self.advance_body(run_on, false)
     }
 
     /// [`Simulation::advance`] compiled for AVX2: the same operations in the same order
@@ -153,11 +184,14 @@ impl Simulation {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     unsafe fn advance_avx2(&mut self, run_on: bool) -> Result<Option<Deployment>, SimError> {
-        self.advance_body(run_on)
+        self.advance_body(run_on, true)
     }
 
+    /// One step; `avx2`: the CPU has AVX2 (only [`Simulation::advance_avx2`] says so), and
+    /// the segments and, where the case allows it, the interior nodes take their AVX2
+    /// passes (`segments_avx2.rs`, `interior.rs`).
     #[inline(always)]
-    fn advance_body(&mut self, run_on: bool) -> Result<Option<Deployment>, SimError> {
+    fn advance_body(&mut self, run_on: bool, avx2: bool) -> Result<Option<Deployment>, SimError> {
         let continuous = self.model.payout == Payout::Continuous;
         if run_on && continuous {
             self.vent_joins_bag();
@@ -175,13 +209,21 @@ impl Simulation {
             self.state.deployed
         };
         self.last_k = k;
-        self.segments(k);
-        let bag_acc = self.accelerations(k, !run_on);
+        self.segments(k, avx2);
+        // Nodes 1..k-1 in the interior pass after the rest is stepped (they read nothing
+        // the rest writes but the forebody's new velocity, for the state check).
+        let interior = avx2 && self.interior_pass && k >= 2;
+        let bag_acc = self.accelerations(k, !run_on, interior);
         if self.model.integrator == Integrator::ImplicitTension {
             self.integrate_implicit(k, bag_acc);
         } else {
-            self.integrate(k, bag_acc);
+            self.integrate(k, bag_acc, interior);
         }
+        let verdict = if interior {
+            self.interior_nodes(k)
+        } else {
+            None
+        };
         let out = if run_on {
             let st = &mut self.state;
             let m = self.model.m;
@@ -196,14 +238,83 @@ impl Simulation {
         let st = &mut self.state;
         st.step += 1;
         st.t_s = st.step as f64 * self.model.dt_s;
-        self.check_state()?;
+        self.check_state(verdict)?;
         Ok(out)
     }
 
-    /// Direction, length, rate and tension of segments 0..=k; segment k runs to the bag.
-    /// The loops run over each class's range, so that no segment looks up its class.
+    /// Steps nodes 1..k-1 in the interior pass (`interior.rs`) and checks them; `None`
+    /// where this build has no such pass.
     #[inline(always)]
-    fn segments(&mut self, k: usize) {
+    fn interior_nodes(&mut self, k: usize) -> Option<Verdict> {
+        #[cfg(target_arch = "x86_64")]
+        {
+            let model = &self.model;
+            let st = &mut self.state;
+            let table = model.crossflow.mach_table().lanes()?;
+            let pass = |class| {
+                let strip = model.strip_constants(class);
+                interior::Pass {
+                    centred: model.node_load == NodeLoad::Centred,
+                    freestream: model.crossflow.reads_freestream(),
+                    a_ft_s: model.air.a_ft_s,
+                    table,
+                    scale: model.crossflow.scale(),
+                    factors: lanes::ForceFactors {
+                        normal: strip.normal_force,
+                        friction: strip.skin_friction,
+                        normal_factor: strip.whole.normal_factor,
+                        half_rho: strip.half_rho,
+                        count: strip.count,
+                        area_ft2: strip.whole.area_ft2,
+                        c_a: model.c_a,
+                    },
+                    g: model.gravity,
+                    dt: model.dt_s,
+                    symplectic: model.integrator == Integrator::Symplectic,
+                    v0: st.vel[0],
+                    bound2: model.runaway_speed_ft_s * model.runaway_speed_ft_s,
+                }
+            };
+            let (line, canopy) = (pass(&model.line), pass(&model.canopy));
+            let mut nodes = interior::Nodes {
+                dir: &self.dir[..=k],
+                pull: &self.pull[..=k],
+                mass: &st.node_mass_slug[..=k],
+                pos: &mut st.pos[..=k],
+                vel: &mut st.vel[..=k],
+            };
+            let split = model.n_lines.clamp(1, k);
+            let mut verdict = Verdict {
+                ok: true,
+                fastest: 0.0,
+            };
+            // SAFETY: `interior` is only asked for by the AVX2 copy of the step.
+            unsafe {
+                let work = &mut self.interior_work;
+                let (l, c) = (&line.factors, &canopy.factors);
+                if l.normal == c.normal && l.friction == c.friction {
+                    let classes = [&line, &canopy];
+                    interior::pass_avx2(classes, &mut nodes, work, split, 1, k, &mut verdict);
+                } else {
+                    let (lines, canopies) = ([&line, &line], [&canopy, &canopy]);
+                    interior::pass_avx2(lines, &mut nodes, work, split, 1, split, &mut verdict);
+                    interior::pass_avx2(canopies, &mut nodes, work, split, split, k, &mut verdict);
+                }
+            }
+            Some(verdict)
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let _ = k;
+            None
+        }
+    }
+
+    /// Direction, length, rate and tension of segments 0..=k; segment k runs to the bag.
+    /// The loops run over each class's range, so that no segment looks up its class;
+    /// with `avx2` (only the AVX2 copy of the step says so), four segments at a time.
+    #[inline(always)]
+    fn segments(&mut self, k: usize, avx2: bool) {
         let st = &self.state;
         let model = &self.model;
         let (pos, vel) = (&st.pos[..=k], &st.vel[..=k]);
@@ -220,19 +331,36 @@ impl Simulation {
         // Segments 0..k first as if each had a direction: no segment waits on the one
         // before it, so the loop runs several segments at once.
         let mut short = false;
-        for (range, el) in ranges.clone() {
-            for i in range {
-                let d = pos[i + 1] - pos[i];
-                let s = d.length();
-                short |= s <= SHORT_SEGMENT_FT || s.is_nan();
-                let t = d / s;
-                let rate = (vel[i + 1] - vel[i]).dot(t);
-                let tn = el.tension(s, rate);
-                dir[i] = t;
-                len[i] = s;
-                sdot[i] = rate;
-                tension[i] = tn;
-                pull[i] = tn * t;
+        #[cfg(target_arch = "x86_64")]
+        if avx2 {
+            let mut s = segments_avx2::Segments {
+                pos,
+                vel,
+                dir: &mut *dir,
+                len: &mut *len,
+                sdot: &mut *sdot,
+                tension: &mut *tension,
+                pull: &mut *pull,
+            };
+            let classes = [&model.line.elastic, &model.canopy.elastic];
+            // SAFETY: `avx2` is only set by the AVX2 copy of the step.
+            short = unsafe { segments_avx2::pass_avx2(&mut s, classes, split, 0, k) };
+        }
+        if !avx2 {
+            for (range, el) in ranges.clone() {
+                for i in range {
+                    let d = pos[i + 1] - pos[i];
+                    let s = d.length();
+                    short |= s <= SHORT_SEGMENT_FT || s.is_nan();
+                    let t = d / s;
+                    let rate = (vel[i + 1] - vel[i]).dot(t);
+                    let tn = el.tension(s, rate);
+                    dir[i] = t;
+                    len[i] = s;
+                    sdot[i] = rate;
+                    tension[i] = tn;
+                    pull[i] = tn * t;
+                }
             }
         }
         // A segment too short to have a direction takes the one before it (the first, the
@@ -353,6 +481,24 @@ impl Simulation {
         }
     }
 
+    /// The force of strip k (k >= 1) alone, the paying-out one, as
+    /// [`Simulation::chain_strip_forces`] gives it (the paper's or the centred node load).
+    #[inline(always)]
+    fn last_strip_force(&self, k: usize) -> DVec2 {
+        let model = &self.model;
+        let t = if model.node_load == NodeLoad::Centred {
+            let mut t = [DVec2::ZERO];
+            lanes::centred::<1>(&self.dir[k - 1..=k], &mut t);
+            t[0]
+        } else {
+            self.dir[k]
+        };
+        let class = model.constants(k);
+        let strip = model.strip_constants(class);
+        let part = strip.part(self.len[k].min(class.elastic.s0_ft));
+        model.strip_force_of(&strip, part, self.state.vel[k], t)
+    }
+
     /// Adds the line bundle's bending forces (MoorDyn's joint form, MODEL.md section 3) to
     /// the forces in `self.acc[0..=k]`: at every joint i between two line segments that are
     /// both out of the bag, a moment EI kappa that opens the angle, as three forces with no
@@ -404,8 +550,9 @@ impl Simulation {
     }
 
     /// Accelerations of nodes 0..=k into `self.acc`; returns the bag's.
+    /// With `interior`, nodes 1..k-1 are left to the interior pass.
     #[inline(always)]
-    fn accelerations(&mut self, k: usize, paying_out: bool) -> DVec2 {
+    fn accelerations(&mut self, k: usize, paying_out: bool, interior: bool) -> DVec2 {
         let model = &self.model;
         let g = model.gravity;
         let rho = model.air.rho_slug_ft3;
@@ -421,13 +568,19 @@ impl Simulation {
             && model.bending_ei_lb_ft2 <= 0.0
             && model.hourglass_damping <= 0.0;
         if fused {
-            self.chain_strip_forces(k);
+            if interior {
+                self.strip_f[k] = self.last_strip_force(k);
+            } else {
+                self.chain_strip_forces(k);
+            }
             let pull = &self.pull[..=k];
             let f = &self.strip_f[..=k];
             let masses = &self.state.node_mass_slug[..=k];
             let acc = &mut self.acc[..=k];
-            for i in 1..k {
-                acc[i] = ((pull[i] - pull[i - 1]) + f[i]) / masses[i] + g;
+            if !interior {
+                for i in 1..k {
+                    acc[i] = ((pull[i] - pull[i - 1]) + f[i]) / masses[i] + g;
+                }
             }
             acc[k] = (pull[k] - pull[k - 1]) + f[k];
         } else {
@@ -496,12 +649,40 @@ impl Simulation {
             && (st.bag_pos - st.pos[0]).dot(self.model.deploy_dir) < self.model.extraction_stroke_ft
     }
 
+    /// With `interior`, nodes 1..k-1 are left to the interior pass.
     #[inline(always)]
-    fn integrate(&mut self, k: usize, bag_acc: DVec2) {
+    fn integrate(&mut self, k: usize, bag_acc: DVec2, interior: bool) {
         let dt = self.model.dt_s;
         let stroke = self.in_stroke();
         let st = &mut self.state;
         let first = usize::from(self.model.forebody_fixed);
+        if interior {
+            let symplectic = self.model.integrator != Integrator::Euler;
+            for i in [0, k] {
+                if i < first {
+                    continue;
+                }
+                let (pos, vel, acc) = (&mut st.pos[i], &mut st.vel[i], self.acc[i]);
+                if symplectic {
+                    *vel += dt * acc;
+                    *pos += dt * *vel;
+                } else {
+                    *pos += dt * *vel;
+                    *vel += dt * acc;
+                }
+            }
+            if symplectic {
+                st.bag_vel += dt * bag_acc;
+                st.bag_pos += dt * st.bag_vel;
+            } else {
+                st.bag_pos += dt * st.bag_vel;
+                st.bag_vel += dt * bag_acc;
+            }
+            if stroke {
+                self.keep_bag_on_axis();
+            }
+            return;
+        }
         match self.model.integrator {
             Integrator::Euler => {
                 let (pos, vel, acc) = (&mut st.pos[..=k], &mut st.vel[..=k], &self.acc[..=k]);
@@ -649,8 +830,10 @@ impl Simulation {
     }
 
     /// The state is finite and no body outruns the runaway bound relative to the forebody.
+    /// `interior`: the verdict of the interior pass over nodes 1..k-1, which are then not
+    /// checked again unless the state fails.
     #[inline(always)]
-    fn check_state(&mut self) -> Result<(), SimError> {
+    fn check_state(&mut self, interior: Option<Verdict>) -> Result<(), SimError> {
         let st = &self.state;
         let model = &self.model;
         let bad = |body| {
@@ -693,30 +876,45 @@ impl Simulation {
             (ok, rel2)
         };
         let faster = |rel2: f64, fast: f64| if rel2 > fast { rel2 } else { fast };
-        let mut lane_ok = [true; lanes::LANES];
-        let mut lane_fast = [fastest; lanes::LANES];
-        let (pos4, vel4) = (
-            pos.chunks_exact(lanes::LANES),
-            vel.chunks_exact(lanes::LANES),
-        );
-        let (pos_rest, vel_rest) = (pos4.remainder(), vel4.remainder());
-        for (p, v) in pos4.zip(vel4) {
-            for l in 0..lanes::LANES {
-                let (ok, rel2) = body(p[l], v[l]);
-                lane_ok[l] &= ok;
-                lane_fast[l] = faster(rel2, lane_fast[l]);
+        if let Some(v) = interior {
+            // The forebody, node k and any node released this step.
+            let mut all_ok = v.ok;
+            let mut fast = faster(v.fastest, fastest);
+            for j in std::iter::once(0).chain(self.last_k..=st.deployed) {
+                let (ok, rel2) = body(pos[j], vel[j]);
+                all_ok &= ok;
+                fast = faster(rel2, fast);
             }
-        }
-        let mut all_ok = lane_ok.iter().all(|&ok| ok);
-        let mut fast = lane_fast.iter().fold(fastest, |f, &r| faster(r, f));
-        for (p, v) in pos_rest.iter().zip(vel_rest) {
-            let (ok, rel2) = body(*p, *v);
-            all_ok &= ok;
-            fast = faster(rel2, fast);
-        }
-        if all_ok && fast <= bound2 {
-            self.max_rel_speed2 = self.max_rel_speed2.max(fast);
-            return Ok(());
+            if all_ok && fast <= bound2 {
+                self.max_rel_speed2 = self.max_rel_speed2.max(fast);
+                return Ok(());
+            }
+        } else {
+            let mut lane_ok = [true; lanes::LANES];
+            let mut lane_fast = [fastest; lanes::LANES];
+            let (pos4, vel4) = (
+                pos.chunks_exact(lanes::LANES),
+                vel.chunks_exact(lanes::LANES),
+            );
+            let (pos_rest, vel_rest) = (pos4.remainder(), vel4.remainder());
+            for (p, v) in pos4.zip(vel4) {
+                for l in 0..lanes::LANES {
+                    let (ok, rel2) = body(p[l], v[l]);
+                    lane_ok[l] &= ok;
+                    lane_fast[l] = faster(rel2, lane_fast[l]);
+                }
+            }
+            let mut all_ok = lane_ok.iter().all(|&ok| ok);
+            let mut fast = lane_fast.iter().fold(fastest, |f, &r| faster(r, f));
+            for (p, v) in pos_rest.iter().zip(vel_rest) {
+                let (ok, rel2) = body(*p, *v);
+                all_ok &= ok;
+                fast = faster(rel2, fast);
+            }
+            if all_ok && fast <= bound2 {
+                self.max_rel_speed2 = self.max_rel_speed2.max(fast);
+                return Ok(());
+            }
         }
         for j in 0..=st.deployed {
             let body = if j == 0 {
@@ -792,7 +990,7 @@ mod tests {
         }
         sim.state.bag_pos = DVec2::new(-(k as f64 + 0.5) * s0, 0.0);
         sim.state.deployed = k;
-        sim.segments(k);
+        sim.segments(k, false);
         sim.acc.iter_mut().for_each(|a| *a = DVec2::ZERO);
         sim
     }
@@ -804,7 +1002,7 @@ mod tests {
         let mut sim = straight_chain(|_| DVec2::ZERO);
         sim.state.pos[3] = sim.state.pos[2];
         sim.state.pos[1] = sim.state.pos[0];
-        sim.segments(6);
+        sim.segments(6, false);
         assert_eq!(sim.dir[0], sim.model.deploy_dir);
         assert_eq!(sim.dir[2], sim.dir[1]);
         assert_eq!(
@@ -821,9 +1019,124 @@ mod tests {
         assert_eq!(sim.tension[6], 0.0);
     }
 
+    /// The F-111 case with `options`, stepped until 40 chain nodes are out, then bent
+    /// into the cases the interior pass treats apart, in its lanes of four and in the
+    /// nodes it takes one by one (29, the last line node, and 38 and 39): nodes 7 and 29
+    /// at rest, 20 and 38 in a crossflow past the Mach table's end (Mach 4.2), 25 across
+    /// the flow slower than its first point; and with `fold`, node 12 doubled back onto
+    /// node 10 (segments 10 and 11 cancel at node 11, whose centred strip takes segment
+    /// 11's direction).
+    #[cfg(target_arch = "x86_64")]
+    fn bent_chain(options: &[(&str, &str)], fold: bool) -> Simulation {
+        let case = crate::case::with_overrides(
+            &crate::case::builtin("f111").unwrap(),
+            options.iter().copied(),
+        )
+        .unwrap();
+        let mut sim = Simulation::new(&case).unwrap();
+        while sim.state.deployed < 40 {
+            sim.step().unwrap();
+        }
+        let st = &mut sim.state;
+        st.vel[7] = DVec2::ZERO;
+        st.vel[29] = DVec2::ZERO;
+        st.vel[20] = st.vel[0] + DVec2::new(0.0, 4500.0);
+        st.vel[38] = st.vel[0] + DVec2::new(0.0, 4500.0);
+        st.vel[25] = st.vel[0] + DVec2::new(0.0, 1.0);
+        if fold {
+            st.pos[12] = st.pos[10];
+        }
+        sim
+    }
+
+    /// One step of `sim` by the AVX2 copy (with the interior pass) and by the plain copy:
+    /// each one's result and state, written exactly.
+    #[cfg(target_arch = "x86_64")]
+    fn both_ways(sim: &Simulation) -> [String; 2] {
+        let (mut a, mut b) = (sim.clone(), sim.clone());
+        // SAFETY: only called where the CPU has AVX2.
+        let fast = unsafe { a.advance_avx2(false) };
+        let plain = b.advance_body(false, false);
+        [
+            format!("{fast:?} {:?} {}", a.state, a.max_rel_speed2),
+            format!("{plain:?} {:?} {}", b.state, b.max_rel_speed2),
+        ]
+    }
+
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn the_interior_pass_steps_every_node_as_the_plain_step_does_bit_for_bit() {
+        if !std::is_x86_feature_detected!("avx2") {
+            eprintln!("no AVX2 on this CPU: the interior pass never runs here");
+            return;
+        }
+        for options in [
+            vec![],
+            vec![("aero.node_load", "paper")],
+            vec![("solver.integrator", "euler")],
+            vec![("aero.crossflow_mach", "freestream")],
+            vec![("bag.payout", "continuous")],
+            vec![("canopy.skin_friction", "false")],
+            // A crossflow table whose index takes three steps from a slice's start.
+            vec![(
+                "aero.cylinder_cd_vs_mach",
+                "[(0.0, 1.2), (0.3, 1.25), (0.31, 1.3), (0.311, 1.32), (1.0, 2.1), (4.0, 1.3)]",
+            )],
+        ] {
+            let sim = bent_chain(&options, false);
+            assert!(sim.interior_pass, "{options:?} takes the interior pass");
+            let steps = sim.model.crossflow.mach_table().lanes().unwrap().steps;
+            let uneven = options
+                .iter()
+                .any(|(field, _)| field.contains("cd_vs_mach"));
+            assert_eq!(steps, if uneven { 3 } else { 1 }, "{options:?}");
+            let [fast, plain] = both_ways(&sim);
+            assert_eq!(fast, plain, "{options:?}");
+            assert!(fast.starts_with("Ok("), "{options:?}: {fast}");
+            // Folded, the stretched segment 12 sends node 12 past the runaway bound.
+            let [fast, plain] = both_ways(&bent_chain(&options, true));
+            assert_eq!(fast, plain, "{options:?}, folded");
+            assert!(fast.contains("Node(12)"), "{fast}");
+            // A state that fails: the same error, naming the same body, either way.
+            // Node 15 on node 14: segment 14 has no direction, and the segment pass is
+            // redone in order.
+            let mut short = sim.clone();
+            short.state.pos[15] = short.state.pos[14];
+            let [fast, plain] = both_ways(&short);
+            assert_eq!(fast, plain, "{options:?}, a segment of no length");
+            for node in [9, 39] {
+                let mut nan = sim.clone();
+                nan.state.vel[node].x = f64::NAN;
+                let [fast, plain] = both_ways(&nan);
+                assert_eq!(fast, plain, "{options:?}");
+                let named = format!("Node({node})");
+                assert!(
+                    fast.contains("NonFinite") && fast.contains(&named),
+                    "{fast}"
+                );
+            }
+            let mut runaway = sim.clone();
+            runaway.state.vel[30] = DVec2::new(3.0 * sim.model.runaway_speed_ft_s, 0.0);
+            let [fast, plain] = both_ways(&runaway);
+            assert_eq!(fast, plain, "{options:?}");
+            assert!(
+                fast.contains("Runaway") && fast.contains("Node(30)"),
+                "{fast}"
+            );
+        }
+        // Options the pass leaves to the plain step.
+        for options in [
+            vec![("aero.node_load", "segment")],
+            vec![("aero.reynolds_factor", "true")],
+            vec![("solver.integrator", "implicit_tension")],
+        ] {
+            assert!(!bent_chain(&options, false).interior_pass, "{options:?}");
+        }
+    }
+
     #[test]
     fn the_state_check_names_the_first_bad_body_and_keeps_the_fastest_speed() {
-        let bad_body = |sim: &mut Simulation| match sim.check_state() {
+        let bad_body = |sim: &mut Simulation| match sim.check_state(None) {
             Err(SimError::NonFinite { body, .. }) => ("non-finite", body),
             Err(SimError::Runaway { body, .. }) => ("runaway", body),
             Ok(()) => ("ok", Body::Bag),

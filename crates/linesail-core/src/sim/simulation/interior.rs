@@ -1,0 +1,480 @@
+//! The chain's interior nodes 1..k-1 four at a time in AVX2 registers: each node's strip
+//! direction, crossflow, C_N, strip force, acceleration, its step and its state check, in
+//! three passes over the chain with a few columns of scratch between them.
+//!
+//! Where the case takes the fused path of [`super::Simulation`] (the paper's or the
+//! centred node load, chain aerodynamics, no bending, no hourglass damping, an explicit
+//! integrator, no Reynolds factor), these passes replace for the interior nodes the six
+//! passes of the plain step (centred directions, strip velocities, the table, strip
+//! forces, accelerations, integration) and the state check. Three, not one: a node's whole
+//! chain of dependent square roots, divisions and loads is too long for the CPU to overlap
+//! one lane with the next, and one pass ran slower than the plain step (docs/speed.md,
+//! "The fourth round"). Every operation is the plain
+//! step's, on the same operands in the same order (packed IEEE arithmetic rounds each lane
+//! as the scalar operation does, and Rust contracts nothing into fused multiply-adds), so
+//! the same bits: `tests/bits.rs` holds both against the same record.
+
+use super::Verdict;
+use crate::model::lanes::ForceFactors;
+use crate::table::{TableLanes, BUCKETS};
+use glam::DVec2;
+use std::arch::x86_64::*;
+
+/// What the passes over one class's interior nodes read besides the arrays.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Pass<'a> {
+    /// The centred node load (else the paper's: the strip along segment i).
+    pub centred: bool,
+    /// The crossflow table read at the strip's whole speed's Mach number.
+    pub freestream: bool,
+    /// Speed of sound, ft/s.
+    pub a_ft_s: f64,
+    /// The crossflow Mach table.
+    pub table: TableLanes<'a>,
+    /// The table's scale (flat_plate_cd over its first value).
+    pub scale: f64,
+    /// The class's strip factors.
+    pub factors: ForceFactors,
+    /// Gravity, ft/s^2.
+    pub g: DVec2,
+    /// Time step, s.
+    pub dt: f64,
+    /// Symplectic Euler (else explicit Euler).
+    pub symplectic: bool,
+    /// The forebody's velocity after this step, ft/s.
+    pub v0: DVec2,
+    /// The runaway bound squared, ft^2/s^2.
+    pub bound2: f64,
+}
+
+/// The chain's arrays the pass reads (segments' directions and pulls, the nodes' masses)
+/// and steps (the nodes' positions and velocities), indexed by node.
+pub(super) struct Nodes<'a> {
+    pub dir: &'a [DVec2],
+    pub pull: &'a [DVec2],
+    pub mass: &'a [f64],
+    pub pos: &'a mut [DVec2],
+    pub vel: &'a mut [DVec2],
+}
+
+/// A select, not `f64::max`, as the plain state check takes it.
+#[inline(always)]
+fn faster(rel2: f64, fast: f64) -> f64 {
+    if rel2 > fast {
+        rel2
+    } else {
+        fast
+    }
+}
+
+/// `Table::eval_each` of one x, from its lane view.
+#[inline(always)]
+fn lookup(t: &TableLanes, v: f64) -> f64 {
+    let b = (((v - t.first.0) * t.per) as u32).min(BUCKETS as u32 - 1);
+    let mut lo = usize::from(t.start[b as usize]);
+    for _ in 0..t.steps {
+        lo += usize::from(t.x1[lo] <= v);
+    }
+    let q = t.quads[lo.min(t.quads.len() - 1)];
+    let along = q[2] + ((v - q[0]) / q[1]) * q[3];
+    if v <= t.first.0 {
+        t.first.1
+    } else if v >= t.last.0 {
+        t.last.1
+    } else {
+        along
+    }
+}
+
+/// One interior node i, the operations of the plain step in its order: `d_prev`, `d` the
+/// directions of segments i-1 and i, `pull_prev`, `pull` their pulls.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn node(
+    p: &Pass,
+    d_prev: DVec2,
+    d: DVec2,
+    pull_prev: DVec2,
+    pull: DVec2,
+    m: f64,
+    pos: &mut DVec2,
+    vel: &mut DVec2,
+    verdict: &mut Verdict,
+) {
+    let v = *vel;
+    let t = if p.centred {
+        let (sx, sy) = (d_prev.x + d.x, d_prev.y + d.y);
+        let len = ((sx * sx) + (sy * sy)).sqrt();
+        let unit = DVec2::new(sx / len, sy / len);
+        if len < 1e-9 {
+            d
+        } else {
+            unit
+        }
+    } else {
+        d
+    };
+    let along = (v.x * t.x) + (v.y * t.y);
+    let nx = v.x - along * t.x;
+    let ny = v.y - along * t.y;
+    let mag = ((nx * nx) + (ny * ny)).sqrt();
+    let k = &p.factors;
+    let (mut fx, mut fy) = (0.0, 0.0);
+    if k.normal {
+        let mach = if p.freestream {
+            ((v.x * v.x) + (v.y * v.y)).sqrt() / p.a_ft_s
+        } else {
+            mag / p.a_ft_s
+        };
+        let cn = lookup(&p.table, mach) * p.scale;
+        let s = k.normal_factor * cn * mag;
+        fx -= s * nx;
+        fy -= s * ny;
+    }
+    if k.friction {
+        let c = k.half_rho * along * along.abs() * k.count * 2.0 * k.area_ft2 * k.c_a;
+        fx -= c * t.x;
+        fy -= c * t.y;
+    }
+    let f = if ((v.x * v.x) + (v.y * v.y)) == 0.0 {
+        DVec2::ZERO
+    } else {
+        DVec2::new(fx, fy)
+    };
+    let acc = ((pull - pull_prev) + f) / m + p.g;
+    if p.symplectic {
+        *vel += p.dt * acc;
+        *pos += p.dt * *vel;
+    } else {
+        *pos += p.dt * v;
+        *vel += p.dt * acc;
+    }
+    let rel2 = (*vel - p.v0).length_squared();
+    verdict.ok &= pos.x.is_finite()
+        & pos.y.is_finite()
+        & vel.x.is_finite()
+        & vel.y.is_finite()
+        & (rel2 <= p.bound2);
+    verdict.fastest = faster(rel2, verdict.fastest);
+}
+
+/// Scratch of [`pass_avx2`], four entries per lane of nodes (in the lanes' order): each
+/// strip's direction, along-strip speed (ft/s), crossflow velocity and speed (ft/s), and
+/// C_N (the Mach number it is read at, until it is read).
+#[derive(Debug, Clone, Default)]
+pub(super) struct Work {
+    tx: Vec<f64>,
+    ty: Vec<f64>,
+    along: Vec<f64>,
+    nx: Vec<f64>,
+    ny: Vec<f64>,
+    mag: Vec<f64>,
+    cn: Vec<f64>,
+}
+
+impl Work {
+    fn resize(&mut self, n: usize) {
+        if self.tx.len() < n {
+            for v in [
+                &mut self.tx,
+                &mut self.ty,
+                &mut self.along,
+                &mut self.nx,
+                &mut self.ny,
+                &mut self.mag,
+                &mut self.cn,
+            ] {
+                v.resize(n, 0.0);
+            }
+        }
+    }
+}
+
+/// Nodes `from..to` (1 <= from, to <= k) of `n`, nodes below `split` of class `classes[0]`
+/// and the rest of `classes[1]` (the two alike but for their strip factors' values: the
+/// same switches): whole lanes of four in three passes (strip velocities; the table;
+/// forces, step and check), each lane's chain of operations short enough for the CPU to
+/// run several lanes at once, then the rest one by one. A lane across `split` takes each
+/// node's own class's factors.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[target_feature(enable = "avx2")]
+#[allow(clippy::too_many_arguments)]
+pub(super) unsafe fn pass_avx2(
+    classes: [&Pass; 2],
+    n: &mut Nodes,
+    work: &mut Work,
+    split: usize,
+    from: usize,
+    to: usize,
+    verdict: &mut Verdict,
+) {
+    let p = classes[0];
+    let (line, canopy) = (&classes[0].factors, &classes[1].factors);
+    assert!(line.normal == canopy.normal && line.friction == canopy.friction);
+    // Bounds once: every index below is inside these.
+    assert!(from >= 1 && to <= n.dir.len() && to <= n.pull.len());
+    assert!(to <= n.mass.len() && to <= n.pos.len() && to <= n.vel.len());
+    let lanes = if p.table.quads.is_empty() || to < from {
+        0 // not reached: a table with a lookup index has a segment
+    } else {
+        (to - from) / 4
+    };
+    work.resize(4 * lanes);
+    // x and y of four consecutive vectors from `at`, in the lane order [0, 2, 1, 3] that
+    // unpacking two registers gives; every lane vector below is in that order, and
+    // `store` undoes it.
+    let load = |at: *const DVec2| {
+        let a = _mm256_loadu_pd(at as *const f64);
+        let b = _mm256_loadu_pd((at as *const f64).add(4));
+        (_mm256_unpacklo_pd(a, b), _mm256_unpackhi_pd(a, b))
+    };
+    let store = |at: *mut DVec2, x: __m256d, y: __m256d| {
+        _mm256_storeu_pd(at as *mut f64, _mm256_unpacklo_pd(x, y));
+        _mm256_storeu_pd((at as *mut f64).add(4), _mm256_unpackhi_pd(x, y));
+    };
+    let get = |v: &Vec<f64>, l: usize| _mm256_loadu_pd(v.as_ptr().add(4 * l));
+    let put =
+        |v: &mut Vec<f64>, l: usize, x: __m256d| _mm256_storeu_pd(v.as_mut_ptr().add(4 * l), x);
+    let splat = |x: f64| _mm256_set1_pd(x);
+    let zero = _mm256_setzero_pd();
+    let sign = splat(-0.0);
+    let k = p.factors;
+    let t = p.table;
+
+    // Each strip's direction, velocities and the Mach number its table is read at.
+    for l in 0..lanes {
+        let i = from + 4 * l;
+        let (vx, vy) = load(n.vel.as_ptr().add(i));
+        let (dx, dy) = load(n.dir.as_ptr().add(i));
+        let (tx, ty) = if p.centred {
+            let (ex, ey) = load(n.dir.as_ptr().add(i - 1));
+            let (sx, sy) = (_mm256_add_pd(ex, dx), _mm256_add_pd(ey, dy));
+            let len = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(sx, sx), _mm256_mul_pd(sy, sy)));
+            let cancel = _mm256_cmp_pd::<_CMP_LT_OQ>(len, splat(1e-9));
+            (
+                _mm256_blendv_pd(_mm256_div_pd(sx, len), dx, cancel),
+                _mm256_blendv_pd(_mm256_div_pd(sy, len), dy, cancel),
+            )
+        } else {
+            (dx, dy)
+        };
+        let along = _mm256_add_pd(_mm256_mul_pd(vx, tx), _mm256_mul_pd(vy, ty));
+        let nx = _mm256_sub_pd(vx, _mm256_mul_pd(along, tx));
+        let ny = _mm256_sub_pd(vy, _mm256_mul_pd(along, ty));
+        let mag = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(nx, nx), _mm256_mul_pd(ny, ny)));
+        let mach = if p.freestream {
+            let speed2 = _mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy));
+            _mm256_div_pd(_mm256_sqrt_pd(speed2), splat(p.a_ft_s))
+        } else {
+            _mm256_div_pd(mag, splat(p.a_ft_s))
+        };
+        put(&mut work.tx, l, tx);
+        put(&mut work.ty, l, ty);
+        put(&mut work.along, l, along);
+        put(&mut work.nx, l, nx);
+        put(&mut work.ny, l, ny);
+        put(&mut work.mag, l, mag);
+        put(&mut work.cn, l, mach);
+    }
+
+    // C_N at each Mach number: the slice (`as u32` saturates, NaN and below the range to
+    // 0: the same as clamping first, max taking its second operand for a NaN, then
+    // truncating), the steps one lane at a time, the four segments read into registers.
+    if k.normal {
+        let last_quad = t.quads.len() - 1;
+        for l in 0..lanes {
+            let mach = get(&work.cn, l);
+            let slice = _mm256_mul_pd(_mm256_sub_pd(mach, splat(t.first.0)), splat(t.per));
+            let slice = _mm256_min_pd(_mm256_max_pd(slice, zero), splat((BUCKETS - 1) as f64));
+            let mut b = [0i32; 4];
+            _mm_storeu_si128(b.as_mut_ptr() as *mut __m128i, _mm256_cvttpd_epi32(slice));
+            let m = &work.cn[4 * l..4 * l + 4];
+            let quad = |j: usize| {
+                let mut lo = usize::from(t.start[(b[j] as usize) & (BUCKETS - 1)]);
+                for _ in 0..t.steps {
+                    lo += usize::from(t.x1[lo] <= m[j]);
+                }
+                _mm256_loadu_pd(t.quads[lo.min(last_quad)].as_ptr())
+            };
+            let (q0, q1, q2, q3) = (quad(0), quad(1), quad(2), quad(3));
+            // Four segments' [x0, dx, y0, dy] turned into x0, dx, y0 and dy of four lanes.
+            let (a0, a1) = (_mm256_unpacklo_pd(q0, q1), _mm256_unpackhi_pd(q0, q1));
+            let (a2, a3) = (_mm256_unpacklo_pd(q2, q3), _mm256_unpackhi_pd(q2, q3));
+            let x0 = _mm256_permute2f128_pd::<0x20>(a0, a2);
+            let wx = _mm256_permute2f128_pd::<0x20>(a1, a3);
+            let y0 = _mm256_permute2f128_pd::<0x31>(a0, a2);
+            let wy = _mm256_permute2f128_pd::<0x31>(a1, a3);
+            let frac = _mm256_div_pd(_mm256_sub_pd(mach, x0), wx);
+            let mut cn = _mm256_add_pd(y0, _mm256_mul_pd(frac, wy));
+            let past = _mm256_cmp_pd::<_CMP_GE_OQ>(mach, splat(t.last.0));
+            cn = _mm256_blendv_pd(cn, splat(t.last.1), past);
+            let before = _mm256_cmp_pd::<_CMP_LE_OQ>(mach, splat(t.first.0));
+            cn = _mm256_blendv_pd(cn, splat(t.first.1), before);
+            put(&mut work.cn, l, _mm256_mul_pd(cn, splat(p.scale)));
+        }
+    }
+
+    // Forces, accelerations, the step and the state check.
+    let inf = splat(f64::INFINITY);
+    let finite = |x: __m256d| _mm256_cmp_pd::<_CMP_LT_OQ>(_mm256_andnot_pd(sign, x), inf);
+    let mut lane_ok = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+    let mut lane_fast = zero;
+    let dt = splat(p.dt);
+    // Each lane's node offsets in the lanes' order, for a lane across `split`.
+    let offsets = _mm256_setr_pd(0.0, 2.0, 1.0, 3.0);
+    for l in 0..lanes {
+        let i = from + 4 * l;
+        // The lane's strip factors: its class's, or each node's own across `split`.
+        let lined = if i + 4 <= split {
+            _mm256_castsi256_pd(_mm256_set1_epi64x(-1))
+        } else if i >= split {
+            zero
+        } else {
+            _mm256_cmp_pd::<_CMP_LT_OQ>(
+                _mm256_add_pd(splat(i as f64), offsets),
+                splat(split as f64),
+            )
+        };
+        let pick = |l: f64, c: f64| _mm256_blendv_pd(splat(c), splat(l), lined);
+        let normal_factor = pick(line.normal_factor, canopy.normal_factor);
+        let (half_rho, count) = (
+            pick(line.half_rho, canopy.half_rho),
+            pick(line.count, canopy.count),
+        );
+        let (area, c_a) = (
+            pick(line.area_ft2, canopy.area_ft2),
+            pick(line.c_a, canopy.c_a),
+        );
+        let (vx, vy) = load(n.vel.as_ptr().add(i));
+        let (px, py) = load(n.pos.as_ptr().add(i));
+        let (nx, ny, mag) = (get(&work.nx, l), get(&work.ny, l), get(&work.mag, l));
+        let (mut fx, mut fy) = (zero, zero);
+        if k.normal {
+            let s = _mm256_mul_pd(_mm256_mul_pd(normal_factor, get(&work.cn, l)), mag);
+            fx = _mm256_sub_pd(fx, _mm256_mul_pd(s, nx));
+            fy = _mm256_sub_pd(fy, _mm256_mul_pd(s, ny));
+        }
+        if k.friction {
+            let along = get(&work.along, l);
+            let mut c = _mm256_mul_pd(half_rho, along);
+            c = _mm256_mul_pd(c, _mm256_andnot_pd(sign, along));
+            c = _mm256_mul_pd(c, count);
+            c = _mm256_mul_pd(c, splat(2.0));
+            c = _mm256_mul_pd(c, area);
+            c = _mm256_mul_pd(c, c_a);
+            fx = _mm256_sub_pd(fx, _mm256_mul_pd(c, get(&work.tx, l)));
+            fy = _mm256_sub_pd(fy, _mm256_mul_pd(c, get(&work.ty, l)));
+        }
+        let speed2 = _mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy));
+        let rest = _mm256_cmp_pd::<_CMP_EQ_OQ>(speed2, zero);
+        let (fx, fy) = (
+            _mm256_blendv_pd(fx, zero, rest),
+            _mm256_blendv_pd(fy, zero, rest),
+        );
+        let (qx, qy) = load(n.pull.as_ptr().add(i));
+        let (ox, oy) = load(n.pull.as_ptr().add(i - 1));
+        // The masses into the lanes' order.
+        let m = _mm256_permute4x64_pd::<0b11_01_10_00>(_mm256_loadu_pd(n.mass.as_ptr().add(i)));
+        let ax = _mm256_add_pd(
+            _mm256_div_pd(_mm256_add_pd(_mm256_sub_pd(qx, ox), fx), m),
+            splat(p.g.x),
+        );
+        let ay = _mm256_add_pd(
+            _mm256_div_pd(_mm256_add_pd(_mm256_sub_pd(qy, oy), fy), m),
+            splat(p.g.y),
+        );
+        let (px, py, vx, vy) = if p.symplectic {
+            let vx = _mm256_add_pd(vx, _mm256_mul_pd(dt, ax));
+            let vy = _mm256_add_pd(vy, _mm256_mul_pd(dt, ay));
+            let px = _mm256_add_pd(px, _mm256_mul_pd(dt, vx));
+            let py = _mm256_add_pd(py, _mm256_mul_pd(dt, vy));
+            (px, py, vx, vy)
+        } else {
+            let px = _mm256_add_pd(px, _mm256_mul_pd(dt, vx));
+            let py = _mm256_add_pd(py, _mm256_mul_pd(dt, vy));
+            let vx = _mm256_add_pd(vx, _mm256_mul_pd(dt, ax));
+            let vy = _mm256_add_pd(vy, _mm256_mul_pd(dt, ay));
+            (px, py, vx, vy)
+        };
+        store(n.pos.as_mut_ptr().add(i), px, py);
+        store(n.vel.as_mut_ptr().add(i), vx, vy);
+        let (rx, ry) = (
+            _mm256_sub_pd(vx, splat(p.v0.x)),
+            _mm256_sub_pd(vy, splat(p.v0.y)),
+        );
+        let rel2 = _mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry));
+        let ok = _mm256_and_pd(
+            _mm256_and_pd(
+                _mm256_and_pd(finite(px), finite(py)),
+                _mm256_and_pd(finite(vx), finite(vy)),
+            ),
+            _mm256_cmp_pd::<_CMP_LE_OQ>(rel2, splat(p.bound2)),
+        );
+        lane_ok = _mm256_and_pd(lane_ok, ok);
+        lane_fast = _mm256_blendv_pd(
+            lane_fast,
+            rel2,
+            _mm256_cmp_pd::<_CMP_GT_OQ>(rel2, lane_fast),
+        );
+    }
+    let mut fast = [0.0f64; 4];
+    _mm256_storeu_pd(fast.as_mut_ptr(), lane_fast);
+    verdict.ok &= _mm256_movemask_pd(lane_ok) == 0b1111;
+    for r in fast {
+        verdict.fastest = faster(r, verdict.fastest);
+    }
+    for i in from + 4 * lanes..to {
+        node(
+            classes[usize::from(i >= split)],
+            n.dir[i - 1],
+            n.dir[i],
+            n.pull[i - 1],
+            n.pull[i],
+            n.mass[i],
+            &mut n.pos[i],
+            &mut n.vel[i],
+            verdict,
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::table::{Axis, Table};
+
+    #[test]
+    fn a_lookup_from_the_lanes_view_is_the_tables_own_bit_for_bit() {
+        // The default crossflow table, and one of uneven steps whose index needs more
+        // than one step from a slice's start.
+        let default = crate::case::Case::default().aero.cylinder_cd_vs_mach;
+        let uneven: Vec<(f64, f64)> = [0.0, 0.3, 0.31, 0.311, 0.8, 0.95, 1.0, 1.2, 4.0]
+            .iter()
+            .enumerate()
+            .map(|(i, &x)| (x, 1.0 + (i * i) as f64 / 7.0))
+            .collect();
+        for points in [default, uneven] {
+            let table = Table::new(&points, Axis::Linear).unwrap();
+            let lanes = table.lanes().expect("a linear table with an index");
+            let most = if points.len() == 9 { 2 } else { 1 };
+            assert!(lanes.steps >= most, "{} steps", lanes.steps);
+            let mut xs: Vec<f64> = (0..=50_000).map(|i| i as f64 * 1e-4 - 0.2).collect();
+            for &(x, _) in &points {
+                xs.extend([x, x.next_down(), x.next_up()]);
+            }
+            xs.extend([f64::INFINITY, f64::NEG_INFINITY, f64::MAX, -f64::MAX]);
+            for x in xs {
+                assert_eq!(
+                    lookup(&lanes, x).to_bits(),
+                    table.eval(x).to_bits(),
+                    "x = {x:e}"
+                );
+            }
+            assert!(lookup(&lanes, f64::NAN).is_nan());
+        }
+        let log = Table::new(&[(1e4, 1.0), (1e5, 2.0)], Axis::Log10).unwrap();
+        assert!(log.lanes().is_none(), "a log axis is read one by one");
+    }
+}
