@@ -8,6 +8,8 @@ use crate::model::tension::Elastic;
 use crate::model::{aero, bending, lanes, Model, StripWork, SHORT_SEGMENT_FT};
 use glam::DVec2;
 
+#[cfg(target_arch = "x86_64")]
+mod avx2;
 mod implicit;
 #[cfg(target_arch = "x86_64")]
 mod interior;

@@ -14,6 +14,7 @@
 //! as the scalar operation does, and Rust contracts nothing into fused multiply-adds), so
 //! the same bits: `tests/bits.rs` holds both against the same record.
 
+use super::avx2::{below, load_in_lane_order, load_xy, pick, store_xy};
 use super::Verdict;
 use crate::model::lanes::ForceFactors;
 use crate::table::{TableLanes, BUCKETS};
@@ -222,18 +223,7 @@ pub(super) unsafe fn pass_avx2(
         (to - from) / 4
     };
     work.resize(4 * lanes);
-    // x and y of four consecutive vectors from `at`, in the lane order [0, 2, 1, 3] that
-    // unpacking two registers gives; every lane vector below is in that order, and
-    // `store` undoes it.
-    let load = |at: *const DVec2| {
-        let a = _mm256_loadu_pd(at as *const f64);
-        let b = _mm256_loadu_pd((at as *const f64).add(4));
-        (_mm256_unpacklo_pd(a, b), _mm256_unpackhi_pd(a, b))
-    };
-    let store = |at: *mut DVec2, x: __m256d, y: __m256d| {
-        _mm256_storeu_pd(at as *mut f64, _mm256_unpacklo_pd(x, y));
-        _mm256_storeu_pd((at as *mut f64).add(4), _mm256_unpackhi_pd(x, y));
-    };
+    let (load, store) = (load_xy, store_xy);
     let get = |v: &Vec<f64>, l: usize| _mm256_loadu_pd(v.as_ptr().add(4 * l));
     let put =
         |v: &mut Vec<f64>, l: usize, x: __m256d| _mm256_storeu_pd(v.as_mut_ptr().add(4 * l), x);
@@ -322,22 +312,11 @@ pub(super) unsafe fn pass_avx2(
     let mut lane_ok = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
     let mut lane_fast = zero;
     let dt = splat(p.dt);
-    // Each lane's node offsets in the lanes' order, for a lane across `split`.
-    let offsets = _mm256_setr_pd(0.0, 2.0, 1.0, 3.0);
     for l in 0..lanes {
         let i = from + 4 * l;
-        // The lane's strip factors: its class's, or each node's own across `split`.
-        let lined = if i + 4 <= split {
-            _mm256_castsi256_pd(_mm256_set1_epi64x(-1))
-        } else if i >= split {
-            zero
-        } else {
-            _mm256_cmp_pd::<_CMP_LT_OQ>(
-                _mm256_add_pd(splat(i as f64), offsets),
-                splat(split as f64),
-            )
-        };
-        let pick = |l: f64, c: f64| _mm256_blendv_pd(splat(c), splat(l), lined);
+        // The lane's strip factors: each node's own class's, also across `split`.
+        let lined = below(i, split);
+        let pick = |l: f64, c: f64| pick(lined, l, c);
         let normal_factor = pick(line.normal_factor, canopy.normal_factor);
         let (half_rho, count) = (
             pick(line.half_rho, canopy.half_rho),
@@ -376,7 +355,7 @@ pub(super) unsafe fn pass_avx2(
         let (qx, qy) = load(n.pull.as_ptr().add(i));
         let (ox, oy) = load(n.pull.as_ptr().add(i - 1));
         // The masses into the lanes' order.
-        let m = _mm256_permute4x64_pd::<0b11_01_10_00>(_mm256_loadu_pd(n.mass.as_ptr().add(i)));
+        let m = load_in_lane_order(n.mass.as_ptr().add(i));
         let ax = _mm256_add_pd(
             _mm256_div_pd(_mm256_add_pd(_mm256_sub_pd(qx, ox), fx), m),
             splat(p.g.x),

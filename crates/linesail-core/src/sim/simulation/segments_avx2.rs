@@ -3,6 +3,7 @@
 //! them (the same operations on the same operands in the same order, so the same bits;
 //! `tests/bits.rs` holds both against the same record).
 
+use super::avx2::{below, load_xy, pick, store_in_order, store_xy};
 use crate::model::tension::Elastic;
 use crate::model::SHORT_SEGMENT_FT;
 use glam::DVec2;
@@ -38,41 +39,17 @@ pub(super) unsafe fn pass_avx2(
     assert!(to < s.pos.len() && to < s.vel.len());
     assert!(to <= s.dir.len() && to <= s.len.len() && to <= s.sdot.len());
     assert!(to <= s.tension.len() && to <= s.pull.len());
-    // x and y of four consecutive vectors from `at`, in the lane order [0, 2, 1, 3] that
-    // unpacking two registers gives; `store` undoes it, and the scalars below are put in
-    // that order and back.
-    let load = |at: *const DVec2| {
-        let a = _mm256_loadu_pd(at as *const f64);
-        let b = _mm256_loadu_pd((at as *const f64).add(4));
-        (_mm256_unpacklo_pd(a, b), _mm256_unpackhi_pd(a, b))
-    };
-    let store = |at: *mut DVec2, x: __m256d, y: __m256d| {
-        _mm256_storeu_pd(at as *mut f64, _mm256_unpacklo_pd(x, y));
-        _mm256_storeu_pd((at as *mut f64).add(4), _mm256_unpackhi_pd(x, y));
-    };
-    let store_scalars = |at: *mut f64, x: __m256d| {
-        _mm256_storeu_pd(at, _mm256_permute4x64_pd::<0b11_01_10_00>(x));
-    };
+    let (load, store, store_scalars) = (load_xy, store_xy, store_in_order);
     let splat = |x: f64| _mm256_set1_pd(x);
     let zero = _mm256_setzero_pd();
     let [line, canopy] = classes;
     let lanes = if to > from { (to - from) / 4 } else { 0 };
     let mut short = zero;
-    // Each lane's segment offsets in the lanes' order, for a lane across `split`.
-    let offsets = _mm256_setr_pd(0.0, 2.0, 1.0, 3.0);
     for l in 0..lanes {
         let i = from + 4 * l;
-        let lined = if i + 4 <= split {
-            _mm256_castsi256_pd(_mm256_set1_epi64x(-1))
-        } else if i >= split {
-            zero
-        } else {
-            _mm256_cmp_pd::<_CMP_LT_OQ>(
-                _mm256_add_pd(splat(i as f64), offsets),
-                splat(split as f64),
-            )
-        };
-        let pick = |l: f64, c: f64| _mm256_blendv_pd(splat(c), splat(l), lined);
+        // Each segment's own class's constants, also in a lane across `split`.
+        let lined = below(i, split);
+        let pick = |l: f64, c: f64| pick(lined, l, c);
         let (s0, ean) = (
             pick(line.s0_ft, canopy.s0_ft),
             pick(line.ean_lb, canopy.ean_lb),
