@@ -84,10 +84,7 @@ impl Simulation {
     pub fn from_model(model: Model) -> Self {
         let n = model.m + 1;
         let interior_pass = cfg!(target_arch = "x86_64")
-            && model.chain_aero
-            && matches!(model.node_load, NodeLoad::Paper | NodeLoad::Centred)
-            && model.bending_ei_lb_ft2 <= 0.0
-            && model.hourglass_damping <= 0.0
+            && fused_forces(&model)
             && matches!(model.integrator, Integrator::Euler | Integrator::Symplectic)
             && !model.crossflow.uses_reynolds()
             && model.crossflow.mach_table().lanes().is_some();
@@ -270,6 +267,8 @@ impl Simulation {
                         area_ft2: strip.whole.area_ft2,
                         c_a: model.c_a,
                     },
+                    model,
+                    strip,
                     g: model.gravity,
                     dt: model.dt_s,
                     symplectic: model.integrator == Integrator::Symplectic,
@@ -564,11 +563,7 @@ impl Simulation {
         self.acc[0] = self.pull[0] + aero::drag(rho, self.state.vel[0], model.forebody_cds_ft2);
         // Where each node's force is its two tensions and its own strip, nodes 1..k-1 get
         // their acceleration in one pass (the same sums and division as the passes below).
-        let fused = k >= 1
-            && model.chain_aero
-            && model.node_load != NodeLoad::Segment
-            && model.bending_ei_lb_ft2 <= 0.0
-            && model.hourglass_damping <= 0.0;
+        let fused = k >= 1 && fused_forces(model);
         if fused {
             if interior {
                 self.strip_f[k] = self.last_strip_force(k);
@@ -942,6 +937,16 @@ impl Simulation {
         self.max_rel_speed2 = self.max_rel_speed2.max(fastest);
         Ok(())
     }
+}
+
+/// Whether each node's force is its two tensions and its own strip (the paper's or the
+/// centred node load, chain aerodynamics, no bending, no hourglass damping): the fused
+/// path of [`Simulation::accelerations`], and the interior pass's first condition.
+fn fused_forces(model: &Model) -> bool {
+    model.chain_aero
+        && model.node_load != NodeLoad::Segment
+        && model.bending_ei_lb_ft2 <= 0.0
+        && model.hourglass_damping <= 0.0
 }
 
 /// Whether steps run the AVX2 copy of [`Simulation::advance`]: where the CPU has AVX2,

@@ -16,7 +16,8 @@
 
 use super::avx2::{below, load_in_lane_order, load_xy, pick, store_xy};
 use super::Verdict;
-use crate::model::lanes::ForceFactors;
+use crate::model::lanes::{self, ForceFactors};
+use crate::model::{Model, StripConstants};
 use crate::table::{TableLanes, BUCKETS};
 use glam::DVec2;
 use std::arch::x86_64::*;
@@ -34,8 +35,12 @@ pub(super) struct Pass<'a> {
     pub table: TableLanes<'a>,
     /// The table's scale (flat_plate_cd over its first value).
     pub scale: f64,
-    /// The class's strip factors.
+    /// The class's strip factors, as the lanes read them.
     pub factors: ForceFactors,
+    /// The model and the class's strip constants, for the nodes taken one by one (the
+    /// plain step's own strip force).
+    pub model: &'a Model,
+    pub strip: StripConstants,
     /// Gravity, ft/s^2.
     pub g: DVec2,
     /// Time step, s.
@@ -68,27 +73,8 @@ fn faster(rel2: f64, fast: f64) -> f64 {
     }
 }
 
-/// `Table::eval_each` of one x, from its lane view.
-#[inline(always)]
-fn lookup(t: &TableLanes, v: f64) -> f64 {
-    let b = (((v - t.first.0) * t.per) as u32).min(BUCKETS as u32 - 1);
-    let mut lo = usize::from(t.start[b as usize]);
-    for _ in 0..t.steps {
-        lo += usize::from(t.x1[lo] <= v);
-    }
-    let q = t.quads[lo.min(t.quads.len() - 1)];
-    let along = q[2] + ((v - q[0]) / q[1]) * q[3];
-    if v <= t.first.0 {
-        t.first.1
-    } else if v >= t.last.0 {
-        t.last.1
-    } else {
-        along
-    }
-}
-
-/// One interior node i, the operations of the plain step in its order: `d_prev`, `d` the
-/// directions of segments i-1 and i, `pull_prev`, `pull` their pulls.
+/// One interior node i as the plain step takes it: `d_prev`, `d` the directions of
+/// segments i-1 and i, `pull_prev`, `pull` their pulls.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn node(
@@ -104,44 +90,14 @@ fn node(
 ) {
     let v = *vel;
     let t = if p.centred {
-        let (sx, sy) = (d_prev.x + d.x, d_prev.y + d.y);
-        let len = ((sx * sx) + (sy * sy)).sqrt();
-        let unit = DVec2::new(sx / len, sy / len);
-        if len < 1e-9 {
-            d
-        } else {
-            unit
-        }
+        let mut t = [DVec2::ZERO];
+        lanes::centred::<1>(&[d_prev, d], &mut t);
+        t[0]
     } else {
         d
     };
-    let along = (v.x * t.x) + (v.y * t.y);
-    let nx = v.x - along * t.x;
-    let ny = v.y - along * t.y;
-    let mag = ((nx * nx) + (ny * ny)).sqrt();
-    let k = &p.factors;
-    let (mut fx, mut fy) = (0.0, 0.0);
-    if k.normal {
-        let mach = if p.freestream {
-            ((v.x * v.x) + (v.y * v.y)).sqrt() / p.a_ft_s
-        } else {
-            mag / p.a_ft_s
-        };
-        let cn = lookup(&p.table, mach) * p.scale;
-        let s = k.normal_factor * cn * mag;
-        fx -= s * nx;
-        fy -= s * ny;
-    }
-    if k.friction {
-        let c = k.half_rho * along * along.abs() * k.count * 2.0 * k.area_ft2 * k.c_a;
-        fx -= c * t.x;
-        fy -= c * t.y;
-    }
-    let f = if ((v.x * v.x) + (v.y * v.y)) == 0.0 {
-        DVec2::ZERO
-    } else {
-        DVec2::new(fx, fy)
-    };
+    // The plain strip passes give Model::strip_force_of's bits, strip by strip.
+    let f = p.model.strip_force_of(&p.strip, p.strip.whole, v, t);
     let acc = ((pull - pull_prev) + f) / m + p.g;
     if p.symplectic {
         *vel += p.dt * acc;
@@ -189,6 +145,50 @@ impl Work {
             }
         }
     }
+}
+
+/// `Table::eval_each` of four x at once, from the table's lanes view: the slice (`as u32`
+/// saturates, NaN and below the range to 0: the same as clamping first, max taking its
+/// second operand for a NaN, then truncating), the steps one lane at a time, the four
+/// segments' `[x0, dx, y0, dy]` read whole and turned into one register each, then the
+/// interpolation and the ends packed.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn table_avx2(t: &TableLanes, x: __m256d) -> __m256d {
+    let splat = |v: f64| _mm256_set1_pd(v);
+    let slice = _mm256_mul_pd(_mm256_sub_pd(x, splat(t.first.0)), splat(t.per));
+    let slice = _mm256_min_pd(
+        _mm256_max_pd(slice, _mm256_setzero_pd()),
+        splat((BUCKETS - 1) as f64),
+    );
+    let mut b = [0i32; 4];
+    _mm_storeu_si128(b.as_mut_ptr() as *mut __m128i, _mm256_cvttpd_epi32(slice));
+    let mut m = [0.0; 4];
+    _mm256_storeu_pd(m.as_mut_ptr(), x);
+    let last_quad = t.quads.len() - 1;
+    let quad = |j: usize| {
+        let mut lo = usize::from(t.start[(b[j] as usize) & (BUCKETS - 1)]);
+        for _ in 0..t.steps {
+            lo += usize::from(t.x1[lo] <= m[j]);
+        }
+        _mm256_loadu_pd(t.quads[lo.min(last_quad)].as_ptr())
+    };
+    let (q0, q1, q2, q3) = (quad(0), quad(1), quad(2), quad(3));
+    let (a0, a1) = (_mm256_unpacklo_pd(q0, q1), _mm256_unpackhi_pd(q0, q1));
+    let (a2, a3) = (_mm256_unpacklo_pd(q2, q3), _mm256_unpackhi_pd(q2, q3));
+    let x0 = _mm256_permute2f128_pd::<0x20>(a0, a2);
+    let wx = _mm256_permute2f128_pd::<0x20>(a1, a3);
+    let y0 = _mm256_permute2f128_pd::<0x31>(a0, a2);
+    let wy = _mm256_permute2f128_pd::<0x31>(a1, a3);
+    let frac = _mm256_div_pd(_mm256_sub_pd(x, x0), wx);
+    let along = _mm256_add_pd(y0, _mm256_mul_pd(frac, wy));
+    let past = _mm256_cmp_pd::<_CMP_GE_OQ>(x, splat(t.last.0));
+    let y = _mm256_blendv_pd(along, splat(t.last.1), past);
+    let before = _mm256_cmp_pd::<_CMP_LE_OQ>(x, splat(t.first.0));
+    _mm256_blendv_pd(y, splat(t.first.1), before)
 }
 
 /// Nodes `from..to` (1 <= from, to <= k) of `n`, nodes below `split` of class `classes[0]`
@@ -269,39 +269,10 @@ pub(super) unsafe fn pass_avx2(
         put(&mut work.cn, l, mach);
     }
 
-    // C_N at each Mach number: the slice (`as u32` saturates, NaN and below the range to
-    // 0: the same as clamping first, max taking its second operand for a NaN, then
-    // truncating), the steps one lane at a time, the four segments read into registers.
+    // C_N at each Mach number.
     if k.normal {
-        let last_quad = t.quads.len() - 1;
         for l in 0..lanes {
-            let mach = get(&work.cn, l);
-            let slice = _mm256_mul_pd(_mm256_sub_pd(mach, splat(t.first.0)), splat(t.per));
-            let slice = _mm256_min_pd(_mm256_max_pd(slice, zero), splat((BUCKETS - 1) as f64));
-            let mut b = [0i32; 4];
-            _mm_storeu_si128(b.as_mut_ptr() as *mut __m128i, _mm256_cvttpd_epi32(slice));
-            let m = &work.cn[4 * l..4 * l + 4];
-            let quad = |j: usize| {
-                let mut lo = usize::from(t.start[(b[j] as usize) & (BUCKETS - 1)]);
-                for _ in 0..t.steps {
-                    lo += usize::from(t.x1[lo] <= m[j]);
-                }
-                _mm256_loadu_pd(t.quads[lo.min(last_quad)].as_ptr())
-            };
-            let (q0, q1, q2, q3) = (quad(0), quad(1), quad(2), quad(3));
-            // Four segments' [x0, dx, y0, dy] turned into x0, dx, y0 and dy of four lanes.
-            let (a0, a1) = (_mm256_unpacklo_pd(q0, q1), _mm256_unpackhi_pd(q0, q1));
-            let (a2, a3) = (_mm256_unpacklo_pd(q2, q3), _mm256_unpackhi_pd(q2, q3));
-            let x0 = _mm256_permute2f128_pd::<0x20>(a0, a2);
-            let wx = _mm256_permute2f128_pd::<0x20>(a1, a3);
-            let y0 = _mm256_permute2f128_pd::<0x31>(a0, a2);
-            let wy = _mm256_permute2f128_pd::<0x31>(a1, a3);
-            let frac = _mm256_div_pd(_mm256_sub_pd(mach, x0), wx);
-            let mut cn = _mm256_add_pd(y0, _mm256_mul_pd(frac, wy));
-            let past = _mm256_cmp_pd::<_CMP_GE_OQ>(mach, splat(t.last.0));
-            cn = _mm256_blendv_pd(cn, splat(t.last.1), past);
-            let before = _mm256_cmp_pd::<_CMP_LE_OQ>(mach, splat(t.first.0));
-            cn = _mm256_blendv_pd(cn, splat(t.first.1), before);
+            let cn = table_avx2(&t, get(&work.cn, l));
             put(&mut work.cn, l, _mm256_mul_pd(cn, splat(p.scale)));
         }
     }
@@ -425,7 +396,11 @@ mod tests {
     use crate::table::{Axis, Table};
 
     #[test]
-    fn a_lookup_from_the_lanes_view_is_the_tables_own_bit_for_bit() {
+    fn four_lookups_at_once_from_the_lanes_view_are_the_tables_own_bit_for_bit() {
+        if !std::is_x86_feature_detected!("avx2") {
+            eprintln!("no AVX2 on this CPU: the lookup never runs here");
+            return;
+        }
         // The default crossflow table, and one of uneven steps whose index needs more
         // than one step from a slice's start.
         let default = crate::case::Case::default().aero.cylinder_cd_vs_mach;
@@ -443,15 +418,29 @@ mod tests {
             for &(x, _) in &points {
                 xs.extend([x, x.next_down(), x.next_up()]);
             }
-            xs.extend([f64::INFINITY, f64::NEG_INFINITY, f64::MAX, -f64::MAX]);
-            for x in xs {
-                assert_eq!(
-                    lookup(&lanes, x).to_bits(),
-                    table.eval(x).to_bits(),
-                    "x = {x:e}"
-                );
+            xs.extend([
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::MAX,
+                -f64::MAX,
+                f64::NAN,
+            ]);
+            while !xs.len().is_multiple_of(4) {
+                xs.push(0.5);
             }
-            assert!(lookup(&lanes, f64::NAN).is_nan());
+            for x in xs.chunks_exact(4) {
+                let mut y = [0.0; 4];
+                // SAFETY: the CPU has AVX2, checked above.
+                unsafe {
+                    let v = table_avx2(&lanes, _mm256_loadu_pd(x.as_ptr()));
+                    _mm256_storeu_pd(y.as_mut_ptr(), v);
+                }
+                for (x, y) in x.iter().zip(y) {
+                    let want = table.eval(*x);
+                    let same = y.to_bits() == want.to_bits() || (y.is_nan() && want.is_nan());
+                    assert!(same, "x = {x:e}: {y} against {want}");
+                }
+            }
         }
         let log = Table::new(&[(1e4, 1.0), (1e5, 2.0)], Axis::Log10).unwrap();
         assert!(log.lanes().is_none(), "a log axis is read one by one");
