@@ -14,56 +14,12 @@
 //! keeps the figures themselves to 1e-6).
 
 mod guard;
+#[path = "guard/bits.rs"]
+mod runs;
 
 use linesail::case::{self, BUILTIN};
 use linesail::run;
-use serde_json::{Map, Value};
-
-/// Every named option of the model away from its default (MODEL.md's resolved ambiguities,
-/// the integrators, the controls), each on every built-in case.
-const OPTIONS: [(&str, &str); 11] = [
-    ("aero.node_load", "paper"),
-    ("aero.node_load", "segment"),
-    ("solver.integrator", "euler"),
-    ("solver.integrator", "implicit_tension"),
-    ("lines.bending_stiffness_lb_ft2", "5"),
-    ("lines.hourglass_damping", "0.2"),
-    ("aero.reynolds_factor", "true"),
-    ("aero.crossflow_mach", "freestream"),
-    ("bag.payout", "continuous"),
-    ("bag.extraction_stroke_ft", "3"),
-    ("forebody.fixed", "true"),
-];
-
-/// FNV-1a, 64 bits.
-fn digest(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
-    })
-}
-
-fn record_digest(c: &case::Case) -> String {
-    let out = run(c).unwrap();
-    let mut text = serde_json::to_string(&out.timeline).unwrap();
-    text.push_str(&serde_json::to_string(&out.summary).unwrap());
-    format!("{:016x}", digest(text.as_bytes()))
-}
-
-fn current() -> Map<String, Value> {
-    let mut all = Map::new();
-    for b in BUILTIN {
-        let base = case::builtin(b.name).unwrap();
-        all.insert(b.name.into(), Value::String(record_digest(&base)));
-        for (field, value) in OPTIONS {
-            let c = case::with_overrides(&base, [(field, value)]).unwrap();
-            all.insert(
-                format!("{} {field}={value}", b.name),
-                Value::String(record_digest(&c)),
-            );
-        }
-    }
-    all
-}
+use runs::{current, digest, OPTIONS};
 
 #[test]
 fn every_case_and_option_gives_the_bits_recorded_before_the_speed_ups() {

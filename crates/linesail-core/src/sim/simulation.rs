@@ -8,13 +8,30 @@ use crate::model::tension::Elastic;
 use crate::model::{aero, bending, lanes, Model, StripWork, SHORT_SEGMENT_FT};
 use glam::DVec2;
 
-#[cfg(target_arch = "x86_64")]
-mod avx2;
 mod implicit;
-#[cfg(target_arch = "x86_64")]
+// The packed passes, where the build has a lane vector (`simd.rs`): AVX2 on x86_64 (where
+// the CPU has it), SIMD128 on wasm32 (the web build enables it).
+#[cfg(any(
+    target_arch = "x86_64",
+    all(target_arch = "wasm32", target_feature = "simd128")
+))]
 mod interior;
+#[cfg(any(
+    target_arch = "x86_64",
+    all(target_arch = "wasm32", target_feature = "simd128")
+))]
+mod segment_pass;
+#[cfg(any(
+    target_arch = "x86_64",
+    all(target_arch = "wasm32", target_feature = "simd128")
+))]
+mod simd;
+
+/// The lane vector of the packed passes.
 #[cfg(target_arch = "x86_64")]
-mod segments_avx2;
+type Packed = simd::Avx2;
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+type Packed = simd::Wasm128;
 
 /// A node leaving the bag during a step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -66,11 +83,14 @@ pub struct Simulation {
     strip_work: StripWork,
     /// Largest squared speed of any body relative to the forebody so far, ft^2/s^2.
     max_rel_speed2: f64,
-    /// Whether the case takes the interior pass (`interior.rs`) where the CPU has AVX2:
+    /// Whether the case takes the interior pass (`interior.rs`) where the step is packed:
     /// the fused path's options, and a crossflow table with a lanes view.
     interior_pass: bool,
     /// The interior pass's scratch.
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(any(
+        target_arch = "x86_64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    ))]
     interior_work: interior::Work,
 }
 
@@ -83,14 +103,19 @@ impl Simulation {
     /// A simulation of an already derived model at t = 0.
     pub fn from_model(model: Model) -> Self {
         let n = model.m + 1;
-        let interior_pass = cfg!(target_arch = "x86_64")
-            && fused_forces(&model)
+        let interior_pass = cfg!(any(
+            target_arch = "x86_64",
+            all(target_arch = "wasm32", target_feature = "simd128")
+        )) && fused_forces(&model)
             && matches!(model.integrator, Integrator::Euler | Integrator::Symplectic)
             && !model.crossflow.uses_reynolds()
             && model.crossflow.mach_table().lanes().is_some();
         Self {
             interior_pass,
-            #[cfg(target_arch = "x86_64")]
+            #[cfg(any(
+                target_arch = "x86_64",
+                all(target_arch = "wasm32", target_feature = "simd128")
+            ))]
             interior_work: interior::Work::default(),
             state: State::initial(&model),
             model,
@@ -175,6 +200,10 @@ impl Simulation {
             // SAFETY: the CPU has AVX2, checked just above.
             return unsafe { self.advance_avx2(run_on) };
         }
+        // The web build has SIMD128 throughout (a browser without it does not load it).
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        return self.advance_body(run_on, true);
+        #[allow(unreachable_code)]
         self.advance_body(run_on, false)
     }
 
@@ -186,11 +215,11 @@ impl Simulation {
         self.advance_body(run_on, true)
     }
 
-    /// One step; `avx2`: the CPU has AVX2 (only [`Simulation::advance_avx2`] says so), and
-    /// the segments and, where the case allows it, the interior nodes take their AVX2
-    /// passes (`segments_avx2.rs`, `interior.rs`).
+    /// One step; `packed`: the build's lane vector ([`Packed`]) is there (on x86_64 only
+    /// [`Simulation::advance_avx2`] says so), and the segments and, where the case allows
+    /// it, the interior nodes take their packed passes (`segment_pass.rs`, `interior.rs`).
     #[inline(always)]
-    fn advance_body(&mut self, run_on: bool, avx2: bool) -> Result<Option<Deployment>, SimError> {
+    fn advance_body(&mut self, run_on: bool, packed: bool) -> Result<Option<Deployment>, SimError> {
         let continuous = self.model.payout == Payout::Continuous;
         if run_on && continuous {
             self.vent_joins_bag();
@@ -208,10 +237,10 @@ impl Simulation {
             self.state.deployed
         };
         self.last_k = k;
-        self.segments(k, avx2);
+        self.segments(k, packed);
         // Nodes 1..k-1 in the interior pass after the rest is stepped (they read nothing
         // the rest writes but the forebody's new velocity, for the state check).
-        let interior = avx2 && self.interior_pass && k >= 2;
+        let interior = packed && self.interior_pass && k >= 2;
         let bag_acc = self.accelerations(k, !run_on, interior);
         if self.model.integrator == Integrator::ImplicitTension {
             self.integrate_implicit(k, bag_acc);
@@ -245,7 +274,10 @@ impl Simulation {
     /// where this build has no such pass.
     #[inline(always)]
     fn interior_nodes(&mut self, k: usize) -> Option<Verdict> {
-        #[cfg(target_arch = "x86_64")]
+        #[cfg(any(
+            target_arch = "x86_64",
+            all(target_arch = "wasm32", target_feature = "simd128")
+        ))]
         {
             let model = &self.model;
             let st = &mut self.state;
@@ -289,22 +321,41 @@ impl Simulation {
                 ok: true,
                 fastest: 0.0,
             };
-            // SAFETY: `interior` is only asked for by the AVX2 copy of the step.
+            // SAFETY: `interior` is only asked for by the packed step.
             unsafe {
                 let work = &mut self.interior_work;
                 let (l, c) = (&line.factors, &canopy.factors);
                 if l.normal == c.normal && l.friction == c.friction {
                     let classes = [&line, &canopy];
-                    interior::pass_avx2(classes, &mut nodes, work, split, 1, k, &mut verdict);
+                    interior::pass::<Packed>(classes, &mut nodes, work, split, 1, k, &mut verdict);
                 } else {
                     let (lines, canopies) = ([&line, &line], [&canopy, &canopy]);
-                    interior::pass_avx2(lines, &mut nodes, work, split, 1, split, &mut verdict);
-                    interior::pass_avx2(canopies, &mut nodes, work, split, split, k, &mut verdict);
+                    interior::pass::<Packed>(
+                        lines,
+                        &mut nodes,
+                        work,
+                        split,
+                        1,
+                        split,
+                        &mut verdict,
+                    );
+                    interior::pass::<Packed>(
+                        canopies,
+                        &mut nodes,
+                        work,
+                        split,
+                        split,
+                        k,
+                        &mut verdict,
+                    );
                 }
             }
             Some(verdict)
         }
-        #[cfg(not(target_arch = "x86_64"))]
+        #[cfg(not(any(
+            target_arch = "x86_64",
+            all(target_arch = "wasm32", target_feature = "simd128")
+        )))]
         {
             let _ = k;
             None
@@ -313,9 +364,9 @@ impl Simulation {
 
     /// Direction, length, rate and tension of segments 0..=k; segment k runs to the bag.
     /// The loops run over each class's range, so that no segment looks up its class;
-    /// with `avx2` (only the AVX2 copy of the step says so), four segments at a time.
+    /// with `packed` (only the packed step says so), a lane vector of segments at a time.
     #[inline(always)]
-    fn segments(&mut self, k: usize, avx2: bool) {
+    fn segments(&mut self, k: usize, packed: bool) {
         let st = &self.state;
         let model = &self.model;
         let (pos, vel) = (&st.pos[..=k], &st.vel[..=k]);
@@ -332,9 +383,12 @@ impl Simulation {
         // Segments 0..k first as if each had a direction: no segment waits on the one
         // before it, so the loop runs several segments at once.
         let mut short = false;
-        #[cfg(target_arch = "x86_64")]
-        if avx2 {
-            let mut s = segments_avx2::Segments {
+        #[cfg(any(
+            target_arch = "x86_64",
+            all(target_arch = "wasm32", target_feature = "simd128")
+        ))]
+        if packed {
+            let mut s = segment_pass::Segments {
                 pos,
                 vel,
                 dir: &mut *dir,
@@ -344,10 +398,10 @@ impl Simulation {
                 pull: &mut *pull,
             };
             let classes = [&model.line.elastic, &model.canopy.elastic];
-            // SAFETY: `avx2` is only set by the AVX2 copy of the step.
-            short = unsafe { segments_avx2::pass_avx2(&mut s, classes, split, 0, k) };
+            // SAFETY: `packed` is only set by the packed step.
+            short = unsafe { segment_pass::pass::<Packed>(&mut s, classes, split, 0, k) };
         }
-        if !avx2 {
+        if !packed {
             for (range, el) in ranges.clone() {
                 for i in range {
                     let d = pos[i + 1] - pos[i];

@@ -1,4 +1,5 @@
-//! The chain's interior nodes 1..k-1 four at a time in AVX2 registers: each node's strip
+//! The chain's interior nodes 1..k-1 a lane vector at a time ([`Lanes`]: four in AVX2, two
+//! in SIMD128): each node's strip
 //! direction, crossflow, C_N, strip force, acceleration, its step and its state check, in
 //! three passes over the chain with a few columns of scratch between them.
 //!
@@ -12,15 +13,15 @@
 //! "The fourth round"). Every operation is the plain
 //! step's, on the same operands in the same order (packed IEEE arithmetic rounds each lane
 //! as the scalar operation does, and Rust contracts nothing into fused multiply-adds), so
-//! the same bits: `tests/bits.rs` holds both against the same record.
+//! the same bits: `tests/bits.rs` and `tests/web/wasm_bits.mjs` hold both against the same
+//! record.
 
-use super::avx2::{below, load_in_lane_order, load_xy, pick, store_xy};
+use super::simd::Lanes;
 use super::Verdict;
 use crate::model::lanes::{self, ForceFactors};
 use crate::model::{Model, StripConstants};
 use crate::table::{TableLanes, BUCKETS};
 use glam::DVec2;
-use std::arch::x86_64::*;
 
 /// What the passes over one class's interior nodes read besides the arrays.
 #[derive(Debug, Clone, Copy)]
@@ -115,7 +116,7 @@ fn node(
     verdict.fastest = faster(rel2, verdict.fastest);
 }
 
-/// Scratch of [`pass_avx2`], four entries per lane of nodes (in the lanes' order): each
+/// Scratch of [`pass`], an entry per node of every lane vector (in the lanes' order): each
 /// strip's direction, along-strip speed (ft/s), crossflow velocity and speed (ft/s), and
 /// C_N (the Mach number it is read at, until it is read).
 #[derive(Debug, Clone, Default)]
@@ -147,62 +148,51 @@ impl Work {
     }
 }
 
-/// `Table::eval_each` of four x at once, from the table's lanes view: the slice (`as u32`
-/// saturates, NaN and below the range to 0: the same as clamping first, max taking its
-/// second operand for a NaN, then truncating), the steps one lane at a time, the four
-/// segments' `[x0, dx, y0, dy]` read whole and turned into one register each, then the
-/// interpolation and the ends packed.
+/// `Table::eval_each` of a lane vector of x at once, from the table's lanes view: the
+/// slice (clamped first, max taking its second operand for a NaN, then truncated: the same
+/// as the plain lookup's saturating `as u32`), the steps one lane at a time, the segments'
+/// `[x0, dx, y0, dy]` read whole and turned into one vector each, then the interpolation
+/// and the ends packed.
 ///
 /// # Safety
-/// The CPU must have AVX2.
-#[inline]
-#[target_feature(enable = "avx2")]
-unsafe fn table_avx2(t: &TableLanes, x: __m256d) -> __m256d {
-    let splat = |v: f64| _mm256_set1_pd(v);
-    let slice = _mm256_mul_pd(_mm256_sub_pd(x, splat(t.first.0)), splat(t.per));
-    let slice = _mm256_min_pd(
-        _mm256_max_pd(slice, _mm256_setzero_pd()),
-        splat((BUCKETS - 1) as f64),
-    );
-    let mut b = [0i32; 4];
-    _mm_storeu_si128(b.as_mut_ptr() as *mut __m128i, _mm256_cvttpd_epi32(slice));
+/// The CPU must have `L`'s instruction set.
+#[inline(always)]
+unsafe fn table<L: Lanes>(t: &TableLanes, x: L) -> L {
+    let splat = |v: f64| L::splat(v);
+    let slice = (x - splat(t.first.0)) * splat(t.per);
+    let b = slice
+        .max(splat(0.0))
+        .min(splat((BUCKETS - 1) as f64))
+        .truncate();
     let mut m = [0.0; 4];
-    _mm256_storeu_pd(m.as_mut_ptr(), x);
+    x.store(m.as_mut_ptr());
     let last_quad = t.quads.len() - 1;
-    let quad = |j: usize| {
+    let row = |j: usize| {
         let mut lo = usize::from(t.start[(b[j] as usize) & (BUCKETS - 1)]);
         for _ in 0..t.steps {
             lo += usize::from(t.x1[lo] <= m[j]);
         }
-        _mm256_loadu_pd(t.quads[lo.min(last_quad)].as_ptr())
+        t.quads[lo.min(last_quad)].as_ptr()
     };
-    let (q0, q1, q2, q3) = (quad(0), quad(1), quad(2), quad(3));
-    let (a0, a1) = (_mm256_unpacklo_pd(q0, q1), _mm256_unpackhi_pd(q0, q1));
-    let (a2, a3) = (_mm256_unpacklo_pd(q2, q3), _mm256_unpackhi_pd(q2, q3));
-    let x0 = _mm256_permute2f128_pd::<0x20>(a0, a2);
-    let wx = _mm256_permute2f128_pd::<0x20>(a1, a3);
-    let y0 = _mm256_permute2f128_pd::<0x31>(a0, a2);
-    let wy = _mm256_permute2f128_pd::<0x31>(a1, a3);
-    let frac = _mm256_div_pd(_mm256_sub_pd(x, x0), wx);
-    let along = _mm256_add_pd(y0, _mm256_mul_pd(frac, wy));
-    let past = _mm256_cmp_pd::<_CMP_GE_OQ>(x, splat(t.last.0));
-    let y = _mm256_blendv_pd(along, splat(t.last.1), past);
-    let before = _mm256_cmp_pd::<_CMP_LE_OQ>(x, splat(t.first.0));
-    _mm256_blendv_pd(y, splat(t.first.1), before)
+    let [x0, wx, y0, wy] = L::columns(row);
+    let frac = (x - x0) / wx;
+    let along = y0 + frac * wy;
+    let y = L::select(x.ge(splat(t.last.0)), splat(t.last.1), along);
+    L::select(x.le(splat(t.first.0)), splat(t.first.1), y)
 }
 
 /// Nodes `from..to` (1 <= from, to <= k) of `n`, nodes below `split` of class `classes[0]`
 /// and the rest of `classes[1]` (the two alike but for their strip factors' values: the
-/// same switches): whole lanes of four in three passes (strip velocities; the table;
+/// same switches): whole lane vectors in three passes (strip velocities; the table;
 /// forces, step and check), each lane's chain of operations short enough for the CPU to
 /// run several lanes at once, then the rest one by one. A lane across `split` takes each
 /// node's own class's factors.
 ///
 /// # Safety
-/// The CPU must have AVX2.
-#[target_feature(enable = "avx2")]
+/// The CPU must have `L`'s instruction set.
+#[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(super) unsafe fn pass_avx2(
+pub(super) unsafe fn pass<L: Lanes>(
     classes: [&Pass; 2],
     n: &mut Nodes,
     work: &mut Work,
@@ -217,48 +207,45 @@ pub(super) unsafe fn pass_avx2(
     // Bounds once: every index below is inside these.
     assert!(from >= 1 && to <= n.dir.len() && to <= n.pull.len());
     assert!(to <= n.mass.len() && to <= n.pos.len() && to <= n.vel.len());
+    let w = L::N;
     let lanes = if p.table.quads.is_empty() || to < from {
         0 // not reached: a table with a lookup index has a segment
     } else {
-        (to - from) / 4
+        (to - from) / w
     };
-    work.resize(4 * lanes);
-    let (load, store) = (load_xy, store_xy);
-    let get = |v: &Vec<f64>, l: usize| _mm256_loadu_pd(v.as_ptr().add(4 * l));
-    let put =
-        |v: &mut Vec<f64>, l: usize, x: __m256d| _mm256_storeu_pd(v.as_mut_ptr().add(4 * l), x);
-    let splat = |x: f64| _mm256_set1_pd(x);
-    let zero = _mm256_setzero_pd();
-    let sign = splat(-0.0);
+    work.resize(w * lanes);
+    let get = |v: &Vec<f64>, l: usize| L::load(v.as_ptr().add(w * l));
+    let put = |v: &mut Vec<f64>, l: usize, x: L| x.store(v.as_mut_ptr().add(w * l));
+    let splat = |x: f64| L::splat(x);
+    let zero = splat(0.0);
     let k = p.factors;
     let t = p.table;
 
     // Each strip's direction, velocities and the Mach number its table is read at.
     for l in 0..lanes {
-        let i = from + 4 * l;
-        let (vx, vy) = load(n.vel.as_ptr().add(i));
-        let (dx, dy) = load(n.dir.as_ptr().add(i));
+        let i = from + w * l;
+        let (vx, vy) = L::load_xy(n.vel.as_ptr().add(i));
+        let (dx, dy) = L::load_xy(n.dir.as_ptr().add(i));
         let (tx, ty) = if p.centred {
-            let (ex, ey) = load(n.dir.as_ptr().add(i - 1));
-            let (sx, sy) = (_mm256_add_pd(ex, dx), _mm256_add_pd(ey, dy));
-            let len = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(sx, sx), _mm256_mul_pd(sy, sy)));
-            let cancel = _mm256_cmp_pd::<_CMP_LT_OQ>(len, splat(1e-9));
+            let (ex, ey) = L::load_xy(n.dir.as_ptr().add(i - 1));
+            let (sx, sy) = (ex + dx, ey + dy);
+            let len = (sx * sx + sy * sy).sqrt();
+            let cancel = len.lt(splat(1e-9));
             (
-                _mm256_blendv_pd(_mm256_div_pd(sx, len), dx, cancel),
-                _mm256_blendv_pd(_mm256_div_pd(sy, len), dy, cancel),
+                L::select(cancel, dx, sx / len),
+                L::select(cancel, dy, sy / len),
             )
         } else {
             (dx, dy)
         };
-        let along = _mm256_add_pd(_mm256_mul_pd(vx, tx), _mm256_mul_pd(vy, ty));
-        let nx = _mm256_sub_pd(vx, _mm256_mul_pd(along, tx));
-        let ny = _mm256_sub_pd(vy, _mm256_mul_pd(along, ty));
-        let mag = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(nx, nx), _mm256_mul_pd(ny, ny)));
+        let along = vx * tx + vy * ty;
+        let nx = vx - along * tx;
+        let ny = vy - along * ty;
+        let mag = (nx * nx + ny * ny).sqrt();
         let mach = if p.freestream {
-            let speed2 = _mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy));
-            _mm256_div_pd(_mm256_sqrt_pd(speed2), splat(p.a_ft_s))
+            (vx * vx + vy * vy).sqrt() / splat(p.a_ft_s)
         } else {
-            _mm256_div_pd(mag, splat(p.a_ft_s))
+            mag / splat(p.a_ft_s)
         };
         put(&mut work.tx, l, tx);
         put(&mut work.ty, l, ty);
@@ -272,22 +259,22 @@ pub(super) unsafe fn pass_avx2(
     // C_N at each Mach number.
     if k.normal {
         for l in 0..lanes {
-            let cn = table_avx2(&t, get(&work.cn, l));
-            put(&mut work.cn, l, _mm256_mul_pd(cn, splat(p.scale)));
+            let cn = table(&t, get(&work.cn, l));
+            put(&mut work.cn, l, cn * splat(p.scale));
         }
     }
 
     // Forces, accelerations, the step and the state check.
     let inf = splat(f64::INFINITY);
-    let finite = |x: __m256d| _mm256_cmp_pd::<_CMP_LT_OQ>(_mm256_andnot_pd(sign, x), inf);
-    let mut lane_ok = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+    let finite = |x: L| x.abs().lt(inf);
+    let mut lane_ok = zero.eq(zero);
     let mut lane_fast = zero;
     let dt = splat(p.dt);
     for l in 0..lanes {
-        let i = from + 4 * l;
+        let i = from + w * l;
         // The lane's strip factors: each node's own class's, also across `split`.
-        let lined = below(i, split);
-        let pick = |l: f64, c: f64| pick(lined, l, c);
+        let lined = L::below(i, split);
+        let pick = |l: f64, c: f64| L::select(lined, splat(l), splat(c));
         let normal_factor = pick(line.normal_factor, canopy.normal_factor);
         let (half_rho, count) = (
             pick(line.half_rho, canopy.half_rho),
@@ -297,85 +284,52 @@ pub(super) unsafe fn pass_avx2(
             pick(line.area_ft2, canopy.area_ft2),
             pick(line.c_a, canopy.c_a),
         );
-        let (vx, vy) = load(n.vel.as_ptr().add(i));
-        let (px, py) = load(n.pos.as_ptr().add(i));
+        let (vx, vy) = L::load_xy(n.vel.as_ptr().add(i));
+        let (px, py) = L::load_xy(n.pos.as_ptr().add(i));
         let (nx, ny, mag) = (get(&work.nx, l), get(&work.ny, l), get(&work.mag, l));
         let (mut fx, mut fy) = (zero, zero);
         if k.normal {
-            let s = _mm256_mul_pd(_mm256_mul_pd(normal_factor, get(&work.cn, l)), mag);
-            fx = _mm256_sub_pd(fx, _mm256_mul_pd(s, nx));
-            fy = _mm256_sub_pd(fy, _mm256_mul_pd(s, ny));
+            let s = normal_factor * get(&work.cn, l) * mag;
+            fx = fx - s * nx;
+            fy = fy - s * ny;
         }
         if k.friction {
             let along = get(&work.along, l);
-            let mut c = _mm256_mul_pd(half_rho, along);
-            c = _mm256_mul_pd(c, _mm256_andnot_pd(sign, along));
-            c = _mm256_mul_pd(c, count);
-            c = _mm256_mul_pd(c, splat(2.0));
-            c = _mm256_mul_pd(c, area);
-            c = _mm256_mul_pd(c, c_a);
-            fx = _mm256_sub_pd(fx, _mm256_mul_pd(c, get(&work.tx, l)));
-            fy = _mm256_sub_pd(fy, _mm256_mul_pd(c, get(&work.ty, l)));
+            let c = half_rho * along * along.abs() * count * splat(2.0) * area * c_a;
+            fx = fx - c * get(&work.tx, l);
+            fy = fy - c * get(&work.ty, l);
         }
-        let speed2 = _mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy));
-        let rest = _mm256_cmp_pd::<_CMP_EQ_OQ>(speed2, zero);
-        let (fx, fy) = (
-            _mm256_blendv_pd(fx, zero, rest),
-            _mm256_blendv_pd(fy, zero, rest),
-        );
-        let (qx, qy) = load(n.pull.as_ptr().add(i));
-        let (ox, oy) = load(n.pull.as_ptr().add(i - 1));
-        // The masses into the lanes' order.
-        let m = load_in_lane_order(n.mass.as_ptr().add(i));
-        let ax = _mm256_add_pd(
-            _mm256_div_pd(_mm256_add_pd(_mm256_sub_pd(qx, ox), fx), m),
-            splat(p.g.x),
-        );
-        let ay = _mm256_add_pd(
-            _mm256_div_pd(_mm256_add_pd(_mm256_sub_pd(qy, oy), fy), m),
-            splat(p.g.y),
-        );
+        let rest = (vx * vx + vy * vy).eq(zero);
+        let (fx, fy) = (L::select(rest, zero, fx), L::select(rest, zero, fy));
+        let (qx, qy) = L::load_xy(n.pull.as_ptr().add(i));
+        let (ox, oy) = L::load_xy(n.pull.as_ptr().add(i - 1));
+        let m = L::load_in_lane_order(n.mass.as_ptr().add(i));
+        let ax = ((qx - ox) + fx) / m + splat(p.g.x);
+        let ay = ((qy - oy) + fy) / m + splat(p.g.y);
         let (px, py, vx, vy) = if p.symplectic {
-            let vx = _mm256_add_pd(vx, _mm256_mul_pd(dt, ax));
-            let vy = _mm256_add_pd(vy, _mm256_mul_pd(dt, ay));
-            let px = _mm256_add_pd(px, _mm256_mul_pd(dt, vx));
-            let py = _mm256_add_pd(py, _mm256_mul_pd(dt, vy));
-            (px, py, vx, vy)
+            let (vx, vy) = (vx + dt * ax, vy + dt * ay);
+            (px + dt * vx, py + dt * vy, vx, vy)
         } else {
-            let px = _mm256_add_pd(px, _mm256_mul_pd(dt, vx));
-            let py = _mm256_add_pd(py, _mm256_mul_pd(dt, vy));
-            let vx = _mm256_add_pd(vx, _mm256_mul_pd(dt, ax));
-            let vy = _mm256_add_pd(vy, _mm256_mul_pd(dt, ay));
-            (px, py, vx, vy)
+            (px + dt * vx, py + dt * vy, vx + dt * ax, vy + dt * ay)
         };
-        store(n.pos.as_mut_ptr().add(i), px, py);
-        store(n.vel.as_mut_ptr().add(i), vx, vy);
-        let (rx, ry) = (
-            _mm256_sub_pd(vx, splat(p.v0.x)),
-            _mm256_sub_pd(vy, splat(p.v0.y)),
-        );
-        let rel2 = _mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry));
-        let ok = _mm256_and_pd(
-            _mm256_and_pd(
-                _mm256_and_pd(finite(px), finite(py)),
-                _mm256_and_pd(finite(vx), finite(vy)),
-            ),
-            _mm256_cmp_pd::<_CMP_LE_OQ>(rel2, splat(p.bound2)),
-        );
-        lane_ok = _mm256_and_pd(lane_ok, ok);
-        lane_fast = _mm256_blendv_pd(
-            lane_fast,
-            rel2,
-            _mm256_cmp_pd::<_CMP_GT_OQ>(rel2, lane_fast),
-        );
+        L::store_xy(n.pos.as_mut_ptr().add(i), px, py);
+        L::store_xy(n.vel.as_mut_ptr().add(i), vx, vy);
+        let (rx, ry) = (vx - splat(p.v0.x), vy - splat(p.v0.y));
+        let rel2 = rx * rx + ry * ry;
+        let ok = finite(px)
+            .and(finite(py))
+            .and(finite(vx).and(finite(vy)))
+            .and(rel2.le(splat(p.bound2)));
+        lane_ok = lane_ok.and(ok);
+        lane_fast = L::select(rel2.gt(lane_fast), rel2, lane_fast);
     }
     let mut fast = [0.0f64; 4];
-    _mm256_storeu_pd(fast.as_mut_ptr(), lane_fast);
-    verdict.ok &= _mm256_movemask_pd(lane_ok) == 0b1111;
-    for r in fast {
-        verdict.fastest = faster(r, verdict.fastest);
+    lane_fast.store(fast.as_mut_ptr());
+    verdict.ok &= lane_ok.all();
+    for r in &fast[..w] {
+        verdict.fastest = faster(*r, verdict.fastest);
     }
-    for i in from + 4 * lanes..to {
+    for i in from + w * lanes..to {
         node(
             classes[usize::from(i >= split)],
             n.dir[i - 1],
@@ -390,10 +344,20 @@ pub(super) unsafe fn pass_avx2(
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
+    use super::super::simd::Avx2;
     use super::*;
     use crate::table::{Axis, Table};
+
+    /// [`table`] of the four x from `x`, compiled for AVX2.
+    #[target_feature(enable = "avx2")]
+    unsafe fn four_lookups(t: &TableLanes, x: &[f64]) -> [f64; 4] {
+        assert!(x.len() >= 4);
+        let mut y = [0.0; 4];
+        table(t, Avx2::load(x.as_ptr())).store(y.as_mut_ptr());
+        y
+    }
 
     #[test]
     fn four_lookups_at_once_from_the_lanes_view_are_the_tables_own_bit_for_bit() {
@@ -429,12 +393,8 @@ mod tests {
                 xs.push(0.5);
             }
             for x in xs.chunks_exact(4) {
-                let mut y = [0.0; 4];
                 // SAFETY: the CPU has AVX2, checked above.
-                unsafe {
-                    let v = table_avx2(&lanes, _mm256_loadu_pd(x.as_ptr()));
-                    _mm256_storeu_pd(y.as_mut_ptr(), v);
-                }
+                let y = unsafe { four_lookups(&lanes, x) };
                 for (x, y) in x.iter().zip(y) {
                     let want = table.eval(*x);
                     let same = y.to_bits() == want.to_bits() || (y.is_nan() && want.is_nan());
