@@ -5,25 +5,15 @@
 // and compares each run's digest with tests/regression/bits_wasm.json, recorded by the web
 // build before its SIMD128 passes (`--record` re-records it). Exits 1 naming every run
 // that differs. It also says how many runs give the native build's bits
-// (tests/regression/bits.json): the runs at altitude do not, because WebAssembly has no
-// math library of its own and Rust's (libm) rounds some of exp, ln and powf otherwise
-// than the native one.
+// (tests/regression/bits.json): only the ground test's do, because in every other run some
+// recorded zigzag angle differs: its atan2 comes from Rust's libm in WebAssembly (which has no math
+// library of its own) and from the C library natively, and the two round some angles one
+// ulp apart (at most 4e-16 relative; every other figure of the six built-in runs compared
+// whole is the native build's, bit for bit: docs/speed.md).
 import { readFileSync, writeFileSync } from 'node:fs';
+import { instantiate } from './wasm_module.mjs';
 
-const [path, flag] = process.argv.slice(2);
-if (!path) {
-  console.error('usage: node tests/web/wasm_bits.mjs MODULE.wasm');
-  process.exit(2);
-}
-const module = new WebAssembly.Module(readFileSync(path));
-const imports = {};
-for (const { module: from, name } of WebAssembly.Module.imports(module)) {
-  imports[from] ??= {};
-  imports[from][name] = () => {
-    throw new Error(`${from}.${name} called`);
-  };
-}
-const { exports } = new WebAssembly.Instance(module, imports);
+const { exports, args: [flag] } = instantiate('node tests/web/wasm_bits.mjs MODULE.wasm [--record]');
 const at = exports.bits_json();
 const bytes = new Uint8Array(exports.memory.buffer, at, exports.bits_json_len());
 const now = JSON.parse(new TextDecoder().decode(bytes));

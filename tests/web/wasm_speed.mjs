@@ -2,24 +2,10 @@
 //   cargo build -p linesail-core --example wasm_speed --target wasm32-unknown-unknown --profile wasm-release
 //   node tests/web/wasm_speed.mjs target/wasm32-unknown-unknown/wasm-release/examples/wasm_speed.wasm
 // runs its four cases once to warm up, then times rounds of them and prints
-// each round's milliseconds and the best. The module's wasm-bindgen imports are never
-// called by the simulation; they are stubbed to throw if they are.
-import { readFileSync } from 'node:fs';
+// each round's milliseconds and the best.
+import { instantiate } from './wasm_module.mjs';
 
-const [path, roundsArg] = process.argv.slice(2);
-if (!path) {
-  console.error('usage: node tests/web/wasm_speed.mjs MODULE.wasm [ROUNDS]');
-  process.exit(2);
-}
-const module = new WebAssembly.Module(readFileSync(path));
-const imports = {};
-for (const { module: from, name } of WebAssembly.Module.imports(module)) {
-  imports[from] ??= {};
-  imports[from][name] = () => {
-    throw new Error(`${from}.${name} called`);
-  };
-}
-const { exports } = new WebAssembly.Instance(module, imports);
+const { exports, args: [roundsArg] } = instantiate('node tests/web/wasm_speed.mjs MODULE.wasm [ROUNDS]');
 const sum = exports.run_cases(1);
 if (!Number.isFinite(sum)) throw new Error(`a case failed: ${sum}`);
 const rounds = Number(roundsArg ?? 5);

@@ -2,9 +2,10 @@
 //! of two loads puts the x of two `DVec2`s in one register and their y in another).
 //!
 //! The web build enables SIMD128 for the whole module (`.cargo/config.toml`), so these are
-//! compiled only where every instruction is there; `max` and `min` are WebAssembly's
-//! pseudo-maximum and pseudo-minimum, whose NaN and signed-zero cases are x86's (and the
-//! plain step's `if a > b { a } else { b }`), not `f64x2.max`'s.
+//! compiled only where every instruction is there. `max` and `min` are WebAssembly's
+//! pseudo-maximum and pseudo-minimum with their operands swapped, which give x86's
+//! `maxpd` and `minpd` (the other operand where either is NaN), not `f64x2.max` and
+//! `f64x2.min`, which give the NaN.
 
 use super::Lanes;
 use glam::DVec2;
