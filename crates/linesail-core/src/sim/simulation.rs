@@ -1081,13 +1081,16 @@ mod tests {
     }
 
     /// The F-111 case with `options`, stepped until 40 chain nodes are out, then bent
-    /// into the cases the interior pass treats apart, in its lanes of four and in the
-    /// nodes it takes one by one (29, the last line node, and 38 and 39): nodes 7 and 29
-    /// at rest, 20 and 38 in a crossflow past the Mach table's end (Mach 4.2), 25 across
+    /// into the cases the interior pass treats apart, in its lanes and in the nodes it
+    /// takes one by one (with four lanes 37 to 39, or 29, the last line node, and 38 and
+    /// 39 where the classes' switches differ; with two lanes 39): nodes 7 and 29 at rest, 20 and 38 in a crossflow past the Mach table's end (Mach 4.2), 25 across
     /// the flow slower than its first point; and with `fold`, node 12 doubled back onto
     /// node 10 (segments 10 and 11 cancel at node 11, whose centred strip takes segment
     /// 11's direction).
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(any(
+        target_arch = "x86_64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    ))]
     fn bent_chain(options: &[(&str, &str)], fold: bool) -> Simulation {
         let case = crate::case::with_overrides(
             &crate::case::builtin("f111").unwrap(),
@@ -1110,13 +1113,19 @@ mod tests {
         sim
     }
 
-    /// One step of `sim` by the AVX2 copy (with the interior pass) and by the plain copy:
+    /// One step of `sim` by the packed step (with the interior pass) and by the plain one:
     /// each one's result and state, written exactly.
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(any(
+        target_arch = "x86_64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    ))]
     fn both_ways(sim: &Simulation) -> [String; 2] {
         let (mut a, mut b) = (sim.clone(), sim.clone());
         // SAFETY: only called where the CPU has AVX2.
+        #[cfg(target_arch = "x86_64")]
         let fast = unsafe { a.advance_avx2(false) };
+        #[cfg(target_arch = "wasm32")]
+        let fast = a.advance_body(false, true);
         let plain = b.advance_body(false, false);
         [
             format!("{fast:?} {:?} {}", a.state, a.max_rel_speed2),
@@ -1125,8 +1134,12 @@ mod tests {
     }
 
     #[test]
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(any(
+        target_arch = "x86_64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    ))]
     fn the_interior_pass_steps_every_node_as_the_plain_step_does_bit_for_bit() {
+        #[cfg(target_arch = "x86_64")]
         if !std::is_x86_feature_detected!("avx2") {
             eprintln!("no AVX2 on this CPU: the interior pass never runs here");
             return;

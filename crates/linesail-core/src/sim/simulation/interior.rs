@@ -344,23 +344,27 @@ pub(super) unsafe fn pass<L: Lanes>(
     }
 }
 
-#[cfg(all(test, target_arch = "x86_64"))]
+#[cfg(test)]
 mod tests {
-    use super::super::simd::Avx2;
+    use super::super::Packed;
     use super::*;
     use crate::table::{Axis, Table};
 
-    /// [`table`] of the four x from `x`, compiled for AVX2.
-    #[target_feature(enable = "avx2")]
-    unsafe fn four_lookups(t: &TableLanes, x: &[f64]) -> [f64; 4] {
-        assert!(x.len() >= 4);
+    /// [`table`] of the `Packed::N` x from `x`, compiled for the build's lane vector.
+    ///
+    /// # Safety
+    /// The CPU must have the lane vector's instruction set.
+    #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
+    unsafe fn lookups(t: &TableLanes, x: &[f64]) -> [f64; 4] {
+        assert!(x.len() >= Packed::N);
         let mut y = [0.0; 4];
-        table(t, Avx2::load(x.as_ptr())).store(y.as_mut_ptr());
+        table(t, Packed::load(x.as_ptr())).store(y.as_mut_ptr());
         y
     }
 
     #[test]
-    fn four_lookups_at_once_from_the_lanes_view_are_the_tables_own_bit_for_bit() {
+    fn lookups_at_once_from_the_lanes_view_are_the_tables_own_bit_for_bit() {
+        #[cfg(target_arch = "x86_64")]
         if !std::is_x86_feature_detected!("avx2") {
             eprintln!("no AVX2 on this CPU: the lookup never runs here");
             return;
@@ -392,9 +396,10 @@ mod tests {
             while !xs.len().is_multiple_of(4) {
                 xs.push(0.5);
             }
-            for x in xs.chunks_exact(4) {
-                // SAFETY: the CPU has AVX2, checked above.
-                let y = unsafe { four_lookups(&lanes, x) };
+            for x in xs.chunks_exact(Packed::N) {
+                // SAFETY: the CPU has the instruction set (checked above; the web build
+                // has SIMD128 throughout).
+                let y = unsafe { lookups(&lanes, x) };
                 for (x, y) in x.iter().zip(y) {
                     let want = table.eval(*x);
                     let same = y.to_bits() == want.to_bits() || (y.is_nan() && want.is_nan());
