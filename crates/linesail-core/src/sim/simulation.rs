@@ -9,22 +9,14 @@ use crate::model::{aero, bending, lanes, Model, StripWork, SHORT_SEGMENT_FT};
 use glam::DVec2;
 
 mod implicit;
-// The packed passes, where the build has a lane vector (`simd.rs`): AVX2 on x86_64 (where
-// the CPU has it), SIMD128 on wasm32 (the web build enables it).
-#[cfg(any(
-    target_arch = "x86_64",
-    all(target_arch = "wasm32", target_feature = "simd128")
-))]
+// The packed passes, where the build has a lane vector (`simd.rs`; `packed` is named in
+// build.rs): AVX2 on x86_64 (where the CPU has it), SIMD128 on wasm32 (the web build
+// enables it).
+#[cfg(packed)]
 mod interior;
-#[cfg(any(
-    target_arch = "x86_64",
-    all(target_arch = "wasm32", target_feature = "simd128")
-))]
+#[cfg(packed)]
 mod segment_pass;
-#[cfg(any(
-    target_arch = "x86_64",
-    all(target_arch = "wasm32", target_feature = "simd128")
-))]
+#[cfg(packed)]
 mod simd;
 
 /// The lane vector of the packed passes.
@@ -87,10 +79,7 @@ pub struct Simulation {
     /// the fused path's options, and a crossflow table with a lanes view.
     interior_pass: bool,
     /// The interior pass's scratch.
-    #[cfg(any(
-        target_arch = "x86_64",
-        all(target_arch = "wasm32", target_feature = "simd128")
-    ))]
+    #[cfg(packed)]
     interior_work: interior::Work,
 }
 
@@ -103,19 +92,14 @@ impl Simulation {
     /// A simulation of an already derived model at t = 0.
     pub fn from_model(model: Model) -> Self {
         let n = model.m + 1;
-        let interior_pass = cfg!(any(
-            target_arch = "x86_64",
-            all(target_arch = "wasm32", target_feature = "simd128")
-        )) && fused_forces(&model)
+        let interior_pass = cfg!(packed)
+            && fused_forces(&model)
             && matches!(model.integrator, Integrator::Euler | Integrator::Symplectic)
             && !model.crossflow.uses_reynolds()
             && model.crossflow.mach_table().lanes().is_some();
         Self {
             interior_pass,
-            #[cfg(any(
-                target_arch = "x86_64",
-                all(target_arch = "wasm32", target_feature = "simd128")
-            ))]
+            #[cfg(packed)]
             interior_work: interior::Work::default(),
             state: State::initial(&model),
             model,
@@ -274,10 +258,7 @@ impl Simulation {
     /// where this build has no such pass.
     #[inline(always)]
     fn interior_nodes(&mut self, k: usize) -> Option<Verdict> {
-        #[cfg(any(
-            target_arch = "x86_64",
-            all(target_arch = "wasm32", target_feature = "simd128")
-        ))]
+        #[cfg(packed)]
         {
             let model = &self.model;
             let st = &mut self.state;
@@ -352,10 +333,7 @@ impl Simulation {
             }
             Some(verdict)
         }
-        #[cfg(not(any(
-            target_arch = "x86_64",
-            all(target_arch = "wasm32", target_feature = "simd128")
-        )))]
+        #[cfg(not(packed))]
         {
             let _ = k;
             None
@@ -383,10 +361,7 @@ impl Simulation {
         // Segments 0..k first as if each had a direction: no segment waits on the one
         // before it, so the loop runs several segments at once.
         let mut short = false;
-        #[cfg(any(
-            target_arch = "x86_64",
-            all(target_arch = "wasm32", target_feature = "simd128")
-        ))]
+        #[cfg(packed)]
         if packed {
             let mut s = segment_pass::Segments {
                 pos,
@@ -1087,10 +1062,7 @@ mod tests {
     /// the flow slower than its first point; and with `fold`, node 12 doubled back onto
     /// node 10 (segments 10 and 11 cancel at node 11, whose centred strip takes segment
     /// 11's direction).
-    #[cfg(any(
-        target_arch = "x86_64",
-        all(target_arch = "wasm32", target_feature = "simd128")
-    ))]
+    #[cfg(packed)]
     fn bent_chain(options: &[(&str, &str)], fold: bool) -> Simulation {
         let case = crate::case::with_overrides(
             &crate::case::builtin("f111").unwrap(),
@@ -1115,10 +1087,7 @@ mod tests {
 
     /// One step of `sim` by the packed step (with the interior pass) and by the plain one:
     /// each one's result and state, written exactly.
-    #[cfg(any(
-        target_arch = "x86_64",
-        all(target_arch = "wasm32", target_feature = "simd128")
-    ))]
+    #[cfg(packed)]
     fn both_ways(sim: &Simulation) -> [String; 2] {
         let (mut a, mut b) = (sim.clone(), sim.clone());
         // SAFETY: only called where the CPU has AVX2.
@@ -1134,10 +1103,7 @@ mod tests {
     }
 
     #[test]
-    #[cfg(any(
-        target_arch = "x86_64",
-        all(target_arch = "wasm32", target_feature = "simd128")
-    ))]
+    #[cfg(packed)]
     fn the_interior_pass_steps_every_node_as_the_plain_step_does_bit_for_bit() {
         #[cfg(target_arch = "x86_64")]
         if !std::is_x86_feature_detected!("avx2") {
