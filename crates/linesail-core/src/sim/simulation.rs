@@ -1090,7 +1090,7 @@ mod tests {
     #[cfg(packed)]
     fn both_ways(sim: &Simulation) -> [String; 2] {
         let (mut a, mut b) = (sim.clone(), sim.clone());
-        // SAFETY: only called where the CPU has AVX2.
+        // SAFETY: on x86_64 only called where the CPU has AVX2.
         #[cfg(target_arch = "x86_64")]
         let fast = unsafe { a.advance_avx2(false) };
         #[cfg(target_arch = "wasm32")]

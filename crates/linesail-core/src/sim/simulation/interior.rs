@@ -1,7 +1,7 @@
 //! The chain's interior nodes 1..k-1 a lane vector at a time ([`Lanes`]: four in AVX2, two
-//! in SIMD128): each node's strip
-//! direction, crossflow, C_N, strip force, acceleration, its step and its state check, in
-//! three passes over the chain with a few columns of scratch between them.
+//! in SIMD128): each node's strip direction, crossflow, C_N, strip force, acceleration, its
+//! step and its state check, in three passes over the chain with a few columns of scratch
+//! between them.
 //!
 //! Where the case takes the fused path of [`super::Simulation`] (the paper's or the
 //! centred node load, chain aerodynamics, no bending, no hourglass damping, an explicit
@@ -10,11 +10,10 @@
 //! forces, accelerations, integration) and the state check. Three, not one: a node's whole
 //! chain of dependent square roots, divisions and loads is too long for the CPU to overlap
 //! one lane with the next, and one pass ran slower than the plain step (docs/speed.md,
-//! "The fourth round"). Every operation is the plain
-//! step's, on the same operands in the same order (packed IEEE arithmetic rounds each lane
-//! as the scalar operation does, and Rust contracts nothing into fused multiply-adds), so
-//! the same bits: `tests/bits.rs` and `tests/web/wasm_bits.mjs` hold both against the same
-//! record.
+//! "The fourth round"). Every operation is the plain step's, on the same operands in the
+//! same order (packed IEEE arithmetic rounds each lane as the scalar operation does, and
+//! Rust contracts nothing into fused multiply-adds), so the same bits: `tests/bits.rs` and
+//! `tests/web/wasm_bits.mjs` hold both against the same record.
 
 use super::simd::Lanes;
 use super::Verdict;
