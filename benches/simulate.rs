@@ -4,6 +4,7 @@
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use linesail::{case, run, Simulation};
 use std::hint::black_box;
+use std::time::{Duration, Instant};
 
 fn full_runs(c: &mut Criterion) {
     let mut g = c.benchmark_group("run");
@@ -23,17 +24,25 @@ fn full_runs(c: &mut Criterion) {
     g.bench_function("f111_implicit_courant1", |b| {
         b.iter(|| run(black_box(&implicit)).unwrap())
     });
-    // The bare model, without the recording (samples, measures, peaks).
-    let case = case::builtin("f111_paper").unwrap();
-    g.bench_function("f111_steps_only", |b| {
-        b.iter(|| {
-            let mut sim = Simulation::new(black_box(&case)).unwrap();
-            while !sim.is_finished() {
-                sim.step().unwrap();
-            }
-            sim.state().t_s
-        })
-    });
+    // The bare model, without the recording (samples, measures, peaks) or the run-on past
+    // canopy stretch that the loads' snatch window takes, both of which `run/*` includes:
+    // the default scheme's F-111 start to canopy stretch (issue 9's measure of the step),
+    // and the paper's.
+    for (id, name) in [
+        ("f111_to_canopy_stretch", "f111"),
+        ("f111_steps_only", "f111_paper"),
+    ] {
+        let case = case::builtin(name).unwrap();
+        g.bench_function(id, |b| {
+            b.iter(|| {
+                let mut sim = Simulation::new(black_box(&case)).unwrap();
+                while !sim.is_finished() {
+                    sim.step().unwrap();
+                }
+                sim.state().t_s
+            })
+        });
+    }
     g.finish();
 }
 
@@ -59,6 +68,38 @@ fn one_step(c: &mut Criterion) {
         );
         g.bench_function(format!("f111_{scheme}_40_nodes_out"), |b| {
             b.iter_batched_ref(|| sim.clone(), |s| s.step().unwrap(), BatchSize::SmallInput)
+        });
+    }
+    g.finish();
+}
+
+fn step_cost(c: &mut Criterion) {
+    // One step of the default F-111 case at 10 and at 40 chain nodes out, each timed alone
+    // over 16 fresh copies of the same state (the copying outside the clock): the
+    // difference over 30 nodes is a node's cost, and what is left at none is each step's
+    // own work (the forebody, the paying-out node and its segment to the bag, the bag, the
+    // deployment check and the state check).
+    let mut g = c.benchmark_group("step_cost");
+    let case = case::builtin("f111").unwrap();
+    for nodes in [10, 40] {
+        let mut sim = Simulation::new(&case).unwrap();
+        while sim.state().deployed < nodes {
+            sim.step().unwrap();
+        }
+        let mut copies = vec![sim.clone(); 16];
+        g.bench_function(format!("f111_{nodes}_nodes_out"), |b| {
+            b.iter_custom(|steps| {
+                let mut total = Duration::ZERO;
+                for _ in 0..steps.div_ceil(16) {
+                    copies.iter_mut().for_each(|c| c.clone_from(&sim));
+                    let t0 = Instant::now();
+                    for c in copies.iter_mut() {
+                        black_box(c.step().unwrap());
+                    }
+                    total += t0.elapsed();
+                }
+                total * steps as u32 / (16 * steps.div_ceil(16)) as u32
+            })
         });
     }
     g.finish();
@@ -152,5 +193,12 @@ fn divider_floor(c: &mut Criterion) {
     let _ = c;
 }
 
-criterion_group!(benches, full_runs, one_step, fine_and_batch, divider_floor);
+criterion_group!(
+    benches,
+    full_runs,
+    one_step,
+    step_cost,
+    fine_and_batch,
+    divider_floor
+);
 criterion_main!(benches);
