@@ -150,21 +150,24 @@ fn fine_and_batch(c: &mut Criterion) {
 /// and 3 square roots (the segment's length, direction and strain; the centred direction;
 /// the crossflow speed and Mach number; the table's interpolation; the acceleration), and a
 /// step that keeps the model's arithmetic bit for bit keeps every one of them. The CPU has
-/// one divider, shared by divisions and square roots. This times those 12 operations
-/// alone, for 1000 node-steps four to a register (the best case: no other work and no
-/// dependence between node-steps), so its time over 1000 is a lower bound on the time of
-/// a node-step: no step that keeps the arithmetic runs faster on this machine.
+/// one divider, shared by divisions and square roots. This times `DIVS` divisions and
+/// `ROOTS` square roots alone, for 1000 node-steps four to a register (the best case: no
+/// other work and no dependence between node-steps), so its time over 1000 is a lower
+/// bound on the time of a node-step that takes them: with 9 and 3, no step that keeps the
+/// arithmetic runs faster on this machine. With 2 and 3 it is the floor of a step that
+/// stores reciprocals (of each mass, rest length, speed of sound and table step, and one of
+/// each length for its direction's two components), which changes the arithmetic.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn divider_only(node_steps: usize, x: f64) -> f64 {
+unsafe fn divider_only<const DIVS: usize, const ROOTS: usize>(node_steps: usize, x: f64) -> f64 {
     use std::arch::x86_64::*;
     let mut ops = [_mm256_set1_pd(x); 12];
     let (d, c) = (_mm256_set1_pd(1.000_000_1), _mm256_set1_pd(1.7));
     for _ in 0..node_steps / 4 {
-        for (j, a) in ops.iter_mut().enumerate() {
-            // Twelve chains that never wait on each other; the square roots' add keeps
-            // their values away from 1 (a fixed point of its own).
-            *a = if j < 9 {
+        for (j, a) in ops[..DIVS + ROOTS].iter_mut().enumerate() {
+            // Chains that never wait on each other; the square roots' add keeps their
+            // values away from 1 (a fixed point of its own).
+            *a = if j < DIVS {
                 _mm256_div_pd(*a, d)
             } else {
                 _mm256_sqrt_pd(_mm256_add_pd(*a, c))
@@ -185,7 +188,11 @@ fn divider_floor(c: &mut Criterion) {
         let mut g = c.benchmark_group("floor");
         g.bench_function("divider_per_1000_node_steps", |b| {
             // SAFETY: the CPU has AVX2, checked above.
-            b.iter(|| unsafe { divider_only(1000, black_box(1.3)) })
+            b.iter(|| unsafe { divider_only::<9, 3>(1000, black_box(1.3)) })
+        });
+        g.bench_function("divider_with_reciprocals_per_1000_node_steps", |b| {
+            // SAFETY: as above.
+            b.iter(|| unsafe { divider_only::<2, 3>(1000, black_box(1.3)) })
         });
         g.finish();
     }

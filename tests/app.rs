@@ -777,6 +777,28 @@ fn the_summary_shows_the_rounding_floor_over_reruns_that_move_only_the_rounding(
 }
 
 #[test]
+fn hovering_the_rounding_floor_says_it_is_a_lower_bound() {
+    use linesail::app::summary::PROBE_LOWER_BOUND;
+    let mut h = harness();
+    let label = "rounding floor: range over the median of the run and 12 reruns";
+    assert!(h.query_by_label_contains(PROBE_LOWER_BOUND).is_none());
+    let at = h.get_by_label_contains(label).rect().center();
+    h.hover_at(at);
+    // Past egui's tooltip delay.
+    let start = Instant::now();
+    while h.query_by_label_contains(PROBE_LOWER_BOUND).is_none() {
+        h.step();
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "no hover text on the rounding floor's label"
+        );
+    }
+    h.remove_cursor();
+    h.run();
+    assert!(h.query_by_label_contains(PROBE_LOWER_BOUND).is_none());
+}
+
+#[test]
 fn the_check_and_the_probe_arriving_do_not_move_the_view() {
     // The summary's 2x and rounding columns fill in after the run is shown: the layout
     // must not jump when they do (a wider left panel would narrow the view, and a

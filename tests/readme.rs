@@ -1276,3 +1276,72 @@ fn the_rounding_floor_figures() {
     ));
     claims.check();
 }
+
+/// The rounding probe is a lower bound: on `f111_paper` no 1e-12 change of the step or of
+/// an input moves the peak riser tension off the extraction's peak, where a 1e-6 change
+/// of the step reaches later, larger snatches (README, "The rounding floor").
+#[test]
+fn the_probe_is_a_lower_bound_figures() {
+    use linesail::study::montecarlo::{run_sample, summarise};
+    let c = case::builtin("f111_paper").unwrap();
+    let spread = |path: &str, e: &str| {
+        let text = format!(
+            "Spread(inputs: [(path: \"{path}\", dist: Uniform(lo: {}, hi: {}), relative: true, \
+             note: \"probe\")])",
+            1.0 - e.parse::<f64>().unwrap(),
+            1.0 + e.parse::<f64>().unwrap()
+        );
+        linesail::study::spread::parse(&text, "probe.ron", &c).unwrap()
+    };
+    let peaks = |inputs: &[_], n: usize, seed: u64| -> Vec<f64> {
+        (0..n)
+            .into_par_iter()
+            .map(|i| {
+                run_sample(&c, inputs, seed, i)
+                    .item
+                    .figure("peak_riser_tension_lb")
+                    .unwrap()
+            })
+            .collect()
+    };
+    // Every sample of every 1e-12 probe, rounded to the pound as the README writes it.
+    let mut tiny: Vec<u64> = peaks(&spread("solver.courant", "1e-12"), 400, 7)
+        .into_iter()
+        .chain(
+            ["flight.mach", "flight.aoa_deg", "bag.weight_lb"]
+                .iter()
+                .flat_map(|p| peaks(&spread(p, "1e-12"), 200, 3)),
+        )
+        .map(|t| t.round() as u64)
+        .collect();
+    tiny.sort_unstable();
+    tiny.dedup();
+    let all = match tiny.as_slice() {
+        [one] => format!("all gave {}", thousands(*one)),
+        _ => format!("gave {} values", tiny.len()),
+    };
+    let wide = summarise(
+        &(0..200)
+            .into_par_iter()
+            .map(|i| run_sample(&c, &spread("solver.courant", "1e-6"), 3, i))
+            .collect::<Vec<_>>(),
+    );
+    let t = wide
+        .figures
+        .iter()
+        .find(|f| f.0 == "peak_riser_tension_lb")
+        .unwrap()
+        .1
+        .unwrap();
+    let mut claims = Claims::new();
+    claims.says(format!(
+        "where 400 probe samples (and 200 each with the Mach number, the angle of attack or \
+         the bag's weight moved by 1e-12 instead) {all}"
+    ));
+    claims.says(format!(
+        "`f111_paper`'s peak riser tension {} to {} lb (5 to 95 %, 200 samples)",
+        thousands(t.p5.round() as u64),
+        thousands(t.p95.round() as u64)
+    ));
+    claims.check();
+}

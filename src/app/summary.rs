@@ -105,6 +105,14 @@ pub fn check_text(value: Option<f64>, refined: Option<f64>) -> (String, bool) {
     }
 }
 
+/// What the rounding floor's range is not (its label's hover text): the reruns move every
+/// body together, and a change of the force arithmetic, which moves each body by its own
+/// last bits, can reach branch points they miss (README, "The rounding floor").
+pub const PROBE_LOWER_BOUND: &str = "A lower bound on the rounding floor: these reruns move \
+    every body together. A change of the arithmetic itself can take a sailing run onto \
+    another branch (f111_paper's peak riser tension moved 34 % under one, where the reruns \
+    show 0), so read a sailing run's peak riser tension to tens of percent.";
+
 /// The rounding floor's text for one figure: its range over the run and its reruns (the
 /// rounding probe, `values`, one per run) as a fraction of the median, and whether that is
 /// more than [`FLAG_CHANGE`]. A figure some runs reach and others do not is flagged.
@@ -112,7 +120,8 @@ pub fn probe_text(values: &[Option<f64>]) -> (String, bool) {
     match spread_of(values) {
         Spread::Absent => ("-".into(), false),
         Spread::NotAlways => ("not always".into(), true),
-        // Every run gave the same value: the run passes no branch point.
+        // Every run gave the same value: the run passes no branch point that the probe
+        // reaches (PROBE_LOWER_BOUND).
         Spread::Relative(0.0) => ("0".into(), false),
         Spread::Relative(r) if r < 0.001 => (format!("{:.0e} %", r * 100.0), false),
         Spread::Relative(r) => (format!("{:.1} %", r * 100.0), r > FLAG_CHANGE),
@@ -186,7 +195,8 @@ pub fn show(
                  % in red",
                 reruns.len(),
                 FLAG_CHANGE * 100.0
-            ));
+            ))
+            .on_hover_text(PROBE_LOWER_BOUND);
         }
     }
     let refined = check.and_then(|c| c.as_ref().ok());
