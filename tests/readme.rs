@@ -1148,7 +1148,7 @@ fn the_rounding_floor_figures() {
         if name == "f111" {
             f111 = Some((ls, rt));
         }
-        // The runs that do not sail take one path whatever the rounding.
+        // The runs that do not sail take one path under the probe.
         if name == "ground" {
             assert!(spread(&ls) < 1e-6 && spread(&rt) < 1e-3, "{name}");
         }
@@ -1282,50 +1282,44 @@ fn the_rounding_floor_figures() {
 /// of the step reaches later, larger snatches (README, "The rounding floor").
 #[test]
 fn the_probe_is_a_lower_bound_figures() {
-    use linesail::study::montecarlo::{run_sample, summarise};
+    use linesail::study::montecarlo::{run_sample, summarise, Sample};
+    use linesail::study::spread::parse;
     let c = case::builtin("f111_paper").unwrap();
-    let spread = |path: &str, e: &str| {
+    let probe = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/cases/rounding_probe.ron"
+    ))
+    .unwrap();
+    // `path` moved by at most `e` of itself, as the probe moves the step.
+    let moved = |path: &str, e: f64| {
         let text = format!(
             "Spread(inputs: [(path: \"{path}\", dist: Uniform(lo: {}, hi: {}), relative: true, \
              note: \"probe\")])",
-            1.0 - e.parse::<f64>().unwrap(),
-            1.0 + e.parse::<f64>().unwrap()
+            1.0 - e,
+            1.0 + e
         );
-        linesail::study::spread::parse(&text, "probe.ron", &c).unwrap()
+        parse(&text, "probe.ron", &c).unwrap()
     };
-    let peaks = |inputs: &[_], n: usize, seed: u64| -> Vec<f64> {
+    let samples = |inputs: &[_], n: usize, seed: u64| -> Vec<Sample> {
         (0..n)
             .into_par_iter()
-            .map(|i| {
-                run_sample(&c, inputs, seed, i)
-                    .item
-                    .figure("peak_riser_tension_lb")
-                    .unwrap()
-            })
+            .map(|i| run_sample(&c, inputs, seed, i))
             .collect()
     };
+    let peak = |s: &Sample| s.item.figure("peak_riser_tension_lb").unwrap();
     // Every sample of every 1e-12 probe, rounded to the pound as the README writes it.
-    let mut tiny: Vec<u64> = peaks(&spread("solver.courant", "1e-12"), 400, 7)
-        .into_iter()
-        .chain(
-            ["flight.mach", "flight.aoa_deg", "bag.weight_lb"]
-                .iter()
-                .flat_map(|p| peaks(&spread(p, "1e-12"), 200, 3)),
-        )
-        .map(|t| t.round() as u64)
-        .collect();
+    let mut tiny = samples(&parse(&probe, "rounding_probe.ron", &c).unwrap(), 400, 7);
+    for path in ["flight.mach", "flight.aoa_deg", "bag.weight_lb"] {
+        tiny.extend(samples(&moved(path, 1e-12), 200, 3));
+    }
+    let mut tiny: Vec<u64> = tiny.iter().map(|s| peak(s).round() as u64).collect();
     tiny.sort_unstable();
     tiny.dedup();
     let all = match tiny.as_slice() {
         [one] => format!("all gave {}", thousands(*one)),
         _ => format!("gave {} values", tiny.len()),
     };
-    let wide = summarise(
-        &(0..200)
-            .into_par_iter()
-            .map(|i| run_sample(&c, &spread("solver.courant", "1e-6"), 3, i))
-            .collect::<Vec<_>>(),
-    );
+    let wide = summarise(&samples(&moved("solver.courant", 1e-6), 200, 3));
     let t = wide
         .figures
         .iter()
