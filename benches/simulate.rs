@@ -26,7 +26,7 @@ fn full_runs(c: &mut Criterion) {
     });
     // The bare model, without the recording (samples, measures, peaks) or the run-on past
     // canopy stretch that the loads' snatch window takes, both of which `run/*` includes:
-    // the default scheme's F-111 start to canopy stretch (issue 9's measure of the step),
+    // the default scheme's F-111 start to canopy stretch (the measure of the step in docs/performance/speed.md),
     // and the paper's.
     for (id, name) in [
         ("f111_to_canopy_stretch", "f111"),

@@ -7,8 +7,10 @@
 //!
 //! The simulation is plain computation: a [`case::Case`] in, a recorded [`sim::Timeline`]
 //! and [`sim::Summary`] out. It reads no files, starts no threads and draws nothing, and
-//! lives in its own crate, `linesail-core` (crates/linesail-core), whose modules this one
-//! re-exports under the same names; the views, studies, command line and app are here.
+//! lives in its own crate, `linesail-core` (crates/linesail-core); the studies, measured
+//! data and exports live in `linesail-study` (crates/linesail-study). This crate re-exports
+//! both under the same module names, and adds the deployment view, its renderer, the
+//! charts and the app behind the `gui` feature (default on). ARCHITECTURE.md has the map.
 //!
 //! Units are the paper's: ft, s, slug, lbf, with angles in degrees in cases.
 //!
@@ -23,16 +25,19 @@
 
 #![warn(missing_docs)]
 
+#[cfg(feature = "gui")]
 pub mod app;
+#[cfg(feature = "gui")]
 pub mod charts;
-pub mod export;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod files;
-pub mod measured;
-#[cfg(not(target_arch = "wasm32"))]
+#[cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 pub mod render;
-pub mod study;
+#[cfg(feature = "gui")]
 pub mod view;
+
+// Studies, measured data and exports: no GUI (crates/linesail-study).
+#[cfg(not(target_arch = "wasm32"))]
+pub use linesail_study::files;
+pub use linesail_study::{export, measured, study};
 
 // The simulation core, its own crate (crates/linesail-core), under its modules' names.
 pub use linesail_core::{atmosphere, case, error, model, signal, sim, table, units};

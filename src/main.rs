@@ -9,7 +9,10 @@ fn main() -> std::process::ExitCode {
     cli::main()
 }
 
-#[cfg(target_arch = "wasm32")]
+#[cfg(all(target_arch = "wasm32", not(feature = "gui")))]
+compile_error!("the web build is the app: build it with the `gui` feature (the default)");
+
+#[cfg(all(target_arch = "wasm32", feature = "gui"))]
 fn main() {
     linesail::app::web::start("linesail_canvas");
 }

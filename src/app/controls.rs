@@ -3,7 +3,8 @@
 //! and the field editor.
 
 use super::dialogs::FileAction;
-use super::{editor, set_slider, slider_value, summary, LinesailApp, Status, SLIDERS};
+use super::{editor, summary, LinesailApp, Status};
+use crate::case::SLIDERS;
 use crate::case::{self, NodeLoad};
 use eframe::egui::{self, Ui};
 
@@ -115,16 +116,24 @@ impl LinesailApp {
         ui.label(&self.case.name);
         let mut edited = self.case.clone();
         let mut changed = false;
-        for (path, label, lo, hi, suffix) in SLIDERS {
-            let mut v = slider_value(&edited, path);
-            let mut s = egui::Slider::new(&mut v, lo..=hi)
-                .text(label)
-                .suffix(suffix);
-            if path == "pilot.cds_scale" {
-                s = s.logarithmic(true);
-            }
-            if ui.add(s).on_hover_text(path).changed() {
-                set_slider(&mut edited, path, v);
+        for sl in SLIDERS {
+            let mut v = (sl.get)(&edited);
+            let suffix = if sl.unit.is_empty() {
+                String::new()
+            } else {
+                format!(" {}", sl.unit)
+            };
+            let s = egui::Slider::new(&mut v, sl.range.0..=sl.range.1)
+                .text(sl.label)
+                .suffix(suffix)
+                .logarithmic(sl.logarithmic);
+            let hover = if sl.unit.is_empty() {
+                sl.path.to_string()
+            } else {
+                format!("{} ({})", sl.path, sl.unit)
+            };
+            if ui.add(s).on_hover_text(hover).changed() {
+                (sl.set)(&mut edited, v);
                 changed = true;
             }
         }

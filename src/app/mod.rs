@@ -36,14 +36,6 @@ use settings::Settings;
 use time_control::{TimeCommand, TimeControl};
 use web_time::Instant;
 
-/// Slider ranges: angle of attack (deg), Mach, tie strength (lb), pilot drag-area factor.
-pub const SLIDERS: [(&str, &str, f64, f64, &str); 4] = [
-    ("flight.aoa_deg", "angle of attack", -45.0, 45.0, " deg"),
-    ("flight.mach", "Mach", 0.1, 3.0, ""),
-    ("ties.strength_lb", "tie strength", 0.0, 2000.0, " lb"),
-    ("pilot.cds_scale", "pilot drag area", 0.1, 10.0, " x table"),
-];
-
 /// What the command line asks the desktop app to open.
 #[derive(Debug, Clone, Default)]
 pub struct Startup {
@@ -102,24 +94,6 @@ pub struct LinesailApp {
     /// A screenshot asked for, to export the view as PNG (web): it lands here.
     #[cfg(target_arch = "wasm32")]
     screenshot: Option<std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>>,
-}
-
-fn slider_value(c: &Case, path: &str) -> f64 {
-    match path {
-        "flight.aoa_deg" => c.flight.aoa_deg,
-        "flight.mach" => c.flight.mach,
-        "ties.strength_lb" => c.ties.strength_lb,
-        _ => c.pilot.cds_scale,
-    }
-}
-
-fn set_slider(c: &mut Case, path: &str, v: f64) {
-    match path {
-        "flight.aoa_deg" => c.flight.aoa_deg = v,
-        "flight.mach" => c.flight.mach = v,
-        "ties.strength_lb" => c.ties.strength_lb = v,
-        _ => c.pilot.cds_scale = v,
-    }
 }
 
 impl LinesailApp {

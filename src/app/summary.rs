@@ -3,7 +3,9 @@
 //! rounding floor), and their difference from a pinned baseline.
 
 use crate::sim::Summary;
-use crate::study::rounding::{spread_of, Spread, PROBES};
+// The texts are the study's, so that the docs' results quote what the panel shows.
+use crate::study::rounding::PROBES;
+pub use crate::study::rounding::{probe_sail_text, probe_text, FLAG_CHANGE};
 use eframe::egui::{self, Ui};
 
 /// One row: label, unit, reader.
@@ -83,10 +85,6 @@ fn fmt(v: Option<f64>, unit: &str) -> String {
     }
 }
 
-/// A figure that moves more than this fraction at twice the nodes, or spreads more than
-/// this fraction of its median over the rounding probe's reruns, is flagged.
-pub const FLAG_CHANGE: f64 = 0.05;
-
 /// Colour of a flagged resolution change.
 pub const FLAG_COLOR: egui::Color32 = egui::Color32::from_rgb(200, 40, 30);
 
@@ -107,38 +105,11 @@ pub fn check_text(value: Option<f64>, refined: Option<f64>) -> (String, bool) {
 
 /// What the rounding floor's range is not (its label's hover text): the reruns move every
 /// body together, and a change of the force arithmetic, which moves each body by its own
-/// last bits, can reach branch points they miss (README, "The rounding floor").
+/// last bits, can reach branch points they miss (docs/validation/rounding.md).
 pub const PROBE_LOWER_BOUND: &str = "A lower bound on the rounding floor: these reruns move \
     every body together. A change of the arithmetic itself can take a sailing run onto \
     another branch (f111_paper's peak riser tension moved 34 % under one, where the reruns \
     show 0), so read a sailing run's peak riser tension to tens of percent.";
-
-/// The rounding floor's text for one figure: its range over the run and its reruns (the
-/// rounding probe, `values`, one per run) as a fraction of the median, and whether that is
-/// more than [`FLAG_CHANGE`]. A figure some runs reach and others do not is flagged.
-pub fn probe_text(values: &[Option<f64>]) -> (String, bool) {
-    match spread_of(values) {
-        Spread::Absent => ("-".into(), false),
-        Spread::NotAlways => ("not always".into(), true),
-        // Every run gave the same value: the run passes no branch point that the probe
-        // reaches (PROBE_LOWER_BOUND).
-        Spread::Relative(0.0) => ("0".into(), false),
-        Spread::Relative(r) if r < 0.001 => (format!("{:.0e} %", r * 100.0), false),
-        Spread::Relative(r) => (format!("{:.1} %", r * 100.0), r > FLAG_CHANGE),
-        Spread::Absolute(0.0) => ("0".into(), false),
-        Spread::Absolute(a) => (format!("{a:.3}"), true),
-    }
-}
-
-/// The rounding floor's text for line sail: how many of the run and its reruns sail, and
-/// whether they disagree.
-pub fn probe_sail_text(sails: &[bool]) -> (String, bool) {
-    let k = sails.iter().filter(|&&s| s).count();
-    (
-        format!("{k} of {}", sails.len()),
-        k != 0 && k != sails.len(),
-    )
-}
 
 fn flagged_text(ui: &mut Ui, (text, flagged): (String, bool)) {
     let text = egui::RichText::new(text).monospace();

@@ -5,6 +5,7 @@ use super::shard::{self, csv_num, csv_text, OutKind, ShardArgs};
 use super::{load, CaseArgs, Failure};
 use anyhow::anyhow;
 use clap::Args;
+#[cfg(feature = "gui")]
 use linesail::charts::map::Mark;
 use linesail::study::map::{Map, MapSpec, DEFAULT_METRIC};
 use linesail::study::shard::Fingerprint;
@@ -42,7 +43,7 @@ pub struct MapArgs {
     #[arg(long)]
     pub json: bool,
     /// Picture size in pixels.
-    #[arg(long, default_value = "1400x900", value_name = "WxH", value_parser = linesail::render::parse_size)]
+    #[arg(long, default_value = "1400x900", value_name = "WxH", value_parser = linesail::export::parse_size)]
     pub size: [u32; 2],
     #[command(flatten)]
     pub shard: ShardArgs,
@@ -108,6 +109,7 @@ pub fn map(a: &MapArgs) -> Result<(), Failure> {
         marks: a.marks.clone(),
         size: a.size,
     };
+    super::chart::need_renderer("--png", a.png.is_some())?;
     let shard = a.shard.resolve()?;
     shard::check_outputs(shard, &[("--png", &a.png), ("--csv", &a.csv)], a.json)?;
     let spec = &params.spec;
@@ -160,6 +162,12 @@ fn write(
     linesail::files::write_atomic(path, &bytes).map_err(Failure::Input)
 }
 
+#[cfg(not(feature = "gui"))]
+fn png(_: &Case, _: &Params, _: &Map) -> Result<Vec<u8>, Failure> {
+    Err(super::chart::no_renderer("a PNG map"))
+}
+
+#[cfg(feature = "gui")]
 fn png(case: &Case, params: &Params, map: &Map) -> Result<Vec<u8>, Failure> {
     let marks: Vec<Mark> = params
         .marks

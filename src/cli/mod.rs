@@ -4,6 +4,7 @@ mod chart;
 mod load;
 mod map;
 mod montecarlo;
+#[cfg(feature = "gui")]
 mod render;
 mod report;
 mod shard;
@@ -83,7 +84,12 @@ pub enum Command {
     Fit(study::FitArgs),
     /// Render the deployment view to PNG: one instant, several overlaid, or the whole run
     /// as a numbered frame sequence.
+    #[cfg(feature = "gui")]
     Render(render::RenderArgs),
+    /// Render the deployment view to PNG: not in this build, which has no renderer (built
+    /// with --no-default-features).
+    #[cfg(not(feature = "gui"))]
+    Render(chart::NoRenderer),
     /// Run a case once per value of one field and tabulate the summary figures.
     Sweep(sweep::SweepArgs),
     /// Map a figure over a grid of two inputs (every cell a full run, on all cores), with
@@ -202,7 +208,10 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
             );
             Ok(())
         }
+        #[cfg(feature = "gui")]
         Command::Render(args) => render::render(&args),
+        #[cfg(not(feature = "gui"))]
+        Command::Render(_) => Err(chart::no_renderer("`linesail render`")),
     }
 }
 
@@ -239,8 +248,14 @@ fn open_app(case: Option<&str>, data: Option<&std::path::Path>) -> Result<(), Fa
         .map(load::load_data)
         .transpose()
         .map_err(Failure::input)?;
-    linesail::app::run_native(linesail::app::Startup { case, data })
-        .map_err(|e| Failure::Run(anyhow::anyhow!("the window could not open: {e}")))
+    #[cfg(feature = "gui")]
+    return linesail::app::run_native(linesail::app::Startup { case, data })
+        .map_err(|e| Failure::Run(anyhow::anyhow!("the window could not open: {e}")));
+    #[cfg(not(feature = "gui"))]
+    {
+        let _ = (case, data);
+        Err(chart::no_renderer("the desktop app"))
+    }
 }
 
 fn run(

@@ -39,7 +39,7 @@ pub struct MonteCarloArgs {
     #[arg(long)]
     pub json: bool,
     /// Picture size in pixels.
-    #[arg(long, default_value = "1500x900", value_name = "WxH", value_parser = linesail::render::parse_size)]
+    #[arg(long, default_value = "1500x900", value_name = "WxH", value_parser = linesail::export::parse_size)]
     pub size: [u32; 2],
     #[command(flatten)]
     pub shard: ShardArgs,
@@ -75,6 +75,7 @@ pub fn montecarlo(a: &MonteCarloArgs) -> Result<(), Failure> {
         seed: a.seed,
         size: a.size,
     };
+    super::chart::need_renderer("--png", a.png.is_some())?;
     let shard = a.shard.resolve()?;
     shard::check_outputs(shard, &[("--png", &a.png), ("--csv", &a.csv)], a.json)?;
     let samples = shard::run_items(params.n, shard, "sampling", |i| {
@@ -129,6 +130,7 @@ fn write(
     let bytes = match kind {
         OutKind::Json => json_text(case, params, summary).into_bytes(),
         OutKind::Csv => csv(params, samples).into_bytes(),
+        #[cfg(feature = "gui")]
         OutKind::Png => {
             let title = format!(
                 "{}: {} Monte Carlo samples of {} (seed {})",
@@ -138,6 +140,8 @@ fn write(
                 linesail::charts::histogram::show(ui, &title, samples, summary);
             })?
         }
+        #[cfg(not(feature = "gui"))]
+        OutKind::Png => return Err(super::chart::no_renderer("a PNG histogram")),
     };
     linesail::files::write_atomic(path, &bytes).map_err(Failure::Input)
 }

@@ -185,6 +185,7 @@ pub fn read_and_merge(
             )))
         }
     };
+    super::chart::need_renderer("--out FILE.png", matches!(kind, OutKind::Png))?;
     check_writable(&a.out).map_err(Failure::Input)?;
     let mut parts = Vec::new();
     for p in &a.parts {

@@ -37,7 +37,7 @@ pub struct ConvergeArgs {
     #[arg(long, value_name = "FILE.png")]
     pub plot: Option<PathBuf>,
     /// Chart size in pixels.
-    #[arg(long, default_value = "1800x1100", value_name = "WxH", value_parser = linesail::render::parse_size)]
+    #[arg(long, default_value = "1800x1100", value_name = "WxH", value_parser = linesail::export::parse_size)]
     pub size: [u32; 2],
     /// Print the study as JSON.
     #[arg(long)]
@@ -110,6 +110,7 @@ fn pct(x: Option<f64>) -> String {
 }
 
 pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
+    super::chart::need_renderer("--plot", a.plot.is_some())?;
     let case: Case = load::load_case(&a.case.case, &a.case.set).map_err(Failure::input)?;
     if let Some(path) = &a.plot {
         check_writable(path).map_err(Failure::Input)?;
@@ -131,6 +132,7 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
         studies.push((label, levels));
     }
     let studies = run_levels(studies)?;
+    #[cfg(feature = "gui")]
     if let Some(path) = &a.plot {
         let title = format!("{}: refinement study, {} levels", case.name, a.levels);
         let png = super::chart::png(a.size, |ui| {

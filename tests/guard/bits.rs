@@ -1,4 +1,4 @@
-//! The bits guard's runs and digests, shared by `tests/bits.rs` (the native build) and
+//! The bits guard's runs and digests, shared by `tests/core/bits.rs` (the native build) and
 //! `crates/linesail-core/examples/wasm_speed.rs` (the same runs in WebAssembly, checked by
 //! `tests/web/wasm_bits.mjs`): every built-in case under every named option, each run's
 //! whole record (every sample, event and summary figure, written exactly: shortest

@@ -1,7 +1,7 @@
 //! The figures the regression guard records of a run, and what counts as a figure having
-//! moved: shared by the guard (`tests/regression.rs`) and the test that the guard notices a
-//! 1 % change of any physical constant (`tests/sensitivity.rs`); and the recorded file
-//! both guards (`tests/regression.rs`, `tests/bits.rs`) read or re-record.
+//! moved: shared by the guard (`tests/core/regression.rs`) and the test that the guard notices a
+//! 1 % change of any physical constant (`tests/core/sensitivity.rs`); and the recorded file
+//! both guards (`tests/core/regression.rs`, `tests/core/bits.rs`) read or re-record.
 #![allow(dead_code)]
 
 use linesail::study::FIGURES;

@@ -25,9 +25,9 @@ const browser = await chromium.launch({
     '--no-first-run', '--disable-quic',
   ],
 });
-// The README's budgets: the first deployment drawn within 3 s of page load (measured 1.6 to
-// 2.5 s on a 2-core machine), the module (after wasm-opt -Oz, with WebAssembly SIMD and the
-// subset fonts: 4.88 MB) at most issue 11's 5 MB.
+// The web build's budgets (docs/guide/web.md): the first deployment drawn within 3 s of
+// page load (measured 1.6 to 2.5 s on a 2-core machine), the module (after wasm-opt -Oz,
+// with WebAssembly SIMD and the subset fonts: 4.88 MB) at most 5 MB.
 const FIRST_DRAW_BUDGET_MS = 3000;
 const WASM_BUDGET_BYTES = 5_000_000;
 // Where the 1500-wide toolbar lays out its buttons (their centres, px from the left).

@@ -1,4 +1,4 @@
-// The web build's bits guard (docs/speed.md), the web's tests/bits.rs:
+// The web build's bits guard (docs/performance/speed.md), the web's tests/core/bits.rs:
 //   cargo build -p linesail-core --example wasm_speed --target wasm32-unknown-unknown --profile wasm-release
 //   node tests/web/wasm_bits.mjs target/wasm32-unknown-unknown/wasm-release/examples/wasm_speed.wasm
 // runs the bits guard's runs (every built-in case under every named option) in the module
@@ -9,7 +9,7 @@
 // recorded zigzag angle differs: its atan2 comes from Rust's libm in WebAssembly (which has no math
 // library of its own) and from the C library natively, and the two round some angles one
 // ulp apart (at most 4e-16 relative; every other figure of the six built-in runs compared
-// whole is the native build's, bit for bit: docs/speed.md).
+// whole is the native build's, bit for bit: docs/performance/speed.md).
 import { readFileSync, writeFileSync } from 'node:fs';
 import { instantiate } from './wasm_module.mjs';
 

@@ -1,5 +1,5 @@
 //! The simulation in WebAssembly without a browser, built for wasm32 with the web build's
-//! profile (docs/speed.md):
+//! profile (docs/performance/speed.md, "The web build"):
 //!
 //! - `run_cases(n)` runs four built-in cases `n` times and returns the sum of their canopy
 //!   stretch times, and `tests/web/wasm_speed.mjs` times it under node;

@@ -12,7 +12,7 @@ mod validate;
 
 pub use builtin::{builtin, builtin_names, BuiltinCase, BUILTIN};
 pub use parse::{from_ron, to_json, to_ron};
-pub use set::{leaf_paths, real_at, set_path, with_overrides, SLIDER_PATHS};
+pub use set::{leaf_paths, real_at, set_path, with_overrides, Slider, SLIDERS, SLIDER_PATHS};
 pub use validate::validate;
 
 use serde::{Deserialize, Serialize};
@@ -250,7 +250,7 @@ impl Default for Bag {
     }
 }
 
-/// How material leaves the bag (docs/loads.md, "Continuous payout").
+/// How material leaves the bag (docs/model/loads.md, "Continuous payout").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Payout {

@@ -5,12 +5,74 @@ use super::{validate, Case};
 use crate::error::CaseError;
 use serde_json::Value;
 
-/// The paths the app puts on sliders.
+/// A case field the app puts on a slider: its path, how it reads and writes the field,
+/// and the slider's range. One table serves the app's sliders, [`SLIDER_PATHS`] and the
+/// tests that hold each accessor to its path.
+#[derive(Debug, Clone, Copy)]
+pub struct Slider {
+    /// The field's path, as `--set` takes it.
+    pub path: &'static str,
+    /// The slider's label.
+    pub label: &'static str,
+    /// The field's unit, as the slider shows it after the value ("" for none).
+    pub unit: &'static str,
+    /// Smallest and largest value the slider offers, in `unit` (a case file may go past).
+    pub range: (f64, f64),
+    /// Whether the slider is logarithmic (a factor).
+    pub logarithmic: bool,
+    /// Reads the field.
+    pub get: fn(&Case) -> f64,
+    /// Writes the field.
+    pub set: fn(&mut Case, f64),
+}
+
+/// The app's sliders: angle of attack (deg), Mach, tie strength (lb), pilot drag-area
+/// factor (times the case's table).
+pub const SLIDERS: [Slider; 4] = [
+    Slider {
+        path: "flight.aoa_deg",
+        label: "angle of attack",
+        unit: "deg",
+        range: (-45.0, 45.0),
+        logarithmic: false,
+        get: |c| c.flight.aoa_deg,
+        set: |c, v| c.flight.aoa_deg = v,
+    },
+    Slider {
+        path: "flight.mach",
+        label: "Mach",
+        unit: "",
+        range: (0.1, 3.0),
+        logarithmic: false,
+        get: |c| c.flight.mach,
+        set: |c, v| c.flight.mach = v,
+    },
+    Slider {
+        path: "ties.strength_lb",
+        label: "tie strength",
+        unit: "lb",
+        range: (0.0, 2000.0),
+        logarithmic: false,
+        get: |c| c.ties.strength_lb,
+        set: |c, v| c.ties.strength_lb = v,
+    },
+    Slider {
+        path: "pilot.cds_scale",
+        label: "pilot drag area",
+        unit: "x table",
+        range: (0.1, 10.0),
+        logarithmic: true,
+        get: |c| c.pilot.cds_scale,
+        set: |c, v| c.pilot.cds_scale = v,
+    },
+];
+
+/// The paths the app puts on sliders ([`SLIDERS`]' paths).
 pub const SLIDER_PATHS: [&str; 4] = [
-    "flight.aoa_deg",
-    "flight.mach",
-    "ties.strength_lb",
-    "pilot.cds_scale",
+    SLIDERS[0].path,
+    SLIDERS[1].path,
+    SLIDERS[2].path,
+    SLIDERS[3].path,
 ];
 
 /// Every settable path of a case, in file order: each struct field that is not itself a

@@ -221,7 +221,7 @@ pub const RUNAWAY_FACTOR: f64 = 2.0;
 /// strain wave at the breaking strain, c eps_break. A body past twice their sum is moved by
 /// no force of the model, only by a numerical runaway (MODEL.md section 6). Healthy runs of
 /// the built-in cases at 1x to 16x nodes reach at most 0.86 of the sum, 43 % of the bound
-/// (README, "The runaway guard").
+/// (docs/model/runaway.md).
 pub fn runaway_speed_ft_s(v0_ft_s: f64, ejection_ft_s: f64, snap_ft_s: f64) -> f64 {
     RUNAWAY_FACTOR * (v0_ft_s + ejection_ft_s + snap_ft_s)
 }

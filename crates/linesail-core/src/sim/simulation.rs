@@ -774,7 +774,7 @@ impl Simulation {
     /// follows the bag out to full length at zero strain, its new material merged into node
     /// k; at full length, node k+1 is released once the tension that would hold it beats
     /// its tie, at zero strain along the segment with node k's velocity and its share of the
-    /// segment's mass (docs/loads.md).
+    /// segment's mass (docs/model/loads.md).
     fn pay_out(&mut self) -> Option<Deployment> {
         let m = self.model.m;
         let k = self.state.deployed;
@@ -980,7 +980,7 @@ fn fused_forces(model: &Model) -> bool {
 
 /// Whether steps run the AVX2 copy of [`Simulation::advance`]: where the CPU has AVX2,
 /// unless `LINESAIL_PLAIN_STEP` is set (for the test that shows both copies give the same
-/// bits: `LINESAIL_PLAIN_STEP=1 cargo test --test bits`). Read once per process.
+/// bits: `LINESAIL_PLAIN_STEP=1 cargo test --test core bits::`). Read once per process.
 #[cfg(target_arch = "x86_64")]
 fn avx2_step() -> bool {
     static AVX2: std::sync::OnceLock<bool> = std::sync::OnceLock::new();

@@ -9,10 +9,10 @@
 //! passes of the plain step (centred directions, strip velocities, the table, strip
 //! forces, accelerations, integration) and the state check. Three, not one: a node's whole
 //! chain of dependent square roots, divisions and loads is too long for the CPU to overlap
-//! one lane with the next, and one pass ran slower than the plain step (docs/speed.md,
-//! "The fourth round"). Every operation is the plain step's, on the same operands in the
+//! one lane with the next, and one pass ran slower than the plain step
+//! (docs/performance/speed.md, "The packed passes"). Every operation is the plain step's, on the same operands in the
 //! same order (packed IEEE arithmetic rounds each lane as the scalar operation does, and
-//! Rust contracts nothing into fused multiply-adds), so the same bits: `tests/bits.rs` and
+//! Rust contracts nothing into fused multiply-adds), so the same bits: `tests/core/bits.rs` and
 //! `tests/web/wasm_bits.mjs` hold both against the same record.
 
 use super::simd::Lanes;

@@ -1,7 +1,7 @@
 //! The chain's segments 0..k-1 a lane vector at a time ([`Lanes`]: four in AVX2, two in
 //! SIMD128): each one's direction, length, lengthening rate, tension and pull, as the
 //! plain step's segment pass forms them (the same operations on the same operands in the
-//! same order, so the same bits; `tests/bits.rs` and `tests/web/wasm_bits.mjs` hold both
+//! same order, so the same bits; `tests/core/bits.rs` and `tests/web/wasm_bits.mjs` hold both
 //! against the same record).
 
 use super::simd::Lanes;

@@ -1,0 +1,137 @@
+//! The rounding probe (`cases/rounding_probe.ron`): reruns of a case with its time step
+//! moved by at most 1e-12 of itself, which changes nothing physical and only how the
+//! arithmetic rounds. Where a run passes a branch point (a tie break one step earlier) a
+//! figure spreads over these reruns, and that spread is a floor under it that no finer
+//! arithmetic lowers (docs/validation/rounding.md). The app shows it beside the resolution
+//! check; `linesail montecarlo --spread cases/rounding_probe.ron` is the same study at any
+//! size.
+
+use super::montecarlo::sample_case;
+use super::spread;
+use crate::case::Case;
+
+/// The probe's spread file, as shipped in `cases/`.
+pub const PROBE_RON: &str = include_str!("../../../../cases/rounding_probe.ron");
+
+/// Reruns the app makes of every run (samples 0..PROBES of the probe, seed [`PROBE_SEED`]).
+pub const PROBES: usize = 12;
+
+/// The probe's seed: the app's reruns are samples 0..[`PROBES`] of `linesail montecarlo
+/// CASE --spread cases/rounding_probe.ron --seed 1`.
+pub const PROBE_SEED: u64 = 1;
+
+/// The cases of the probe's samples 0..`n` of `case`.
+pub fn probe_cases(case: &Case, n: usize) -> Result<Vec<Case>, String> {
+    let inputs = spread::parse(PROBE_RON, "cases/rounding_probe.ron", case)?;
+    (0..n)
+        .map(|i| {
+            sample_case(case, &inputs, PROBE_SEED, i)
+                .map(|(_, c)| c)
+                .map_err(|(_, e)| e)
+        })
+        .collect()
+}
+
+/// How far one figure spreads over a run and its reruns.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Spread {
+    /// No run has the figure.
+    Absent,
+    /// Some runs have it and some do not: as wide as a spread gets.
+    NotAlways,
+    /// Largest less smallest over the median's magnitude (a fraction), where the median
+    /// is not 0.
+    Relative(f64),
+    /// Largest less smallest, in the figure's unit, where the median is 0.
+    Absolute(f64),
+}
+
+/// The spread of `values` (one per run: the run itself and its reruns).
+pub fn spread_of(values: &[Option<f64>]) -> Spread {
+    let present: Vec<f64> = values.iter().flatten().copied().collect();
+    if present.is_empty() {
+        return Spread::Absent;
+    }
+    if present.len() < values.len() {
+        return Spread::NotAlways;
+    }
+    let mut sorted = present;
+    sorted.sort_by(f64::total_cmp);
+    let range = sorted[sorted.len() - 1] - sorted[0];
+    let median = super::stats::quantile(&sorted, 0.5);
+    if median == 0.0 {
+        Spread::Absolute(range)
+    } else {
+        Spread::Relative(range / median.abs())
+    }
+}
+
+/// A figure that moves more than this fraction at twice the nodes, or spreads more than
+/// this fraction of its median over the rounding probe's reruns, is flagged.
+pub const FLAG_CHANGE: f64 = 0.05;
+
+/// The rounding floor's text for one figure: its range over the run and its reruns (the
+/// rounding probe, `values`, one per run) as a fraction of the median, and whether that is
+/// more than [`FLAG_CHANGE`]. A figure some runs reach and others do not is flagged.
+pub fn probe_text(values: &[Option<f64>]) -> (String, bool) {
+    match spread_of(values) {
+        Spread::Absent => ("-".into(), false),
+        Spread::NotAlways => ("not always".into(), true),
+        // Every run gave the same value: the run passes no branch point that the probe
+        // reaches (the app's PROBE_LOWER_BOUND, docs/validation/rounding.md).
+        Spread::Relative(0.0) => ("0".into(), false),
+        Spread::Relative(r) if r < 0.001 => (format!("{:.0e} %", r * 100.0), false),
+        Spread::Relative(r) => (format!("{:.1} %", r * 100.0), r > FLAG_CHANGE),
+        Spread::Absolute(0.0) => ("0".into(), false),
+        Spread::Absolute(a) => (format!("{a:.3}"), true),
+    }
+}
+
+/// The rounding floor's text for line sail: how many of the run and its reruns sail, and
+/// whether they disagree.
+pub fn probe_sail_text(sails: &[bool]) -> (String, bool) {
+    let k = sails.iter().filter(|&&s| s).count();
+    (
+        format!("{k} of {}", sails.len()),
+        k != 0 && k != sails.len(),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_probe_moves_the_step_by_at_most_1e_12_and_nothing_else() {
+        let f111 = crate::case::builtin("f111").unwrap();
+        let cases = probe_cases(&f111, PROBES).unwrap();
+        assert_eq!(cases.len(), PROBES);
+        let courant: Vec<f64> = cases.iter().map(|c| c.solver.courant).collect();
+        for (c, &k) in cases.iter().zip(&courant) {
+            assert!((k / 0.25 - 1.0).abs() <= 1.0000001e-12, "{k}");
+            let mut same = c.clone();
+            same.solver.courant = f111.solver.courant;
+            assert_eq!(same, f111, "only the courant number moves");
+        }
+        let mut distinct = courant.clone();
+        distinct.sort_by(f64::total_cmp);
+        distinct.dedup();
+        assert_eq!(distinct.len(), PROBES);
+    }
+
+    #[test]
+    fn a_spread_is_the_range_over_the_median() {
+        // 9, 10, 12: range 3 over median 10.
+        assert_eq!(
+            spread_of(&[Some(10.0), Some(12.0), Some(9.0)]),
+            Spread::Relative(0.3)
+        );
+        assert_eq!(spread_of(&[Some(-2.0), Some(-2.0)]), Spread::Relative(0.0));
+        assert_eq!(
+            spread_of(&[Some(0.0), Some(0.5), Some(-0.25)]),
+            Spread::Absolute(0.75)
+        );
+        assert_eq!(spread_of(&[Some(1.0), None]), Spread::NotAlways);
+        assert_eq!(spread_of(&[None, None]), Spread::Absent);
+    }
+}

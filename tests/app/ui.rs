@@ -1,0 +1,1234 @@
+//! The real app, driven through egui_kittest on the software adapter: sliders re-run the
+//! model, the scrub bar and the keys move the time, play advances it, files open and save.
+
+use eframe::egui::{self, Key, Modifiers};
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+use linesail::app::picker::Backend;
+use linesail::app::timeline_bar::SCRUB_LABEL;
+use linesail::app::LinesailApp;
+use std::time::{Duration, Instant};
+
+fn harness() -> Harness<'static, LinesailApp> {
+    harness_stepping(0.25)
+}
+
+/// The app with frames `step_dt` seconds apart in its input clock.
+fn harness_stepping(step_dt: f32) -> Harness<'static, LinesailApp> {
+    let mut h = harness_unsettled(step_dt);
+    settle(&mut h);
+    h
+}
+
+/// The app before its first frame, its run not yet started.
+fn harness_unsettled(step_dt: f32) -> Harness<'static, LinesailApp> {
+    Harness::builder()
+        .with_size(egui::vec2(1500.0, 900.0))
+        .with_step_dt(step_dt)
+        .wgpu()
+        .build_eframe(|cc| {
+            let mut app = LinesailApp::new(cc);
+            // The window's own file browser: the system's dialog is a process of its own
+            // that no test can drive.
+            app.set_file_dialogs(Backend::InApp);
+            app
+        })
+}
+
+/// Picks a built-in case from the toolbar's list.
+fn pick_case(h: &mut Harness<'static, LinesailApp>, name: &str) {
+    h.get_by_label("built-in cases").click();
+    h.step();
+    h.step();
+    h.get_by_label(name).click();
+    h.step();
+}
+
+/// A primary click at `at`: hover, press, release, a frame after each.
+fn click(h: &mut Harness<'static, LinesailApp>, at: egui::Pos2) {
+    h.hover_at(at);
+    h.step();
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: Modifiers::NONE,
+        });
+        h.step();
+    }
+}
+
+/// Steps frames until the run in flight, its resolution check and its rounding probe have
+/// arrived.
+fn settle(h: &mut Harness<'static, LinesailApp>) {
+    let start = Instant::now();
+    loop {
+        h.step();
+        if !h.state().live().busy() {
+            h.step();
+            return;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "the run never finished"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
+}
+
+fn line_stretch(h: &Harness<'static, LinesailApp>) -> f64 {
+    h.state()
+        .live()
+        .outcome
+        .as_ref()
+        .unwrap()
+        .summary
+        .line_stretch_s
+        .unwrap()
+}
+
+#[test]
+fn moving_a_slider_reruns_and_changes_the_summary() {
+    let mut h = harness();
+    let before = line_stretch(&h);
+    assert_eq!(h.state().case().flight.aoa_deg, 20.0);
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "angle of attack")
+        .set_value_accesskit(5.0);
+    h.step();
+    assert_eq!(h.state().case().flight.aoa_deg, 5.0);
+    settle(&mut h);
+    let after = h.state().live().outcome.as_ref().unwrap();
+    assert_eq!(after.case.flight.aoa_deg, 5.0);
+    assert_ne!(after.summary.line_stretch_s.unwrap(), before);
+    // The summary panel shows the new figure.
+    let shown = format!("{:.4}", after.summary.line_stretch_s.unwrap());
+    assert!(
+        h.query_by_label(&shown).is_some(),
+        "summary does not show {shown}"
+    );
+}
+
+#[test]
+fn scrubbing_changes_the_frame_shown() {
+    let mut h = harness();
+    // The paper's F-111, whose look stays put when the resolved model's numbers move (as in
+    // the render goldens), with the plots closed: the snapshot is of the view and the
+    // timeline, not of the model's figures.
+    pick_case(&mut h, "f111_paper");
+    settle(&mut h);
+    h.get_by_label("Plots").click();
+    h.step();
+    let bar = h.get_by_label(SCRUB_LABEL).rect();
+    let at = |f: f32| egui::pos2(bar.left() + f * bar.width(), bar.center().y);
+    // Press at 30 % of the run: the time moves on press, before any release.
+    h.hover_at(at(0.3));
+    h.event(egui::Event::PointerButton {
+        pos: at(0.3),
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: Modifiers::NONE,
+    });
+    h.step();
+    let end = *h.state().live().times.last().unwrap();
+    let t = h.state().time().t_s;
+    assert!((t - 0.3 * end).abs() < 0.01 * end, "t = {t}, end = {end}");
+    assert!(h.state().time().scrubbing);
+    let shown = h.state().scene().unwrap().instants[0].t_s;
+    assert!(
+        (shown - t).abs() <= 0.001,
+        "the view shows {shown} s at {t} s"
+    );
+    h.event(egui::Event::PointerButton {
+        pos: at(0.3),
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: Modifiers::NONE,
+    });
+    h.step();
+    assert!(!h.state().time().scrubbing);
+    h.remove_cursor();
+    h.step();
+    // The picture, compared with a snapshot rendered here, with the numbers that are not
+    // the view's masked: the summary (from its table's header to the line under it) and
+    // the run-time label, across the left panel (which ends where the timeline begins).
+    let panel_right = h.get_by_label(SCRUB_LABEL).rect().left() - 2.0;
+    let first = h.get_by_label("figure").rect();
+    let last = h
+        .get_by_label_contains("snatch loads: the largest riser tension")
+        .rect();
+    h.mask(egui::Rect::from_min_max(
+        egui::pos2(0.0, first.top() - 2.0),
+        egui::pos2(panel_right, last.bottom() + 2.0),
+    ));
+    let label = h.get_by_label_contains("run took").rect();
+    h.mask(egui::Rect::from_min_max(
+        egui::pos2(0.0, label.top()),
+        egui::pos2(panel_right, label.bottom()),
+    ));
+    h.snapshot("app_scrubbed_to_30_percent");
+}
+
+#[test]
+fn play_advances_time_at_the_chosen_speed_of_the_wall_clock() {
+    let mut h = harness();
+    h.get_by_label("Start").click();
+    h.step();
+    assert_eq!(h.state().time().t_s, 0.0);
+    let speed = h.state().time().speed;
+    assert_eq!(speed, 0.1);
+    // Playback runs on the wall clock between frames: the time shown after the last frame
+    // is the speed times the wall time from the frame that started it to the last one. So
+    // it lies between speed x (time between the two frames' calls) and speed x (time from
+    // before the first call to after the last).
+    let outer = Instant::now();
+    h.get_by_label("Play").click();
+    h.step();
+    let inner = Instant::now();
+    assert!(h.state().time().playing);
+    std::thread::sleep(Duration::from_millis(300));
+    h.step();
+    let inner_s = inner.elapsed().as_secs_f64();
+    h.step();
+    let outer_s = outer.elapsed().as_secs_f64();
+    let t = h.state().time().t_s;
+    assert!(
+        speed * inner_s <= t && t <= speed * outer_s,
+        "t = {t} s after {inner_s:.3} to {outer_s:.3} s of wall time at {speed}x"
+    );
+    h.get_by_label("Pause").click();
+    h.step();
+    assert!(!h.state().time().playing);
+    let paused = h.state().time().t_s;
+    std::thread::sleep(Duration::from_millis(50));
+    h.step();
+    h.step();
+    assert_eq!(h.state().time().t_s, paused, "a paused time stays put");
+}
+
+#[test]
+fn the_keys_drive_the_timeline() {
+    let mut h = harness();
+    let times = h.state().live().times.clone();
+    h.key_press(Key::Home);
+    h.step();
+    assert_eq!(h.state().time().t_s, 0.0);
+    h.key_press(Key::ArrowRight);
+    h.step();
+    assert_eq!(h.state().time().t_s, times[1]);
+    h.key_press(Key::ArrowLeft);
+    h.step();
+    assert_eq!(h.state().time().t_s, 0.0);
+    h.key_press(Key::End);
+    h.step();
+    assert_eq!(h.state().time().t_s, *times.last().unwrap());
+    h.key_press(Key::Space);
+    h.step();
+    assert!(h.state().time().playing);
+    h.key_press(Key::Space);
+    h.step();
+    assert!(!h.state().time().playing);
+}
+
+/// Clicks a toolbar file button and chooses `path` in the file browser that opens: typed
+/// into its file-name field, then Enter.
+fn file_dialog(h: &mut Harness<'static, LinesailApp>, button: &str, path: &str) {
+    h.get_by_label(button).click();
+    // A new window takes a frame or two to size itself.
+    h.step();
+    h.step();
+    h.step();
+    let title = button.trim_end_matches("...");
+    assert!(
+        h.query_all_by_label_contains(title).count() >= 2,
+        "the browser's window is titled {title}, like the button"
+    );
+    // The browser has the folder field at the top and the file-name field at the bottom.
+    let field = |h: &Harness<'static, LinesailApp>| {
+        h.get_all_by_role(egui::accesskit::Role::TextInput)
+            .last()
+            .expect("the file-name field")
+            .rect()
+    };
+    let at = field(h);
+    h.get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.rect() == at)
+        .unwrap()
+        .focus();
+    h.step();
+    h.get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.rect() == at)
+        .unwrap()
+        .set_text_value_accesskit(path);
+    h.step();
+    h.key_press(Key::Enter);
+    h.step();
+    h.step();
+}
+
+#[test]
+fn a_bad_case_file_shows_its_error_and_keeps_the_case() {
+    let mut h = harness();
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.ron");
+    std::fs::write(&bad, "Case(\n  flight: (mach: ),\n)").unwrap();
+    let before = h.state().case().clone();
+    file_dialog(&mut h, "Open case...", bad.to_str().unwrap());
+    let status = h.state().status().expect("a status line").clone();
+    assert!(status.error);
+    assert!(
+        status.text.contains(&format!("{}:2:", bad.display())),
+        "{}",
+        status.text
+    );
+    assert_eq!(h.state().case(), &before);
+    assert!(
+        h.query_by_label_contains("bad.ron:2:").is_some(),
+        "the error is on screen"
+    );
+}
+
+#[test]
+fn save_and_reopen_gives_the_same_case() {
+    let mut h = harness();
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "tie strength")
+        .set_value_accesskit(750.0);
+    h.step();
+    settle(&mut h);
+    let saved = h.state().case().clone();
+    assert_eq!(saved.ties.strength_lb, 750.0);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("mine.ron");
+    file_dialog(&mut h, "Save case as...", path.to_str().unwrap());
+    assert!(path.exists());
+    h.get_by_label("Reset").click();
+    h.step();
+    settle(&mut h);
+    assert_eq!(h.state().case().ties.strength_lb, 150.0);
+    file_dialog(&mut h, "Open case...", path.to_str().unwrap());
+    settle(&mut h);
+    assert_eq!(h.state().case(), &saved);
+}
+
+#[test]
+fn exports_write_png_and_csv() {
+    let mut h = harness();
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("view.png");
+    let csv = dir.path().join("history.csv");
+    file_dialog(&mut h, "Export PNG...", png.to_str().unwrap());
+    assert!(
+        !h.state().status().unwrap().error,
+        "{:?}",
+        h.state().status()
+    );
+    // The file is the view as shown (its scene and pan/zoom) drawn off-screen by the same
+    // renderer the headless `render` uses, pixel for pixel.
+    let img = image::open(&png).unwrap().to_rgba8();
+    assert_eq!((img.width(), img.height()), (1600, 900));
+    let scene = h.state().scene().unwrap();
+    let t = h.state().time().t_s;
+    assert!(
+        (scene.instants[0].t_s - t).abs() <= 0.001,
+        "the instant shown"
+    );
+    let mut gpu = linesail::render::Headless::new().unwrap();
+    let want =
+        linesail::render::render_scene(&mut gpu, &scene, *h.state().view(), [1600, 900]).unwrap();
+    assert!(
+        img == want,
+        "the exported PNG is not the view rendered off-screen"
+    );
+    file_dialog(&mut h, "Export CSV...", csv.to_str().unwrap());
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(text.lines().count(), h.state().live().times.len() + 1);
+}
+
+#[test]
+fn pinning_a_baseline_shows_its_values_and_the_difference() {
+    let mut h = harness();
+    let pinned = h.state().live().outcome.as_ref().unwrap().summary.clone();
+    h.get_by_label("Pin baseline").click();
+    h.step();
+    assert!(h.state().has_baseline());
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "pilot drag area")
+        .set_value_accesskit(4.0);
+    h.step();
+    settle(&mut h);
+    let now = h.state().live().outcome.as_ref().unwrap().summary.clone();
+    assert_eq!(now.line_nodes, pinned.line_nodes);
+    assert!(h.query_by_label("baseline").is_some() && h.query_by_label("change").is_some());
+    // The row of each figure: its value now, the baseline's, and the difference, as the
+    // summary formats them (s to 4 places, lb and ft/s whole).
+    type Row = (&'static str, Option<f64>, Option<f64>, fn(f64) -> String);
+    let rows: [Row; 3] = [
+        (
+            "line stretch, s",
+            now.line_stretch_s,
+            pinned.line_stretch_s,
+            |x| format!("{x:.4}"),
+        ),
+        (
+            "canopy stretch, s",
+            now.canopy_stretch_s,
+            pinned.canopy_stretch_s,
+            |x| format!("{x:.4}"),
+        ),
+        (
+            "peak riser tension, lb",
+            Some(now.peak_riser_tension_lb),
+            Some(pinned.peak_riser_tension_lb),
+            |x| format!("{x:.0}"),
+        ),
+    ];
+    for (label, value, base, fmt) in rows {
+        let row = h.get_by_label(label).rect();
+        let in_row = |text: &str| {
+            h.query_all_by_label(text)
+                .any(|n| (n.rect().center().y - row.center().y).abs() < 4.0)
+        };
+        let (v, b) = (value.unwrap(), base.unwrap());
+        assert_ne!(v, b, "{label}: the pilot change moved nothing");
+        for text in [fmt(v), fmt(b), format!("{:+.4}", v - b)] {
+            assert!(in_row(&text), "{label}: no {text} in its row");
+        }
+    }
+}
+
+#[test]
+fn the_overlay_toggle_draws_several_instants() {
+    let mut h = harness();
+    assert_eq!(h.state().scene().unwrap().instants.len(), 1);
+    h.get_by_label("Overlay").click();
+    h.step();
+    let scene = h.state().scene().unwrap();
+    // Every 0.05 s before line stretch, and that instant: 0, 0.05, ..., line stretch.
+    let ls = line_stretch(&h);
+    let every = (0..).take_while(|k| f64::from(*k) * 0.05 < ls).count();
+    assert!(every >= 3, "line stretch {ls} s");
+    assert_eq!(
+        scene.instants.len(),
+        every + 1,
+        "{:?}",
+        scene.instants.iter().map(|i| i.t_s).collect::<Vec<_>>()
+    );
+}
+
+/// A new app started with `store` as its storage, its first run in.
+fn reopened(store: Memory) -> Harness<'static, LinesailApp> {
+    let store: &'static Memory = Box::leak(Box::new(store));
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1500.0, 900.0))
+        .wgpu()
+        .build_eframe(|cc| {
+            cc.storage = Some(store);
+            LinesailApp::new(cc)
+        });
+    settle(&mut h);
+    h
+}
+
+/// eframe's storage, in memory.
+#[derive(Default)]
+struct Memory(std::collections::HashMap<String, String>);
+
+impl eframe::Storage for Memory {
+    fn get_string(&self, key: &str) -> Option<String> {
+        self.0.get(key).cloned()
+    }
+    fn set_string(&mut self, key: &str, value: String) {
+        self.0.insert(key.to_string(), value);
+    }
+    fn remove_string(&mut self, key: &str) {
+        self.0.remove(key);
+    }
+    fn flush(&mut self) {}
+}
+
+#[test]
+fn the_last_case_and_playback_settings_persist() {
+    use eframe::App;
+    let mut h = harness();
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "Mach")
+        .set_value_accesskit(1.1);
+    h.step();
+    settle(&mut h);
+    let mut store = Memory::default();
+    h.state_mut().save(&mut store);
+    let settings: linesail::app::settings::Settings =
+        eframe::get_value(&store, eframe::APP_KEY).unwrap();
+    let saved =
+        linesail::case::from_ron(settings.last_case_ron.as_deref().unwrap(), "saved").unwrap();
+    assert_eq!(&saved, h.state().case());
+    assert_eq!(saved.flight.mach, 1.1);
+    assert_eq!(settings.time.speed, h.state().time().speed);
+
+    // A new app started with that storage opens the same case.
+    let again = reopened(store);
+    assert_eq!(again.state().case(), &saved);
+}
+
+#[test]
+fn speed_loop_overlay_and_panels_set_in_the_ui_persist() {
+    use eframe::App;
+    use linesail::app::settings::Settings;
+    let mut h = harness();
+    let before = h.state().time().clone();
+    assert!(before.looping && h.query_by_label_contains("separation, ft").is_some());
+    assert_eq!(h.state().scene().unwrap().instants.len(), 1);
+    h.get_by_label("Loop").click();
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "x real time")
+        .set_value_accesskit(0.5);
+    h.get_by_label("Overlay").click();
+    h.get_by_label("Plots").click();
+    h.step();
+    h.step();
+    let mut store = Memory::default();
+    h.state_mut().save(&mut store);
+    let saved: Settings = eframe::get_value(&store, eframe::APP_KEY).unwrap();
+    assert_eq!(
+        (
+            saved.time.speed,
+            saved.time.looping,
+            saved.overlay,
+            saved.show_plots
+        ),
+        (0.5, false, true, false)
+    );
+    // A new app started with that storage reads them back and shows them.
+    let mut again = reopened(store);
+    let time = again.state().time();
+    assert_eq!((time.speed, time.looping), (0.5, false));
+    assert!(
+        again.query_by_label_contains("separation, ft").is_none(),
+        "the plots panel stays closed"
+    );
+    assert!(
+        again.state().scene().unwrap().instants.len() > 1,
+        "the overlay stays on"
+    );
+    // And the widgets hold them: the Loop box, clicked once more, turns looping back on.
+    again.get_by_label("Loop").click();
+    again.step();
+    assert!(again.state().time().looping);
+}
+
+#[test]
+fn clicking_a_plot_sets_the_time_under_the_click() {
+    let mut h = harness();
+    h.get_by_label("Start").click();
+    h.step();
+    assert_eq!(h.state().time().t_s, 0.0);
+    // The separation plot's frame on screen and its time axis, from egui_plot's memory.
+    let memory = egui_plot::PlotMemory::load(&h.ctx, linesail::app::plots::plot_id("separation"))
+        .expect("the separation plot was drawn");
+    let transform = memory.transform();
+    let (frame, bounds) = (*transform.frame(), *transform.bounds());
+    let (t0, t1) = (bounds.min()[0], bounds.max()[0]);
+    let end = *h.state().live().times.last().unwrap();
+    assert!(
+        t0 <= 0.0 && t1 >= end,
+        "the plot shows {t0}..{t1} s of a {end} s run"
+    );
+    // Click 60 % of the way across, below the legend (top left): the time is the click's x
+    // read on that axis, to within one sample (1 ms).
+    let x = frame.left() + 0.6 * frame.width();
+    let at = egui::pos2(x, frame.top() + 0.75 * frame.height());
+    let want = t0 + f64::from((x - frame.left()) / frame.width()) * (t1 - t0);
+    click(&mut h, at);
+    h.step();
+    let t = h.state().time().t_s;
+    assert!(
+        (t - want).abs() <= 0.001,
+        "clicked {want:.4} s, shows {t:.4} s"
+    );
+}
+
+#[test]
+fn the_field_editor_changes_any_case_field() {
+    let mut h = harness();
+    h.get_by_label("All case fields").click();
+    h.step();
+    h.get_by_label("bag").click();
+    h.step();
+    h.step();
+    h.get_by_role_and_label(egui::accesskit::Role::SpinButton, "ejection speed, ft/s")
+        .set_value_accesskit(80.0);
+    h.step();
+    assert_eq!(h.state().case().bag.ejection_speed_ft_s, 80.0);
+    settle(&mut h);
+    assert_eq!(
+        h.state()
+            .live()
+            .outcome
+            .as_ref()
+            .unwrap()
+            .case
+            .bag
+            .ejection_speed_ft_s,
+        80.0
+    );
+    // A value out of range is refused with its reason, and the case stays.
+    h.get_by_role_and_label(egui::accesskit::Role::SpinButton, "weight, lb")
+        .set_value_accesskit(-3.0);
+    h.step();
+    h.step();
+    assert_eq!(h.state().case().bag.weight_lb, 20.0);
+    assert!(
+        h.query_by_label_contains("must be > 0").is_some(),
+        "the error is shown"
+    );
+}
+
+#[test]
+fn the_case_picker_loads_a_builtin_case() {
+    let mut h = harness();
+    pick_case(&mut h, "ground");
+    settle(&mut h);
+    assert_eq!(h.state().case().name, "Ground ejection test");
+    assert_eq!(
+        h.state().live().outcome.as_ref().unwrap().case.name,
+        "Ground ejection test"
+    );
+}
+
+#[test]
+fn the_event_buttons_jump_to_their_events() {
+    let mut h = harness();
+    let s = h.state().live().outcome.as_ref().unwrap().summary.clone();
+    h.get_by_label("Canopy stretch").click();
+    h.step();
+    assert_eq!(h.state().time().t_s, s.canopy_stretch_s.unwrap());
+    h.get_by_label("Line stretch").click();
+    h.step();
+    assert_eq!(h.state().time().t_s, s.line_stretch_s.unwrap());
+    // The tie-break list: its first entry is the first tie that broke.
+    let first_tie = s
+        .events
+        .iter()
+        .find(|e| matches!(e.kind, linesail::sim::EventKind::TieBreak { .. }))
+        .unwrap();
+    h.get_by_label("jump to a tie break").click();
+    h.step();
+    h.step();
+    h.get_by_label_contains(&format!("node {} at", first_tie.node))
+        .click();
+    h.step();
+    assert_eq!(h.state().time().t_s, first_tie.t_s);
+}
+
+fn pointer(h: &Harness<'static, LinesailApp>, pos: egui::Pos2, pressed: bool) {
+    h.event(egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: Modifiers::NONE,
+    });
+}
+
+#[test]
+fn the_view_pans_zooms_and_fits() {
+    use linesail::view::paint::VIEW_LABEL;
+    // Frames 50 ms apart, so that two clicks fit in egui's 0.3 s double-click delay.
+    let mut h = harness_stepping(0.05);
+    assert_eq!(h.state().view().view_box, None, "fits the run at first");
+    let centre = h.get_by_label(VIEW_LABEL).rect().center();
+    // Drag 100 points right: the picture follows the pointer, so the box moves left.
+    h.event(egui::Event::PointerMoved(centre));
+    pointer(&h, centre, true);
+    h.step();
+    for k in 1..=5 {
+        h.event(egui::Event::PointerMoved(
+            centre + egui::vec2(20.0 * k as f32, 0.0),
+        ));
+        h.step();
+    }
+    pointer(&h, centre + egui::vec2(100.0, 0.0), false);
+    h.step();
+    let panned = h.state().view().view_box.expect("a pan sets a view box");
+    let fit = h.state().view().fit.unwrap();
+    assert!(
+        panned.center().x < fit.center().x - 1.0,
+        "{panned:?} against {fit:?}"
+    );
+    // Scroll up over the view: zoom in (a smaller box).
+    h.event(egui::Event::MouseWheel {
+        unit: egui::MouseWheelUnit::Point,
+        delta: egui::vec2(0.0, 200.0),
+        phase: egui::TouchPhase::Move,
+        source: egui::MouseWheelSource::Wheel,
+        modifiers: Modifiers::NONE,
+    });
+    for _ in 0..100 {
+        h.step();
+    }
+    let zoomed = h.state().view().view_box.unwrap();
+    assert!(
+        zoomed.size().x < 0.8 * panned.size().x,
+        "{zoomed:?} against {panned:?}"
+    );
+    // Double-click: back to the fit.
+    h.event(egui::Event::PointerMoved(centre));
+    h.step();
+    for _ in 0..2 {
+        pointer(&h, centre, true);
+        h.step();
+        pointer(&h, centre, false);
+        h.step();
+    }
+    assert_eq!(h.state().view().view_box, None);
+}
+
+#[test]
+fn a_baseline_can_be_cleared() {
+    let mut h = harness();
+    h.get_by_label("Pin baseline").click();
+    h.step();
+    assert!(h.state().has_baseline());
+    h.get_by_label("Clear baseline").click();
+    h.step();
+    assert!(!h.state().has_baseline());
+}
+
+/// The resolution check's text for a figure, as the summary shows it.
+fn check_shown(
+    h: &Harness<'static, LinesailApp>,
+    get: fn(&linesail::Summary) -> Option<f64>,
+) -> (String, bool) {
+    let live = h.state().live();
+    let run = &live.outcome.as_ref().unwrap().summary;
+    let check = live.check.as_ref().unwrap().as_ref().unwrap();
+    linesail::app::summary::check_text(get(run), get(check))
+}
+
+#[test]
+fn the_summary_shows_the_resolution_check_at_twice_the_nodes() {
+    let h = harness();
+    let live = h.state().live();
+    let check = live.check.as_ref().unwrap().as_ref().unwrap();
+    let run = &live.outcome.as_ref().unwrap().summary;
+    assert_eq!(
+        (check.line_nodes, check.canopy_nodes),
+        (2 * run.line_nodes, 2 * run.canopy_nodes)
+    );
+    for get in [
+        (|s: &linesail::Summary| s.line_stretch_s) as fn(&linesail::Summary) -> Option<f64>,
+        |s| s.canopy_stretch_s,
+        |s| s.max_overshoot_ft,
+    ] {
+        let (text, _) = check_shown(&h, get);
+        assert!(text.ends_with(" %"), "{text}");
+        assert!(
+            h.query_by_label(&text).is_some(),
+            "the summary does not show {text}"
+        );
+    }
+    // The resolved F-111 moves under 1 % in canopy stretch at 2x: not flagged.
+    assert!(!check_shown(&h, |s| s.canopy_stretch_s).1);
+}
+
+/// The rounding floor's text for a figure, as the summary shows it.
+fn probe_shown(
+    h: &Harness<'static, LinesailApp>,
+    get: fn(&linesail::Summary) -> Option<f64>,
+) -> (String, bool) {
+    let live = h.state().live();
+    let run = &live.outcome.as_ref().unwrap().summary;
+    let reruns = live.probe.as_ref().unwrap().as_ref().unwrap();
+    let values: Vec<Option<f64>> = std::iter::once(run).chain(reruns).map(get).collect();
+    linesail::app::summary::probe_text(&values)
+}
+
+#[test]
+fn the_summary_shows_the_rounding_floor_over_reruns_that_move_only_the_rounding() {
+    let h = harness();
+    let live = h.state().live();
+    let run = &live.outcome.as_ref().unwrap().summary;
+    let reruns = live.probe.as_ref().unwrap().as_ref().unwrap();
+    assert_eq!(reruns.len(), linesail::study::rounding::PROBES);
+    for r in reruns {
+        assert_eq!(
+            (r.line_nodes, r.canopy_nodes),
+            (run.line_nodes, run.canopy_nodes)
+        );
+        assert!(r.courant != run.courant && (r.courant / run.courant - 1.0).abs() <= 1.0000001e-12);
+    }
+    assert!(h
+        .query_by_label_contains("rounding floor: range over the median of the run and 12 reruns")
+        .is_some());
+    // The sailing F-111's peak riser tension is decided by which tie breaks on which step:
+    // it spreads past 5 % over the reruns (docs/validation/rounding.md: 25 % over 64) and is flagged; its
+    // canopy stretch moves under 1 % and is not.
+    let (text, flagged) = probe_shown(&h, |s| Some(s.peak_riser_tension_lb));
+    assert!(flagged, "{text}");
+    assert!(text.ends_with(" %"), "{text}");
+    assert!(
+        h.query_all_by_label(&text).next().is_some(),
+        "the summary does not show {text}"
+    );
+    let (text, flagged) = probe_shown(&h, |s| s.canopy_stretch_s);
+    assert!(!flagged, "{text}");
+    assert!(
+        h.query_all_by_label(&text).next().is_some(),
+        "the summary does not show {text}"
+    );
+    // Every one of the 13 runs sails.
+    assert!(h.query_by_label("13 of 13").is_some());
+}
+
+#[test]
+fn hovering_the_rounding_floor_says_it_is_a_lower_bound() {
+    use linesail::app::summary::PROBE_LOWER_BOUND;
+    let mut h = harness();
+    let label = "rounding floor: range over the median of the run and 12 reruns";
+    assert!(h.query_by_label_contains(PROBE_LOWER_BOUND).is_none());
+    let at = h.get_by_label_contains(label).rect().center();
+    h.hover_at(at);
+    // Past egui's tooltip delay.
+    let start = Instant::now();
+    while h.query_by_label_contains(PROBE_LOWER_BOUND).is_none() {
+        h.step();
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "no hover text on the rounding floor's label"
+        );
+    }
+    h.remove_cursor();
+    h.run();
+    assert!(h.query_by_label_contains(PROBE_LOWER_BOUND).is_none());
+}
+
+#[test]
+fn the_check_and_the_probe_arriving_do_not_move_the_view() {
+    // The summary's 2x and rounding columns fill in after the run is shown: the layout
+    // must not jump when they do (a wider left panel would narrow the view, and a
+    // picture exported then would not be the size of the view seen before).
+    let mut h = harness_unsettled(0.25);
+    let start = Instant::now();
+    let mut frames_shown = 0;
+    let before = loop {
+        h.step();
+        let live = h.state().live();
+        if live.outcome.is_some() && live.probe.is_none() {
+            frames_shown += 1;
+            if frames_shown == 2 {
+                break h.get_by_label(SCRUB_LABEL).rect();
+            }
+        } else {
+            frames_shown = 0;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "the run never came in before its probe"
+        );
+        std::thread::sleep(Duration::from_millis(1));
+    };
+    settle(&mut h);
+    assert!(h.state().live().probe.as_ref().unwrap().is_ok());
+    let after = h.get_by_label(SCRUB_LABEL).rect();
+    assert_eq!(before, after, "the timeline (and the view above it) moved");
+}
+
+#[test]
+fn the_ground_test_takes_one_path_whatever_the_rounding() {
+    let mut h = harness();
+    pick_case(&mut h, "ground");
+    settle(&mut h);
+    for get in [
+        (|s: &linesail::Summary| s.line_stretch_s) as fn(&linesail::Summary) -> Option<f64>,
+        |s| s.canopy_stretch_s,
+        |s| Some(s.peak_riser_tension_lb),
+    ] {
+        let (text, flagged) = probe_shown(&h, get);
+        assert!(!flagged, "{text}");
+        assert!(
+            h.query_all_by_label(&text).next().is_some(),
+            "the summary does not show {text}"
+        );
+    }
+}
+
+#[test]
+fn the_node_load_picker_reruns_with_the_paper_s_scheme_and_the_check_flags_it() {
+    let mut h = harness();
+    assert_eq!(
+        h.state().case().aero.node_load,
+        linesail::case::NodeLoad::Centred
+    );
+    h.get_by_label("node load").click();
+    h.step();
+    h.step();
+    h.get_by_label("paper").click();
+    h.step();
+    assert_eq!(
+        h.state().case().aero.node_load,
+        linesail::case::NodeLoad::Paper
+    );
+    settle(&mut h);
+    let out = h.state().live().outcome.as_ref().unwrap();
+    assert_eq!(out.case.aero.node_load, linesail::case::NodeLoad::Paper);
+    // The paper's scheme on the resolved F-111 inputs: the largest overshoot moves by more
+    // than 5 % at twice the nodes (7.4 %), and the summary shows it flagged.
+    let (text, flagged) = check_shown(&h, |s| s.max_overshoot_ft);
+    assert!(flagged, "{text}");
+    assert!(
+        h.query_by_label(&text).is_some(),
+        "the summary does not show {text}"
+    );
+    // Back to the resolved scheme.
+    h.get_by_label("node load").click();
+    h.step();
+    h.step();
+    h.get_by_label("centred").click();
+    h.step();
+    settle(&mut h);
+    let shown = &h.state().live().outcome.as_ref().unwrap().case;
+    assert_eq!(shown.aero.node_load, linesail::case::NodeLoad::Centred);
+}
+
+#[test]
+fn the_loads_show_in_the_summary_the_riser_plot_and_along_the_chain() {
+    let mut h = harness();
+    let s = h.state().live().outcome.as_ref().unwrap().summary.clone();
+    // The snatch loads and the smallest margin, raw, in the summary.
+    let ls = s.loads.raw.line_stretch_snatch.unwrap().lb;
+    let row = h.get_by_label("snatch at l.s., lb").rect();
+    assert!(h
+        .query_all_by_label(&format!("{ls:.0}"))
+        .any(|n| (n.rect().center().y - row.center().y).abs() < 4.0));
+    let m = s.loads.raw.smallest_margin.unwrap();
+    assert!(h
+        .query_by_label_contains(&format!(
+            "smallest margin {:+.2} at segment {}",
+            m.margin, m.segment
+        ))
+        .is_some());
+    assert!(h.query_by_label("snatch at l.s., filtered, lb").is_none());
+    // The tension along the chain: drawn with the strength (48 x 4000 lb on the lines).
+    let chain = egui_plot::PlotMemory::load(&h.ctx, linesail::app::plots::plot_id("chain"))
+        .expect("the chain plot was drawn");
+    assert!(chain.bounds().max()[1] >= 192_000.0, "{:?}", chain.bounds());
+    assert!(h.query_by_label_contains("largest so far").is_some());
+    // Turn the telemetry filter on in the field editor: loads, filter, Hz.
+    h.get_by_label("All case fields").click();
+    h.step();
+    h.get_by_label("loads").click();
+    h.step();
+    h.step();
+    let field = h.get_by_label("filter, Hz");
+    field.focus();
+    h.step();
+    h.key_press_modifiers(Modifiers::COMMAND, Key::A);
+    h.get_by_label("filter, Hz").type_text("500");
+    h.step();
+    h.key_press(Key::Enter);
+    h.step();
+    assert_eq!(h.state().case().loads.filter_hz, Some(500.0));
+    settle(&mut h);
+    let f = h.state().live().outcome.as_ref().unwrap().summary.clone();
+    let filtered = f.loads.filtered.as_ref().unwrap();
+    let row = h.get_by_label("snatch at l.s., filtered, lb").rect();
+    let want = format!("{:.0}", filtered.line_stretch_snatch.unwrap().lb);
+    assert!(
+        h.query_all_by_label(&want)
+            .any(|n| (n.rect().center().y - row.center().y).abs() < 4.0),
+        "no {want} in the filtered row"
+    );
+    // The riser plot shows the filtered reading when asked.
+    assert!(h
+        .query_by_label_contains("riser tension, filtered")
+        .is_none());
+    h.get_by_label(linesail::app::plots::FILTERED_LABEL).click();
+    h.step();
+    h.step();
+    assert!(h
+        .query_by_label_contains("riser tension, filtered")
+        .is_some());
+    assert!(h.query_by_label("riser tension, lb").is_none());
+    // The choice persists with the other settings.
+    let mut store = Memory::default();
+    eframe::App::save(h.state_mut(), &mut store);
+    let saved: linesail::app::settings::Settings =
+        eframe::get_value(&store, eframe::APP_KEY).unwrap();
+    assert!(saved.riser_filtered);
+}
+
+/// Steps frames until the Map panel has every cell.
+fn map_complete(h: &mut Harness<'static, LinesailApp>) {
+    let start = Instant::now();
+    while h.state().map_panel().spec().is_none() || h.state().map_panel().pending() {
+        h.step();
+        std::thread::sleep(Duration::from_millis(5));
+        assert!(
+            start.elapsed() < Duration::from_secs(120),
+            "the map never finished: {:?}",
+            h.state().map_panel().progress()
+        );
+    }
+    h.step();
+}
+
+#[test]
+fn the_map_panel_maps_the_case_and_a_click_loads_a_cell() {
+    let mut h = harness();
+    assert!(
+        h.state().map_panel().spec().is_none(),
+        "no map until the panel opens"
+    );
+    h.get_by_label("Map").click();
+    h.step();
+    map_complete(&mut h);
+    let case = h.state().case().clone();
+    let map = h.state().map_panel().map(&case).unwrap();
+    // 9 angles x 11 pilot factors, each cell the library's run of its case.
+    assert_eq!((map.spec.x.n, map.spec.y.n), (9, 11));
+    for i in [0, 57, 98] {
+        assert_eq!(map.items[i], map.spec.run_cell(&case, i), "cell {i}");
+    }
+    assert_eq!(map.point, Some([20.0, 1.0]));
+    assert!(
+        h.query_by_label_contains("At 20 deg: no line sail from pilot factor")
+            .is_some(),
+        "the panel gives the pilot factor without sail at the case's angle"
+    );
+    // Click the cell at 30 deg and pilot factor 2.875 on the chart's own axes.
+    let memory = egui_plot::PlotMemory::load(
+        &h.ctx,
+        linesail::charts::map::plot_id(linesail::app::MAP_ID),
+    )
+    .expect("the map chart was drawn");
+    let at = memory
+        .transform()
+        .position_from_point(&egui_plot::PlotPoint::new(30.0, 2.875));
+    click(&mut h, at);
+    let clicked = h.state().case().clone();
+    assert_eq!(
+        (clicked.flight.aoa_deg, clicked.pilot.cds_scale),
+        (30.0, 2.875)
+    );
+    // Only the mapped fields changed, so the map stays whole and only the point moves.
+    assert!(!h.state().map_panel().pending());
+    settle(&mut h);
+    let live = h.state().live().outcome.as_ref().unwrap();
+    assert_eq!(live.summary, linesail::run(&clicked).unwrap().summary);
+    assert_eq!(
+        h.state().map_panel().map(&clicked).unwrap().point,
+        Some([30.0, 2.875])
+    );
+    // Any other change renews the map: the Mach slider.
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "Mach")
+        .set_value_accesskit(1.0);
+    h.step();
+    assert_eq!(h.state().map_panel().progress(), (0, 99));
+    map_complete(&mut h);
+    let case = h.state().case().clone();
+    assert_eq!(case.flight.mach, 1.0);
+    let map = h.state().map_panel().map(&case).unwrap();
+    assert_eq!(map.items[40], map.spec.run_cell(&case, 40));
+}
+
+#[test]
+fn a_case_change_cancels_the_map_in_flight() {
+    let mut h = harness();
+    h.get_by_label("Map").click();
+    h.step();
+    // Wait for the first cells, then change the case while the rest are being computed.
+    let start = Instant::now();
+    while h.state().map_panel().progress().0 < 3 {
+        h.step();
+        std::thread::sleep(Duration::from_millis(2));
+        assert!(start.elapsed() < Duration::from_secs(60));
+    }
+    assert!(h.state().map_panel().pending());
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "tie strength")
+        .set_value_accesskit(600.0);
+    h.step();
+    assert_eq!(h.state().map_panel().progress(), (0, 99));
+    map_complete(&mut h);
+    let case = h.state().case().clone();
+    assert_eq!(case.ties.strength_lb, 600.0);
+    let map = h.state().map_panel().map(&case).unwrap();
+    // Every cell is of the new case, none left over from the cancelled map.
+    for i in [0, 1, 2, 50] {
+        assert_eq!(map.items[i], map.spec.run_cell(&case, i), "cell {i}");
+    }
+}
+
+#[test]
+fn export_animation_writes_the_run_as_a_gif_in_the_background() {
+    let mut h = harness();
+    // The ground test: a short run, few frames.
+    pick_case(&mut h, "ground");
+    settle(&mut h);
+    let dir = tempfile::tempdir().unwrap();
+    let gif_path = dir.path().join("run.gif");
+    file_dialog(&mut h, "Export animation...", gif_path.to_str().unwrap());
+    // The window stays live while the frames are drawn and encoded on their own thread.
+    let start = Instant::now();
+    let mut saw_progress = false;
+    while h.state().exporting() {
+        saw_progress |= h
+            .state()
+            .status()
+            .is_some_and(|s| s.text.contains("exporting"));
+        h.step();
+        std::thread::sleep(Duration::from_millis(20));
+        assert!(
+            start.elapsed() < Duration::from_secs(120),
+            "the export never ended"
+        );
+    }
+    let status = h.state().status().unwrap().clone();
+    assert!(
+        !status.error && status.text.starts_with("wrote"),
+        "{status:?}"
+    );
+    assert!(saw_progress, "no progress was shown");
+    // One frame per millisecond of the run, each 1280 x 720, played at 25 fps.
+    let out = h.state().live().outcome.as_ref().unwrap();
+    let want = linesail::view::scene::every_times(out, 0.001).len();
+    let mut opts = gif::DecodeOptions::new();
+    opts.set_color_output(gif::ColorOutput::RGBA);
+    let mut d = opts
+        .read_info(std::fs::File::open(&gif_path).unwrap())
+        .unwrap();
+    assert_eq!((d.width(), d.height()), (1280, 720));
+    let mut frames = 0;
+    while let Some(f) = d.read_next_frame().unwrap() {
+        assert_eq!(f.delay, 4);
+        frames += 1;
+    }
+    assert_eq!(frames, want);
+    assert!(
+        status.text.contains(&format!("wrote {want} frames")),
+        "{status:?}"
+    );
+    // A wrong extension is refused on the status line, and nothing is written.
+    let bad = dir.path().join("run.png");
+    file_dialog(&mut h, "Export animation...", bad.to_str().unwrap());
+    assert!(h.state().status().unwrap().error);
+    assert!(!bad.exists());
+}
+
+fn ground_data() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/ground_test.csv")
+}
+
+#[test]
+fn measured_data_opens_from_the_toolbar_and_shows_its_fit_beside_the_model() {
+    let mut h = harness();
+    pick_case(&mut h, "ground");
+    settle(&mut h);
+    let path = ground_data();
+    file_dialog(&mut h, "Open data...", path.to_str().unwrap());
+    h.step();
+    let data = h.state().data().expect("the data is loaded").clone();
+    assert_eq!(data.frames.len(), 16);
+    assert_eq!(data.events.len(), 2);
+    // The panel's figures are the library's comparison with the run shown.
+    let out = h.state().live().outcome.clone().unwrap();
+    let want = linesail::measured::compare(&data, &out.timeline, &out.case);
+    h.step();
+    for (k, v) in want.rows() {
+        assert!(
+            h.query_all_by_label(&k).next().is_some(),
+            "row {k} on screen"
+        );
+        assert!(h.query_by_label(&v).is_some(), "value {v} on screen");
+    }
+    // The view draws the film frame nearest to the time shown (line stretch at first).
+    let t = h.state().time().t_s;
+    let scene = h.state().scene().unwrap();
+    let film = scene.film.first().expect("film points drawn");
+    assert_eq!(film.t_s, data.nearest_frame(t).unwrap().t_s);
+    assert!(h
+        .query_by_label_contains(&format!("film frame {:.3} s", film.t_s))
+        .is_some());
+    assert_eq!(
+        h.state().recent_files().first().map(String::as_str),
+        path.to_str()
+    );
+}
+
+#[test]
+fn a_bad_data_file_says_where_and_keeps_the_data_loaded() {
+    let mut h = harness();
+    file_dialog(&mut h, "Open data...", ground_data().to_str().unwrap());
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "t_s,x_ft,y_ft\n0.1,1,2\n0.2,1,oops\n").unwrap();
+    file_dialog(&mut h, "Open data...", bad.to_str().unwrap());
+    let status = h.state().status().unwrap().clone();
+    assert!(status.error);
+    assert!(
+        status.text.starts_with(&format!(
+            "{}:3: column `y_ft`: `oops` is not a number",
+            bad.display()
+        )),
+        "{}",
+        status.text
+    );
+    assert_eq!(
+        h.state().data().unwrap().name,
+        ground_data().display().to_string(),
+        "the good file stays"
+    );
+}
+
+/// A file dropped on the window, as the desktop delivers it: a path.
+#[derive(Debug)]
+struct Dropped(std::path::PathBuf);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+#[test]
+fn case_and_data_files_dropped_on_the_window_open_and_join_the_recent_menu() {
+    let mut h = harness();
+    let case = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/ground.ron");
+    for p in [case.clone(), ground_data()] {
+        h.input_mut()
+            .dropped_files
+            .push(std::sync::Arc::new(Dropped(p)));
+    }
+    h.step();
+    settle(&mut h);
+    assert_eq!(h.state().case().name, "Ground ejection test");
+    assert!(h.state().data().is_some());
+    let recent = h.state().recent_files().to_vec();
+    assert_eq!(
+        recent,
+        vec![
+            ground_data().display().to_string(),
+            case.display().to_string()
+        ]
+    );
+    // A file of another kind is refused by name.
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped("notes.txt".into())));
+    h.step();
+    assert!(h
+        .state()
+        .status()
+        .unwrap()
+        .text
+        .contains("notes.txt: linesail opens .ron case files and .csv measured-data files"));
+
+    // The Recent menu reopens the case after another was picked.
+    pick_case(&mut h, "f111");
+    settle(&mut h);
+    h.get_by_label("Recent").click();
+    h.step();
+    h.step();
+    h.get_by_label(&case.display().to_string()).click();
+    h.step();
+    settle(&mut h);
+    assert_eq!(h.state().case().name, "Ground ejection test");
+}

@@ -1,0 +1,249 @@
+//! The loads (docs/model/loads.md), checked against the steps by hand: the envelope is the largest
+//! start-of-step tension of each segment before canopy stretch, the snatch loads the largest
+//! riser tension in the window after each event (after canopy stretch, in the run-on), the
+//! filtered loads the same through the zero-phase filter applied here to the same record,
+//! the margins strength over load minus one; and bad load settings are refused by name.
+
+use crate::common;
+
+use common::refused;
+use linesail::case::{self, with_overrides, Case};
+use linesail::model::Model;
+use linesail::signal::ZeroPhaseLowPass;
+use linesail::sim::{Peak, Simulation};
+use linesail::{run, CaseError};
+
+/// Every step's start-of-step tensions of `c`, by stepping the simulation here: the
+/// deployment, then the run-on past canopy stretch; with the steps of line stretch and
+/// canopy stretch (0-based).
+struct Record {
+    tensions: Vec<Vec<f64>>,
+    line_stretch: usize,
+    canopy_stretch: usize,
+}
+
+fn record(c: &Case) -> Record {
+    let mut sim = Simulation::new(c).unwrap();
+    let model = sim.model().clone();
+    let mut r = Record {
+        tensions: Vec::new(),
+        line_stretch: 0,
+        canopy_stretch: 0,
+    };
+    while !sim.is_finished() {
+        let d = sim.step().unwrap();
+        r.tensions.push(sim.tensions().to_vec());
+        if let Some(d) = d {
+            if d.node == model.n_lines {
+                r.line_stretch = r.tensions.len() - 1;
+            }
+            if d.node == model.m {
+                r.canopy_stretch = r.tensions.len() - 1;
+            }
+        }
+    }
+    assert!(sim.canopy_stretched());
+    for _ in 0..model.run_on_steps {
+        sim.step_on().unwrap();
+        let st = sim.state();
+        assert_eq!(st.pos[model.m], st.bag_pos, "the vent rides with the bag");
+        r.tensions.push(sim.tensions().to_vec());
+    }
+    r
+}
+
+fn peak(x: &[f64], from: usize, to: usize, dt: f64) -> Peak {
+    let (i, lb) = x[from..to]
+        .iter()
+        .enumerate()
+        .fold((0, f64::MIN), |a, (i, &v)| if v > a.1 { (i, v) } else { a });
+    Peak {
+        lb,
+        t_s: (from + i + 1) as f64 * dt,
+    }
+}
+
+#[test]
+fn the_envelope_snatch_loads_and_margins_are_what_the_steps_say() {
+    let c = case::builtin("f111").unwrap();
+    let model = Model::new(&c).unwrap();
+    let r = record(&c);
+    let out = run(&c).unwrap();
+    let s = &out.summary;
+    let loads = &s.loads;
+    let dt = model.dt_s;
+    // The window: twice the chain's wave transit, 2 (50 ft / c_L + 23 ft / c_C).
+    let c_l = model.line.elastic.wave_speed_ft_s;
+    let c_c = model.canopy.elastic.wave_speed_ft_s;
+    let window = 2.0 * (50.0 / c_l + 23.0 / c_c);
+    assert!((loads.snatch_window_s - window).abs() < 1e-15);
+    assert!((0.018..0.020).contains(&window), "{window} s");
+    let w = (window / dt).ceil() as usize;
+    assert_eq!(r.tensions.len(), r.canopy_stretch + 1 + w);
+    // The envelope: every segment's largest start-of-step tension to canopy stretch.
+    for j in 0..model.m {
+        let top = r.tensions[..=r.canopy_stretch]
+            .iter()
+            .filter_map(|t| t.get(j).copied())
+            .fold(0.0, f64::max);
+        assert_eq!(loads.raw.envelope_lb[j], top, "segment {j}");
+        assert_eq!(s.peak_tension_lb[j], top, "segment {j}");
+    }
+    // The snatch loads: the largest riser tension in the window after each event.
+    let riser: Vec<f64> = r.tensions.iter().map(|t| t[0]).collect();
+    let ls = peak(&riser, r.line_stretch + 1, r.line_stretch + 1 + w, dt);
+    let cs = peak(&riser, r.canopy_stretch + 1, r.canopy_stretch + 1 + w, dt);
+    assert_eq!(loads.raw.line_stretch_snatch, Some(ls));
+    assert_eq!(loads.raw.canopy_stretch_snatch, Some(cs));
+    assert!(
+        ls.t_s > s.line_stretch_s.unwrap() && ls.t_s <= s.line_stretch_s.unwrap() + window + dt
+    );
+    assert!(cs.t_s > s.canopy_stretch_s.unwrap());
+    let before = peak(&riser, 0, r.canopy_stretch + 1, dt);
+    assert_eq!(loads.raw.peak_riser, before);
+    assert_eq!(
+        (s.peak_riser_tension_lb, s.peak_riser_tension_t_s),
+        (before.lb, before.t_s)
+    );
+    // Margins: a line segment's load per line against 4000 lb, a canopy segment's against
+    // 144 000 lb; the smallest and where.
+    let mut smallest = (f64::MAX, 0);
+    for j in 0..model.m {
+        let load = loads.raw.envelope_lb[j];
+        let per = if j < 30 { load / 48.0 } else { load };
+        let strength = if j < 30 { 4000.0 } else { 144_000.0 };
+        let want = strength / per - 1.0;
+        let got = loads.raw.margins[j].unwrap();
+        assert!(
+            (got - want).abs() < 1e-12 * want.abs().max(1.0),
+            "segment {j}"
+        );
+        if want < smallest.0 {
+            smallest = (want, j);
+        }
+    }
+    let m = loads.raw.smallest_margin.unwrap();
+    assert_eq!(m.segment, smallest.1);
+    assert!((m.margin - smallest.0).abs() < 1e-12);
+    // No filter in the built-in case; the timeline ends at canopy stretch, the run-on is not
+    // recorded, and the step count is the deployment's.
+    assert!(loads.filtered.is_none() && loads.filter_hz.is_none());
+    assert_eq!(
+        out.timeline.samples.last().unwrap().t_s,
+        s.canopy_stretch_s.unwrap()
+    );
+    assert_eq!(s.steps as usize, r.canopy_stretch + 1);
+    assert!(out
+        .timeline
+        .samples
+        .iter()
+        .all(|x| x.riser_tension_filtered_lb.is_none()));
+}
+
+#[test]
+fn the_filtered_loads_are_the_same_record_through_the_zero_phase_filter() {
+    let c = with_overrides(
+        &case::builtin("f111").unwrap(),
+        [("loads.filter_hz", "500")],
+    )
+    .unwrap();
+    let model = Model::new(&c).unwrap();
+    let dt = model.dt_s;
+    let r = record(&c);
+    let out = run(&c).unwrap();
+    let f = out.summary.loads.filtered.as_ref().unwrap();
+    assert_eq!(out.summary.loads.filter_hz, Some(500.0));
+    let filter = ZeroPhaseLowPass::new(500.0, 1.0 / dt).unwrap();
+    let riser: Vec<f64> = r.tensions.iter().map(|t| t[0]).collect();
+    let smooth = filter.apply(&riser);
+    let w = model.run_on_steps as usize;
+    let close = |a: Peak, b: Peak| (a.lb - b.lb).abs() < 1e-9 * b.lb && a.t_s == b.t_s;
+    assert!(close(
+        f.peak_riser,
+        peak(&smooth, 0, r.canopy_stretch + 1, dt)
+    ));
+    assert!(close(
+        f.line_stretch_snatch.unwrap(),
+        peak(&smooth, r.line_stretch + 1, r.line_stretch + 1 + w, dt)
+    ));
+    assert!(close(
+        f.canopy_stretch_snatch.unwrap(),
+        peak(&smooth, r.canopy_stretch + 1, r.canopy_stretch + 1 + w, dt)
+    ));
+    // Filtering takes the node jerks' spikes off: every filtered envelope value is under
+    // the raw one, and the riser's peak comes down.
+    let raw = &out.summary.loads.raw;
+    for j in 0..model.m {
+        assert!(
+            f.envelope_lb[j] <= raw.envelope_lb[j] * (1.0 + 1e-6),
+            "segment {j}"
+        );
+    }
+    assert!(f.peak_riser.lb < raw.peak_riser.lb);
+    // A segment's filtered envelope: its record from its first step, filtered (f32 storage).
+    let j = 40;
+    let first = r.tensions.iter().position(|t| t.len() > j).unwrap();
+    let hist: Vec<f64> = r.tensions[first..]
+        .iter()
+        .map(|t| f64::from(t[j] as f32))
+        .collect();
+    let y = filter.apply(&hist);
+    let top = y[..=r.canopy_stretch - first]
+        .iter()
+        .copied()
+        .fold(0.0, f64::max);
+    assert!(
+        (f.envelope_lb[j] - top).abs() < 1e-9 * top,
+        "{} vs {top}",
+        f.envelope_lb[j]
+    );
+    // Each sample carries the filtered riser tension at its step.
+    for x in &out.timeline.samples[1..] {
+        let step = (x.t_s / dt).round() as usize;
+        assert_eq!(x.riser_tension_filtered_lb, Some(smooth[step - 1]));
+    }
+}
+
+#[test]
+fn bad_load_settings_are_refused_by_name() {
+    let f111 = case::builtin("f111").unwrap();
+    let invalid = |path: &str, value: &str| match with_overrides(&f111, [(path, value)]) {
+        Err(e @ CaseError::Invalid { .. }) => e.to_string(),
+        Ok(c) => match Model::new(&c) {
+            Err(e) => e.to_string(),
+            Ok(_) => panic!("{path}={value} was accepted"),
+        },
+        Err(e) => panic!("{path}={value}: {e}"),
+    };
+    for (path, value) in [
+        ("loads.snatch_window_s", "-0.01"),
+        ("loads.snatch_window_s", "0"),
+        ("loads.filter_hz", "-5"),
+        ("loads.filter_hz", "0"),
+    ] {
+        let e = invalid(path, value);
+        assert!(e.starts_with(&format!("{path}: must be > 0")), "{e}");
+    }
+    let mut c = f111.clone();
+    c.loads.filter_hz = Some(f64::INFINITY);
+    let e = linesail::case::validate(&c).unwrap_err().to_string();
+    assert!(
+        e.starts_with("loads.filter_hz: must be a finite number"),
+        "{e}"
+    );
+    // F-111's step is 2.08e-5 s: 48 kHz, so the cut-off must stay under 24 kHz.
+    let e = invalid("loads.filter_hz", "24100");
+    assert!(
+        e.starts_with("loads.filter_hz: must be above 0 and under half the step rate (24065 Hz"),
+        "{e}"
+    );
+    // And on the command line: exit 2, the field named.
+    refused(
+        &["run", "f111", "--set", "loads.filter_hz=30000"],
+        "loads.filter_hz: must be above 0 and under half the step rate",
+    );
+    refused(
+        &["run", "f111", "--set", "loads.snatch_window_s=-1"],
+        "loads.snatch_window_s: must be > 0",
+    );
+}
