@@ -1,120 +1,48 @@
-//! The toolbar and the left panel: the case picker, the file buttons, overlay, baseline and
-//! plots switches; the sliders, the node-load picker, the summary with its resolution check,
-//! and the field editor.
+//! The left panel: the sliders (one per entry of the case's slider table), the node-load
+//! picker, the summary with its resolution check and rounding floor, and the field editor.
+//! It owns the editor's state; what it changes in the case it returns as an [`Action`] for
+//! the app to apply.
 
-use super::dialogs::FileAction;
-use super::{editor, summary, LinesailApp, Status};
-use crate::case::SLIDERS;
-use crate::case::{self, NodeLoad};
+use super::live::LiveRun;
+use super::{editor, summary, Action, Status};
+use crate::case::{self, Case, NodeLoad, SLIDERS};
+use crate::sim::Summary;
 use eframe::egui::{self, Ui};
 
-impl LinesailApp {
-    pub(super) fn toolbar(&mut self, ui: &mut Ui) {
-        ui.horizontal_wrapped(|ui| {
-            let mut pick = None;
-            egui::ComboBox::from_label("built-in cases")
-                .selected_text(format!("case: {}", self.source))
-                .show_ui(ui, |ui| {
-                    for b in case::BUILTIN {
-                        if ui
-                            .selectable_label(self.source == b.name, b.name)
-                            .on_hover_text(b.title)
-                            .clicked()
-                        {
-                            pick = Some(b.name);
-                        }
-                    }
-                });
-            if let Some(name) = pick {
-                match case::builtin(name) {
-                    Ok(c) => self.load(c, name.to_string()),
-                    Err(e) => {
-                        self.status = Some(Status {
-                            text: e.to_string(),
-                            error: true,
-                        })
-                    }
-                }
-            }
-            let actions: &[FileAction] = &[
-                FileAction::OpenCase,
-                FileAction::OpenData,
-                FileAction::SaveCase,
-                FileAction::ExportPng,
-                FileAction::ExportCsv,
-                // The animation needs the off-screen renderer: native only.
-                #[cfg(not(target_arch = "wasm32"))]
-                FileAction::ExportAnimation,
-            ];
-            for &action in actions {
-                if ui.button(format!("{}...", action.title())).clicked() {
-                    self.begin(action, ui.ctx());
-                }
-            }
-            #[cfg(not(target_arch = "wasm32"))]
-            self.recent_menu(ui);
-            #[cfg(target_arch = "wasm32")]
-            if ui
-                .button("Copy link")
-                .on_hover_text("A link that opens this case: the case is in the address")
-                .clicked()
-            {
-                self.status = Some(match super::web::link_to(&self.case) {
-                    Ok(url) => {
-                        ui.ctx().copy_text(url.clone());
-                        Status {
-                            text: format!("link copied ({} characters); the address bar has it too", url.len()),
-                            error: false,
-                        }
-                    }
-                    Err(e) => Status {
-                        text: format!("no link: {e}"),
-                        error: true,
-                    },
-                });
-            }
-            if ui
-                .button("Reset")
-                .on_hover_text("Back to the case as loaded")
-                .clicked()
-            {
-                let c = self.original.clone();
-                self.set_case(c);
-            }
-            ui.separator();
-            ui.checkbox(&mut self.settings.overlay, "Overlay")
-                .on_hover_text("Instants every 0.05 s up to now (Fig. 11)");
-            if ui
-                .button("Pin baseline")
-                .on_hover_text("Keep this run, faded, under the next ones")
-                .clicked()
-            {
-                self.baseline = self.live.outcome.clone();
-            }
-            if self.baseline.is_some() && ui.button("Clear baseline").clicked() {
-                self.baseline = None;
-            }
-            ui.checkbox(&mut self.settings.show_plots, "Plots");
-            ui.checkbox(&mut self.settings.show_map, "Map")
-                .on_hover_text("A coarse line-sail map of this case over angle of attack and pilot factor, computed after each run; click a cell to load it");
-            ui.separator();
-            ui.weak(&self.adapter)
-                .on_hover_text("The graphics backend drawing this window");
-        });
-        if let Some(s) = &self.status {
-            let color = if s.error {
-                ui.visuals().error_fg_color
-            } else {
-                ui.visuals().text_color()
-            };
-            ui.colored_label(color, &s.text);
-        }
-    }
+/// The left panel's state.
+#[derive(Debug, Default)]
+pub struct ControlsPanel {
+    editor: editor::EditorState,
+}
 
-    pub(super) fn controls(&mut self, ui: &mut Ui) {
+/// What the left panel shows of the run: the live run, how long after the change it was
+/// first drawn, and the pinned baseline's summary.
+pub struct RunShown<'a> {
+    /// The run of the case shown, with its check and probe.
+    pub live: &'a LiveRun,
+    /// Wall time from the last change to the frame that first drew its whole deployment.
+    pub shown_after: Option<web_time::Duration>,
+    /// The pinned baseline's summary, if one is pinned.
+    pub baseline: Option<&'a Summary>,
+}
+
+impl ControlsPanel {
+    /// Draws the panel for `case` and `run`; `between` draws what goes between the summary
+    /// and the editor (the measured-data section). `editor_open` is the editor's default
+    /// state. An edit of the case comes back as [`Action::SetCase`], an edit the case
+    /// refuses as [`Action::Status`].
+    pub fn show(
+        &mut self,
+        ui: &mut Ui,
+        case: &Case,
+        run: RunShown<'_>,
+        editor_open: bool,
+        between: impl FnOnce(&mut Ui),
+    ) -> Option<Action> {
+        let mut action = None;
         ui.heading("Case");
-        ui.label(&self.case.name);
-        let mut edited = self.case.clone();
+        ui.label(&case.name);
+        let mut edited = case.clone();
         let mut changed = false;
         for sl in SLIDERS {
             let mut v = (sl.get)(&edited);
@@ -152,21 +80,20 @@ impl LinesailApp {
             );
         changed |= edited.aero.node_load != scheme;
         if changed {
-            match case::validate(&edited) {
-                Ok(()) => self.set_case(edited),
-                Err(e) => {
-                    self.status = Some(Status {
-                        text: e.to_string(),
-                        error: true,
-                    })
-                }
-            }
+            action = Some(match case::validate(&edited) {
+                Ok(()) => Action::SetCase(Box::new(edited)),
+                Err(e) => Action::Status(Status {
+                    text: e.to_string(),
+                    error: true,
+                }),
+            });
         }
         ui.separator();
         ui.heading("Summary");
-        let run_text = if self.live.running() {
-            format!("running... {:.0} %", self.live.fraction * 100.0)
-        } else if let (Some(d), Some(shown)) = (self.live.elapsed, self.shown_after) {
+        let live = run.live;
+        let run_text = if live.running() {
+            format!("running... {:.0} %", live.fraction * 100.0)
+        } else if let (Some(d), Some(shown)) = (live.elapsed, run.shown_after) {
             format!(
                 "run took {:.1} ms; shown {:.1} ms after the change",
                 d.as_secs_f64() * 1000.0,
@@ -178,49 +105,20 @@ impl LinesailApp {
         ui.label(run_text);
         summary::show(
             ui,
-            self.live.outcome.as_ref().map(|o| &o.summary),
-            self.live.check.as_ref(),
-            self.live.probe.as_ref(),
-            self.baseline.as_ref().map(|o| &o.summary),
+            live.outcome.as_ref().map(|o| &o.summary),
+            live.check.as_ref(),
+            live.probe.as_ref(),
+            run.baseline,
         );
-        self.data_section(ui);
+        between(ui);
         ui.separator();
         egui::CollapsingHeader::new("All case fields")
-            .default_open(self.settings.show_editor)
+            .default_open(editor_open)
             .show(ui, |ui| {
-                if let Some(c) = editor::show(ui, &self.case, &mut self.editor) {
-                    self.set_case(c);
+                if let Some(c) = editor::show(ui, case, &mut self.editor) {
+                    action = Some(Action::SetCase(Box::new(c)));
                 }
             });
-    }
-}
-
-impl LinesailApp {
-    /// The Recent menu: case and data files opened before, newest first.
-    #[cfg(not(target_arch = "wasm32"))]
-    fn recent_menu(&mut self, ui: &mut Ui) {
-        let mut open = None;
-        ui.menu_button("Recent", |ui| {
-            if self.settings.recent_files.is_empty() {
-                ui.weak("no files opened yet");
-            }
-            for p in &self.settings.recent_files {
-                if ui.button(p).clicked() {
-                    open = Some(p.clone());
-                    ui.close();
-                }
-            }
-        });
-        if let Some(p) = open {
-            match FileAction::for_file(&p) {
-                Some(action) => self.perform(action, &p),
-                None => {
-                    self.status = Some(Status {
-                        text: format!("{p}: not a .ron case or .csv data file"),
-                        error: true,
-                    })
-                }
-            }
-        }
+        action
     }
 }

@@ -1,21 +1,30 @@
-//! Measured data in the app: opening a data file (or a case) from its text, the comparison
-//! with the run shown, and its section of the left panel.
+//! The measured-data panel: the data shown over the model, its comparison with the run
+//! shown (computed once per run), and its section of the left panel. It owns that state;
+//! opening a file is a file action (`files.rs`), which hands the data to [`DataPanel::set`].
 
-use super::dialogs::FileAction;
-use super::{LinesailApp, Status};
-use crate::case;
+use super::Status;
 use crate::measured::{self, Comparison, Measured};
+use crate::sim::Outcome;
 use eframe::egui::{self, Ui};
 
-impl LinesailApp {
+/// The panel's state: the data, and its comparison with one run.
+#[derive(Debug, Default)]
+pub struct DataPanel {
+    /// Measured data drawn over the model.
+    data: Option<Measured>,
+    /// The comparison of the data with the run of this generation.
+    comparison: Option<(u64, Comparison)>,
+}
+
+impl DataPanel {
     /// The measured data shown over the model, if any.
     pub fn data(&self) -> Option<&Measured> {
         self.data.as_ref()
     }
 
-    /// Shows `data` over the model from now on (it replaces any shown before).
-    pub fn set_data(&mut self, data: Measured) {
-        self.status = Some(Status {
+    /// Shows `data` from now on (it replaces any shown before); the status line's message.
+    pub fn set(&mut self, data: Measured) -> Status {
+        let status = Status {
             text: format!(
                 "opened {}: {} film points in {} frames, {} measured histories, {} event times",
                 data.name,
@@ -25,86 +34,34 @@ impl LinesailApp {
                 data.events.len()
             ),
             error: false,
-        });
+        };
         self.data = Some(data);
         self.comparison = None;
+        status
     }
 
-    /// Opens a file's text by its name's extension: a `.csv` is measured data, a `.ron` a
-    /// case. A bad file leaves what is loaded as it was and says why.
-    pub fn open_text(&mut self, name: &str, text: &str) {
-        let result = match FileAction::for_file(name) {
-            Some(FileAction::OpenData) => {
-                let got = measured::from_csv(text, name).map_err(|e| e.to_string());
-                #[cfg(target_arch = "wasm32")]
-                super::web::report_data(got.as_ref().map(|_| name).map_err(String::as_str));
-                got.map(|m| self.set_data(m))
-            }
-            Some(_) => case::from_ron(text, name)
-                .map(|c| {
-                    self.status = Some(Status {
-                        text: format!("opened {name}"),
-                        error: false,
-                    });
-                    #[cfg(target_arch = "wasm32")]
-                    super::web::show_case_name(&c.name);
-                    self.load(c, name.to_string());
-                })
-                .map_err(|e| e.to_string()),
-            None => Err(format!(
-                "{name}: linesail opens .ron case files and .csv measured-data files"
-            )),
-        };
-        if let Err(e) = result {
-            self.status = Some(Status {
-                text: e,
-                error: true,
-            });
-        }
-    }
-
-    /// Opens the files dropped on the window this frame: by path on the desktop; in the
-    /// browser their bytes are read in the background and arrive like a picked file.
-    pub(super) fn take_dropped(&mut self, ui: &Ui) {
-        let dropped = ui.input(|i| i.raw.dropped_files.clone());
-        for f in dropped {
-            let name = f.path().to_string_lossy().into_owned();
-            if FileAction::for_file(&name).is_none() {
-                self.status = Some(Status {
-                    text: format!(
-                        "{name}: linesail opens .ron case files and .csv measured-data files"
-                    ),
-                    error: true,
-                });
-                continue;
-            }
-            #[cfg(not(target_arch = "wasm32"))]
-            if let Some(action) = FileAction::for_file(&name) {
-                self.perform(action, &name);
-            }
-            #[cfg(target_arch = "wasm32")]
-            super::web::read_dropped(f, ui.ctx().clone());
-        }
-    }
-
-    /// The comparison of the finished run with the data (computed once per run).
-    pub fn comparison(&mut self) -> Option<&Comparison> {
+    /// The comparison of `outcome`, the finished run of `generation`, with the data.
+    pub fn comparison(
+        &mut self,
+        generation: u64,
+        outcome: Option<&Outcome>,
+    ) -> Option<&Comparison> {
         let data = self.data.as_ref()?;
-        let out = self.live.outcome.as_ref()?;
+        let out = outcome?;
         if self
             .comparison
             .as_ref()
-            .is_none_or(|(g, _)| *g != self.live.generation)
+            .is_none_or(|(g, _)| *g != generation)
         {
             let c = measured::compare(data, &out.timeline, &out.case);
-            self.comparison = Some((self.live.generation, c));
+            self.comparison = Some((generation, c));
         }
         self.comparison.as_ref().map(|(_, c)| c)
     }
 
-    /// The left panel's section: the data file, the shown frame's fit and the whole
-    /// comparison.
-    pub(super) fn data_section(&mut self, ui: &mut Ui) {
+    /// The left panel's section: the data file, the fit of the film frame nearest `t_s` and
+    /// the whole comparison with `outcome` (the run of `generation`, once it has finished).
+    pub fn show(&mut self, ui: &mut Ui, t_s: f64, generation: u64, outcome: Option<&Outcome>) {
         let Some(name) = self.data.as_ref().map(|d| d.name.clone()) else {
             return;
         };
@@ -120,13 +77,12 @@ impl LinesailApp {
             return;
         }
         ui.label(&name);
-        let t = self.time.t_s;
         let frame_t = self
             .data
             .as_ref()
-            .and_then(|d| d.nearest_frame(t))
+            .and_then(|d| d.nearest_frame(t_s))
             .map(|f| f.t_s);
-        let Some(cmp) = self.comparison() else {
+        let Some(cmp) = self.comparison(generation, outcome) else {
             ui.label("waiting for the run to finish...");
             return;
         };

@@ -1,4 +1,5 @@
-//! How the app starts a file action and takes in its result. Native: the file dialog of
+//! How the app starts a file action and takes in its result, and opens a file's text
+//! (picked, dropped or recent). Native: the file dialog of
 //! [`super::picker`] (the system's, or the window's own browser), then
 //! [`super::dialogs::perform`]. Web: the browser's file picker, downloads, and the
 //! screenshot the PNG export is cropped from.
@@ -9,8 +10,8 @@ use super::dialogs::{self, Done};
 #[cfg(target_arch = "wasm32")]
 use super::web;
 use super::{LinesailApp, Status};
+use crate::{case, measured};
 use eframe::egui;
-#[cfg(target_arch = "wasm32")]
 use eframe::egui::Ui;
 
 impl LinesailApp {
@@ -24,7 +25,7 @@ impl LinesailApp {
             .and_then(|p| std::path::Path::new(p).parent())
             .filter(|d| d.is_dir())
             .map(std::path::Path::to_path_buf);
-        self.picker.begin(action, dir.as_deref(), ctx);
+        self.platform.picker.begin(action, dir.as_deref(), ctx);
     }
 
     /// Starts a file action: the browser's picker or a download.
@@ -62,7 +63,7 @@ impl LinesailApp {
                         wake.request_repaint();
                     }),
                 ));
-                self.screenshot = Some(slot);
+                self.platform.screenshot = Some(slot);
                 Ok(())
             }
         };
@@ -76,7 +77,7 @@ impl LinesailApp {
 
     /// Takes in a file the browser delivered, or a screenshot to export.
     #[cfg(target_arch = "wasm32")]
-    pub(super) fn web_files(&mut self, ui: &Ui) {
+    fn web_files(&mut self, ui: &Ui) {
         if let Some(got) = web::take_opened() {
             match got {
                 Ok((name, text)) => self.open_text(&name, &text),
@@ -89,16 +90,17 @@ impl LinesailApp {
             }
         }
         let shot = self
+            .platform
             .screenshot
             .as_ref()
             .and_then(|s| s.lock().ok().and_then(|mut g| g.take()));
-        if self.screenshot.is_some() && shot.is_none() {
+        if self.platform.screenshot.is_some() && shot.is_none() {
             // Keep frames coming until the screenshot lands.
             ui.ctx().request_repaint();
         }
         {
             if let Some(img) = shot {
-                self.screenshot = None;
+                self.platform.screenshot = None;
                 let ppp = ui.ctx().pixels_per_point();
                 let rect = self.view_rect.unwrap_or(egui::Rect::EVERYTHING);
                 let region = img.region(&rect, Some(ppp));
@@ -126,13 +128,32 @@ impl LinesailApp {
         }
     }
 
-    #[cfg(target_arch = "wasm32")]
-    pub(super) fn dialog(&mut self, _ctx: &egui::Context) {}
+    /// Takes in, at the start of a frame, what the platform delivered since the last one:
+    /// on the web a file the browser read or a screenshot to export; nothing natively
+    /// (a dialog's file arrives in [`LinesailApp::file_dialogs`]).
+    pub(super) fn files_arrived(&mut self, ui: &Ui) {
+        #[cfg(target_arch = "wasm32")]
+        self.web_files(ui);
+        #[cfg(not(target_arch = "wasm32"))]
+        let _ = ui;
+    }
+
+    /// Draws the file dialog open, if any, carries out what it picked, and follows an
+    /// animation export (native); nothing on the web, whose picker is the browser's.
+    pub(super) fn file_dialogs(&mut self, ctx: &egui::Context) {
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            self.dialog(ctx);
+            self.follow_export(ctx);
+        }
+        #[cfg(target_arch = "wasm32")]
+        let _ = ctx;
+    }
 
     #[cfg(not(target_arch = "wasm32"))]
-    pub(super) fn dialog(&mut self, ctx: &egui::Context) {
-        let picked = self.picker.show(ctx);
-        if let Some(note) = self.picker.take_note() {
+    fn dialog(&mut self, ctx: &egui::Context) {
+        let picked = self.platform.picker.show(ctx);
+        if let Some(note) = self.platform.picker.take_note() {
             self.status = Some(Status {
                 text: note,
                 error: false,
@@ -155,7 +176,7 @@ impl LinesailApp {
             self.live.outcome.as_ref(),
             scene.as_ref(),
             self.view,
-            self.data.as_ref(),
+            self.data.data(),
         );
         if result.is_ok() && action.opens() {
             self.settings.remember(path);
@@ -180,7 +201,7 @@ impl LinesailApp {
                     text: format!("exporting {} frames to {}", job.total, job.path),
                     error: false,
                 });
-                self.export = Some(job);
+                self.platform.export = Some(job);
             }
             Err(e) => {
                 self.status = Some(Status {
@@ -195,8 +216,8 @@ impl LinesailApp {
 impl LinesailApp {
     /// Follows an animation export: its progress on the status line, then its result.
     #[cfg(not(target_arch = "wasm32"))]
-    pub(super) fn follow_export(&mut self, ctx: &egui::Context) {
-        let Some(job) = &self.export else {
+    fn follow_export(&mut self, ctx: &egui::Context) {
+        let Some(job) = &self.platform.export else {
             return;
         };
         match job.result.try_recv() {
@@ -211,7 +232,7 @@ impl LinesailApp {
                         error: true,
                     },
                 });
-                self.export = None;
+                self.platform.export = None;
             }
             Err(_) => {
                 let n = job.done.load(std::sync::atomic::Ordering::Relaxed);
@@ -229,9 +250,65 @@ impl LinesailApp {
 
     /// Whether an animation export is under way.
     pub fn exporting(&self) -> bool {
-        #[cfg(not(target_arch = "wasm32"))]
-        return self.export.is_some();
-        #[cfg(target_arch = "wasm32")]
-        return false;
+        self.platform.exporting()
+    }
+}
+
+impl LinesailApp {
+    /// Opens a file's text by its name's extension: a `.csv` is measured data, a `.ron` a
+    /// case. A bad file leaves what is loaded as it was and says why.
+    pub fn open_text(&mut self, name: &str, text: &str) {
+        let result = match FileAction::for_file(name) {
+            Some(FileAction::OpenData) => {
+                let got = measured::from_csv(text, name).map_err(|e| e.to_string());
+                #[cfg(target_arch = "wasm32")]
+                super::web::report_data(got.as_ref().map(|_| name).map_err(String::as_str));
+                got.map(|m| self.set_data(m))
+            }
+            Some(_) => case::from_ron(text, name)
+                .map(|c| {
+                    self.status = Some(Status {
+                        text: format!("opened {name}"),
+                        error: false,
+                    });
+                    #[cfg(target_arch = "wasm32")]
+                    super::web::show_case_name(&c.name);
+                    self.load(c, name.to_string());
+                })
+                .map_err(|e| e.to_string()),
+            None => Err(format!(
+                "{name}: linesail opens .ron case files and .csv measured-data files"
+            )),
+        };
+        if let Err(e) = result {
+            self.status = Some(Status {
+                text: e,
+                error: true,
+            });
+        }
+    }
+
+    /// Opens the files dropped on the window this frame: by path on the desktop; in the
+    /// browser their bytes are read in the background and arrive like a picked file.
+    pub(super) fn take_dropped(&mut self, ui: &Ui) {
+        let dropped = ui.input(|i| i.raw.dropped_files.clone());
+        for f in dropped {
+            let name = f.path().to_string_lossy().into_owned();
+            if FileAction::for_file(&name).is_none() {
+                self.status = Some(Status {
+                    text: format!(
+                        "{name}: linesail opens .ron case files and .csv measured-data files"
+                    ),
+                    error: true,
+                });
+                continue;
+            }
+            #[cfg(not(target_arch = "wasm32"))]
+            if let Some(action) = FileAction::for_file(&name) {
+                self.perform(action, &name);
+            }
+            #[cfg(target_arch = "wasm32")]
+            super::web::read_dropped(f, ui.ctx().clone());
+        }
     }
 }

@@ -1,12 +1,18 @@
-//! The Map panel's state: a coarse line-sail map of the current case over angle of attack
-//! and pilot factor, filled in cell by cell in the background after the live run. A map
+//! The Map panel: a coarse line-sail map of the current case over angle of attack and
+//! pilot factor, filled in cell by cell in the background after the live run, drawn with the
+//! same chart as `linesail map --png`; a click on a cell loads that cell's case. A map
 //! depends on the case but for its two mapped fields, so moving either keeps it; any other
 //! change starts a new one.
 
 use super::runner::MapRequest;
 use crate::case::Case;
+use crate::charts;
 use crate::study::map::{self, Map, MapSpec};
 use crate::study::Item;
+use eframe::egui::{self, Ui};
+
+/// The id of the app's map chart (see [`charts::map::plot_id`]).
+pub const MAP_ID: &str = "app";
 
 /// What the panel holds.
 #[derive(Debug, Clone, Default)]
@@ -92,6 +98,56 @@ impl MapPanel {
             .map(|i| i.clone().unwrap_or_else(|| Item::failed("not yet run")))
             .collect();
         Some(Map::new(spec, case, items))
+    }
+
+    /// Draws the panel for `case`: the map as it stands, the smallest pilot factor without
+    /// sail at the case's angle, and the chart. A click on a cell gives that cell's case,
+    /// for the app to run.
+    pub fn show(&self, ui: &mut Ui, case: &Case) -> Option<Case> {
+        ui.heading("Line-sail map");
+        let (done, all) = self.progress();
+        if done < all {
+            ui.label(format!("computing: {done} of {all} runs"));
+        } else {
+            ui.label(format!("{all} runs of this case. Click a cell to load it."));
+        }
+        let map = self.map(case)?;
+        if let Some(answers) = map.pilot_answers() {
+            // The column nearest the case's angle of attack.
+            let aoa = case.flight.aoa_deg;
+            if let Some(a) = answers
+                .iter()
+                .min_by(|a, b| (a.at - aoa).abs().total_cmp(&(b.at - aoa).abs()))
+            {
+                let text = match (a.grid, a.interpolated) {
+                    _ if done < all => String::new(),
+                    (None, _) => format!(
+                        "At {:.0} deg every pilot factor on the map sails.",
+                        a.at
+                    ),
+                    (Some(g), Some(b)) => format!(
+                        "At {:.0} deg: no line sail from pilot factor {g:.2} on the grid (the boundary at {b:.2}).",
+                        a.at
+                    ),
+                    (Some(g), None) => format!("At {:.0} deg: no line sail from pilot factor {g:.2}.", a.at),
+                };
+                if !text.is_empty() {
+                    ui.label(text);
+                }
+            }
+        }
+        let height = (ui.available_width() * 1.1).min(ui.available_height());
+        let mut clicked = None;
+        ui.allocate_ui(egui::vec2(ui.available_width(), height), |ui| {
+            clicked = charts::map::show(
+                ui,
+                MAP_ID,
+                "max overshoot (ft); white: the line-sail boundary; red: this case",
+                &map,
+                &[],
+            );
+        });
+        clicked.and_then(|i| map.spec.case(case, i).ok())
     }
 }
 

@@ -1,26 +1,28 @@
 //! The interactive app, on the desktop and in the browser: the deployment view with sliders,
 //! the case editor, the timeline and the plots. Every change re-runs the model through a
 //! [`runner::Stepper`] so that the window never waits for a run. This file holds the app's
-//! state and its frame; the toolbar and left panel are in `controls`, file actions in
-//! `files`.
+//! state and its frame. The panels own their state and draw it (`controls`: the left panel,
+//! `data_panel`, `map_panel`), returning what they change as an [`Action`]; the toolbar is
+//! in `toolbar`, file actions in `files`.
 
-mod controls;
-mod data_panel;
+pub mod controls;
+pub mod data_panel;
 pub mod dialogs;
 pub mod editor;
 mod files;
 pub mod live;
 pub mod map_panel;
-mod map_ui;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod picker;
-pub use map_ui::MAP_ID;
+pub use map_panel::MAP_ID;
+mod platform;
 pub mod plots;
 pub mod runner;
 pub mod settings;
 pub mod summary;
 pub mod time_control;
 pub mod timeline_bar;
+mod toolbar;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
@@ -54,6 +56,16 @@ pub struct Status {
     pub error: bool,
 }
 
+/// What a panel asks of the app: panels own their state and draw it, and what they change
+/// of the app's case or status line they return, for [`LinesailApp::apply`].
+#[derive(Debug, Clone)]
+pub enum Action {
+    /// Run this case: an edit of the case shown (the case as loaded, and its source, stay).
+    SetCase(Box<Case>),
+    /// Show this on the status line.
+    Status(Status),
+}
+
 /// The app.
 pub struct LinesailApp {
     settings: Settings,
@@ -67,17 +79,12 @@ pub struct LinesailApp {
     time: TimeControl,
     view: ViewControl,
     status: Option<Status>,
-    /// The file dialogs (native; the web uses the browser's picker and downloads).
-    #[cfg(not(target_arch = "wasm32"))]
-    picker: picker::Picker,
-    /// Measured data drawn over the model.
-    data: Option<crate::measured::Measured>,
-    /// The comparison of the data with the run of this generation.
-    comparison: Option<(u64, crate::measured::Comparison)>,
-    /// An animation export under way (native).
-    #[cfg(not(target_arch = "wasm32"))]
-    export: Option<dialogs::Export>,
-    editor: editor::EditorState,
+    /// What the desktop and the web hold apart: the file dialogs, an export under way.
+    platform: platform::Platform,
+    /// Measured data drawn over the model, and its comparison with the run.
+    data: data_panel::DataPanel,
+    /// The left panel.
+    controls: controls::ControlsPanel,
     /// The line-sail map of the current case, filled in the background.
     map: map_panel::MapPanel,
     last_frame: Option<Instant>,
@@ -91,9 +98,6 @@ pub struct LinesailApp {
     view_rect: Option<egui::Rect>,
     /// The graphics backend and adapter, for the toolbar.
     adapter: String,
-    /// A screenshot asked for, to export the view as PNG (web): it lands here.
-    #[cfg(target_arch = "wasm32")]
-    screenshot: Option<std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>>,
 }
 
 impl LinesailApp {
@@ -135,24 +139,12 @@ impl LinesailApp {
         };
         // A link's case wins over the saved one; a bad link opens the default case and
         // says why.
-        #[cfg(target_arch = "wasm32")]
-        let (case, source, link_error) = match web::linked_case() {
-            Some(Ok(c)) => (c, "link".to_string(), None),
-            Some(Err(e)) => (
-                case::builtin("f111").expect("built-in case"),
-                "f111".to_string(),
-                Some(e),
-            ),
-            None => (case, source, None),
-        };
+        let (case, source, link_error) = platform::linked(case, source);
         let from_command_line = startup.case.is_some();
         let (case, source) = startup.case.unwrap_or((case, source));
         let mut app = Self::with_case(cc.egui_ctx.clone(), settings, case, source);
         app.adapter = adapter;
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            app.picker.backend = picker::Backend::detect();
-        }
+        app.platform.detect_dialogs();
         // Files named on the command line join the recent ones, as opened files do.
         if from_command_line && std::path::Path::new(&app.source).is_file() {
             let source = app.source.clone();
@@ -162,7 +154,6 @@ impl LinesailApp {
             app.settings.remember(&d.name);
             app.set_data(d);
         }
-        #[cfg(target_arch = "wasm32")]
         if let Some(e) = link_error {
             app.status = Some(Status {
                 text: format!("{e}; opened the default case instead"),
@@ -175,7 +166,7 @@ impl LinesailApp {
     /// The app on `case`, with `settings`.
     pub fn with_case(ctx: egui::Context, settings: Settings, case: Case, source: String) -> Self {
         crate::view::fonts::install(&ctx);
-        let stepper = make_stepper(ctx);
+        let stepper = platform::stepper(ctx);
         let time = settings.time.clone();
         let mut app = Self {
             settings,
@@ -189,13 +180,9 @@ impl LinesailApp {
             time,
             view: ViewControl::default(),
             status: None,
-            #[cfg(not(target_arch = "wasm32"))]
-            picker: picker::Picker::new(picker::Backend::InApp),
-            data: None,
-            comparison: None,
-            #[cfg(not(target_arch = "wasm32"))]
-            export: None,
-            editor: editor::EditorState::default(),
+            platform: platform::Platform::default(),
+            data: data_panel::DataPanel::default(),
+            controls: controls::ControlsPanel::default(),
             map: map_panel::MapPanel::default(),
             last_frame: None,
             run_started: Instant::now(),
@@ -205,8 +192,6 @@ impl LinesailApp {
             shown_after: None,
             view_rect: None,
             adapter: String::new(),
-            #[cfg(target_arch = "wasm32")]
-            screenshot: None,
         };
         app.time.t_s = 0.0;
         app.rerun();
@@ -236,7 +221,7 @@ impl LinesailApp {
     /// Which file dialogs the app opens (the system's, or its own browser).
     #[cfg(not(target_arch = "wasm32"))]
     pub fn set_file_dialogs(&mut self, backend: picker::Backend) {
-        self.picker.backend = backend;
+        self.platform.picker.backend = backend;
     }
 
     /// The recent files, newest first.
@@ -279,7 +264,31 @@ impl LinesailApp {
         };
         Scene::from_timeline(&self.live.case, tl, &times)
             .ok()
-            .map(|s| s.with_film(self.data.as_ref()))
+            .map(|s| s.with_film(self.data.data()))
+    }
+
+    /// The measured data shown over the model, if any.
+    pub fn data(&self) -> Option<&crate::measured::Measured> {
+        self.data.data()
+    }
+
+    /// Shows `data` over the model from now on (it replaces any shown before).
+    pub fn set_data(&mut self, data: crate::measured::Measured) {
+        self.status = Some(self.data.set(data));
+    }
+
+    /// The comparison of the finished run with the data (computed once per run).
+    pub fn comparison(&mut self) -> Option<&crate::measured::Comparison> {
+        self.data
+            .comparison(self.live.generation, self.live.outcome.as_ref())
+    }
+
+    /// Applies what a panel asked for.
+    pub fn apply(&mut self, action: Action) {
+        match action {
+            Action::SetCase(c) => self.set_case(*c),
+            Action::Status(s) => self.status = Some(s),
+        }
     }
 
     /// Applies a timeline command.
@@ -393,23 +402,10 @@ impl LinesailApp {
     }
 }
 
-#[cfg(not(target_arch = "wasm32"))]
-fn make_stepper(ctx: egui::Context) -> Box<dyn Stepper> {
-    Box::new(runner::ThreadStepper::new(move || ctx.request_repaint()))
-}
-
-#[cfg(target_arch = "wasm32")]
-fn make_stepper(_ctx: egui::Context) -> Box<dyn Stepper> {
-    Box::new(runner::FrameStepper::new(web_time::Duration::from_millis(
-        8,
-    )))
-}
-
 impl eframe::App for LinesailApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         self.poll();
-        #[cfg(target_arch = "wasm32")]
-        self.web_files(ui);
+        self.files_arrived(ui);
         self.take_dropped(ui);
         self.keys(ui);
         let now = Instant::now();
@@ -424,7 +420,23 @@ impl eframe::App for LinesailApp {
             .resizable(true)
             .default_size(330.0)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    let run = controls::RunShown {
+                        live: &self.live,
+                        shown_after: self.shown_after,
+                        baseline: self.baseline.as_ref().map(|o| &o.summary),
+                    };
+                    let (data, t_s) = (&mut self.data, self.time.t_s);
+                    let (generation, outcome) = (self.live.generation, self.live.outcome.as_ref());
+                    let action =
+                        self.controls
+                            .show(ui, &self.case, run, self.settings.show_editor, |ui| {
+                                data.show(ui, t_s, generation, outcome)
+                            });
+                    if let Some(a) = action {
+                        self.apply(a);
+                    }
+                });
             });
         egui::Panel::bottom("timeline").show(ui, |ui| {
             let end = self.live.times.last().copied().unwrap_or(0.0);
@@ -445,7 +457,7 @@ impl eframe::App for LinesailApp {
                         base,
                         self.time.t_s,
                         case,
-                        self.data.as_ref(),
+                        self.data.data(),
                         &mut self.settings.riser_filtered,
                     ) {
                         self.command(TimeCommand::SetTime(t));
@@ -457,7 +469,11 @@ impl eframe::App for LinesailApp {
                 .resizable(true)
                 .min_size(340.0)
                 .default_size(400.0)
-                .show(ui, |ui| self.map_ui(ui));
+                .show(ui, |ui| {
+                    if let Some(c) = self.map.show(ui, &self.case) {
+                        self.set_case(c);
+                    }
+                });
         }
         self.view.fit = self.fit_box();
         egui::CentralPanel::default().show(ui, |ui| {
@@ -471,25 +487,13 @@ impl eframe::App for LinesailApp {
                 if !self.first_drawn && self.live.outcome.is_some() {
                     self.first_drawn = true;
                     self.shown_after = Some(self.run_started.elapsed());
-                    #[cfg(target_arch = "wasm32")]
-                    if self.generation == 1 {
-                        let map = view::paint::mapping(r.rect, &scene, &self.view);
-                        let nodes: Vec<egui::Pos2> = scene.instants[0]
-                            .line_nodes
-                            .iter()
-                            .chain(&scene.instants[0].canopy_nodes)
-                            .map(|&p| map.to_screen(p))
-                            .collect();
-                        web::report_first_draw(web::since_page_load_ms(), r.rect, &nodes);
-                    }
+                    platform::first_drawn(self.generation, r.rect, &scene, &self.view);
                 }
             } else {
                 ui.centered_and_justified(|ui| ui.label("running..."));
             }
         });
-        self.dialog(&ctx);
-        #[cfg(not(target_arch = "wasm32"))]
-        self.follow_export(&ctx);
+        self.file_dialogs(&ctx);
         self.settings.time = self.time.clone();
         if self.time.playing || self.live.busy() || (self.settings.show_map && self.map.pending()) {
             ctx.request_repaint();

@@ -1232,3 +1232,62 @@ fn case_and_data_files_dropped_on_the_window_open_and_join_the_recent_menu() {
     settle(&mut h);
     assert_eq!(h.state().case().name, "Ground ejection test");
 }
+
+/// The left panel on its own, outside the app: it owns its state, and each slider of the
+/// case's slider table, moved, comes back as the case with that field changed.
+#[test]
+fn the_left_panel_alone_returns_each_slider_s_edit() {
+    use linesail::app::controls::{ControlsPanel, RunShown};
+    use linesail::app::live::LiveRun;
+    use linesail::app::Action;
+    use linesail::case::SLIDERS;
+    let case = linesail::case::builtin("f111").unwrap();
+    let live = LiveRun::new(0, case.clone());
+    struct State {
+        panel: ControlsPanel,
+        case: linesail::Case,
+        live: LiveRun,
+        got: Option<Action>,
+    }
+    let mut h = Harness::builder()
+        .with_context_setup(linesail::view::fonts::install)
+        .build_ui_state(
+            |ui, s: &mut State| {
+                let run = RunShown {
+                    live: &s.live,
+                    shown_after: None,
+                    baseline: None,
+                };
+                if let Some(a) = s.panel.show(ui, &s.case, run, false, |_| {}) {
+                    s.got = Some(a);
+                }
+            },
+            State {
+                panel: ControlsPanel::default(),
+                case: case.clone(),
+                live,
+                got: None,
+            },
+        );
+    h.run();
+    for sl in SLIDERS {
+        let v = sl.range.0 + 0.25 * (sl.range.1 - sl.range.0);
+        h.get_by_role_and_label(egui::accesskit::Role::Slider, sl.label)
+            .set_value_accesskit(v);
+        h.run();
+        match h.state_mut().got.take() {
+            Some(Action::SetCase(c)) => {
+                let c = *c;
+                assert!(
+                    ((sl.get)(&c) - v).abs() <= 1e-9 * v.abs().max(1.0),
+                    "{}",
+                    sl.path
+                );
+                let mut back = c.clone();
+                (sl.set)(&mut back, (sl.get)(&case));
+                assert_eq!(back, case, "{} changed another field", sl.path);
+            }
+            other => panic!("{}: {other:?}", sl.path),
+        }
+    }
+}

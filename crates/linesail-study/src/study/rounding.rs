@@ -134,4 +134,30 @@ mod tests {
         assert_eq!(spread_of(&[Some(1.0), None]), Spread::NotAlways);
         assert_eq!(spread_of(&[None, None]), Spread::Absent);
     }
+
+    #[test]
+    fn the_probe_text_gives_the_range_over_the_median_and_flags_past_five_percent() {
+        // 60 200 to 76 746 lb about a median of 66 000: 25.1 %.
+        assert_eq!(
+            probe_text(&[Some(66_000.0), Some(60_200.0), Some(76_746.0)]),
+            ("25.1 %".into(), true)
+        );
+        // 0.1804 to 0.1814 s about 0.1810: 0.55 %.
+        assert_eq!(
+            probe_text(&[Some(0.1804), Some(0.1810), Some(0.1814)]),
+            ("0.6 %".into(), false)
+        );
+        assert_eq!(
+            probe_text(&[Some(2.0), Some(2.0 + 1e-6), Some(2.0)]),
+            ("5e-5 %".into(), false)
+        );
+        assert_eq!(probe_text(&[Some(2.0), Some(2.0)]), ("0".into(), false));
+        assert_eq!(probe_text(&[Some(0.0), Some(0.0)]), ("0".into(), false));
+        assert_eq!(
+            probe_text(&[Some(0.0), Some(0.2), Some(0.0)]),
+            ("0.200".into(), true)
+        );
+        assert_eq!(probe_text(&[Some(1.0), None]), ("not always".into(), true));
+        assert_eq!(probe_text(&[None, None]), ("-".into(), false));
+    }
 }
