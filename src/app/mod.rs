@@ -62,6 +62,18 @@ pub struct Status {
 pub enum Action {
     /// Run this case: an edit of the case shown (the case as loaded, and its source, stay).
     SetCase(Box<Case>),
+    /// Load this built-in case (it becomes the case as loaded).
+    LoadBuiltin(&'static str),
+    /// Back to the case as loaded.
+    Reset,
+    /// Start a file action: a dialog, the browser's picker or a download.
+    Begin(dialogs::FileAction),
+    /// Carry out a file action on this path (a recent file; native).
+    Perform(dialogs::FileAction, String),
+    /// Keep the run shown, faded, under the next ones.
+    PinBaseline,
+    /// Drop the pinned run.
+    ClearBaseline,
     /// Show this on the status line.
     Status(Status),
 }
@@ -283,10 +295,31 @@ impl LinesailApp {
             .comparison(self.live.generation, self.live.outcome.as_ref())
     }
 
-    /// Applies what a panel asked for.
-    pub fn apply(&mut self, action: Action) {
+    /// Applies what a panel asked for; `ctx` is the window's (a file action may open a
+    /// dialog or ask for a screenshot).
+    pub fn apply(&mut self, action: Action, ctx: &egui::Context) {
         match action {
             Action::SetCase(c) => self.set_case(*c),
+            Action::LoadBuiltin(name) => match case::builtin(name) {
+                Ok(c) => self.load(c, name.to_string()),
+                Err(e) => {
+                    self.status = Some(Status {
+                        text: e.to_string(),
+                        error: true,
+                    })
+                }
+            },
+            Action::Reset => {
+                let c = self.original.clone();
+                self.set_case(c);
+            }
+            Action::Begin(a) => self.begin(a, ctx),
+            #[cfg(not(target_arch = "wasm32"))]
+            Action::Perform(a, path) => self.perform(a, &path),
+            #[cfg(target_arch = "wasm32")]
+            Action::Perform(..) => {}
+            Action::PinBaseline => self.baseline = self.live.outcome.clone(),
+            Action::ClearBaseline => self.baseline = None,
             Action::Status(s) => self.status = Some(s),
         }
     }
@@ -415,7 +448,18 @@ impl eframe::App for LinesailApp {
         self.last_frame = Some(now);
         let ctx = ui.ctx().clone();
 
-        egui::Panel::top("toolbar").show(ui, |ui| self.toolbar(ui));
+        egui::Panel::top("toolbar").show(ui, |ui| {
+            let view = toolbar::ToolbarView {
+                source: &self.source,
+                case: &self.case,
+                has_baseline: self.baseline.is_some(),
+                adapter: &self.adapter,
+                status: self.status.as_ref(),
+            };
+            for a in toolbar::show(ui, view, &mut self.settings) {
+                self.apply(a, &ctx);
+            }
+        });
         egui::Panel::left("controls")
             .resizable(true)
             .default_size(330.0)
@@ -434,7 +478,7 @@ impl eframe::App for LinesailApp {
                                 data.show(ui, t_s, generation, outcome)
                             });
                     if let Some(a) = action {
-                        self.apply(a);
+                        self.apply(a, ui.ctx());
                     }
                 });
             });

@@ -1,142 +1,147 @@
-//! The toolbar: the case picker, the file buttons, the recent files, reset, overlay, baseline,
-//! plots and map switches, and the status line under it. It is the app's own chrome: what
-//! it changes is the app's (the case loaded, the settings, the baseline).
+//! The toolbar: the case picker, the file buttons, the recent files, reset, overlay,
+//! baseline, plots and map switches, and the status line under it. It holds no state of its
+//! own: it draws what [`ToolbarView`] shows, flips the view switches it is lent, and returns
+//! what it asks of the app as [`Action`]s.
 
 use super::dialogs::FileAction;
-use super::{LinesailApp, Status};
-use crate::case;
+use super::settings::Settings;
+use super::{Action, Status};
+use crate::case::{self, Case};
 use eframe::egui::{self, Ui};
 
-impl LinesailApp {
-    pub(super) fn toolbar(&mut self, ui: &mut Ui) {
-        ui.horizontal_wrapped(|ui| {
-            let mut pick = None;
-            egui::ComboBox::from_label("built-in cases")
-                .selected_text(format!("case: {}", self.source))
-                .show_ui(ui, |ui| {
-                    for b in case::BUILTIN {
-                        if ui
-                            .selectable_label(self.source == b.name, b.name)
-                            .on_hover_text(b.title)
-                            .clicked()
-                        {
-                            pick = Some(b.name);
-                        }
-                    }
-                });
-            if let Some(name) = pick {
-                match case::builtin(name) {
-                    Ok(c) => self.load(c, name.to_string()),
-                    Err(e) => {
-                        self.status = Some(Status {
-                            text: e.to_string(),
-                            error: true,
-                        })
-                    }
-                }
-            }
-            let actions: &[FileAction] = &[
-                FileAction::OpenCase,
-                FileAction::OpenData,
-                FileAction::SaveCase,
-                FileAction::ExportPng,
-                FileAction::ExportCsv,
-                // The animation needs the off-screen renderer: native only.
-                #[cfg(not(target_arch = "wasm32"))]
-                FileAction::ExportAnimation,
-            ];
-            for &action in actions {
-                if ui.button(format!("{}...", action.title())).clicked() {
-                    self.begin(action, ui.ctx());
-                }
-            }
-            #[cfg(not(target_arch = "wasm32"))]
-            self.recent_menu(ui);
-            #[cfg(target_arch = "wasm32")]
-            if ui
-                .button("Copy link")
-                .on_hover_text("A link that opens this case: the case is in the address")
-                .clicked()
-            {
-                self.status = Some(match super::web::link_to(&self.case) {
-                    Ok(url) => {
-                        ui.ctx().copy_text(url.clone());
-                        Status {
-                            text: format!("link copied ({} characters); the address bar has it too", url.len()),
-                            error: false,
-                        }
-                    }
-                    Err(e) => Status {
-                        text: format!("no link: {e}"),
-                        error: true,
-                    },
-                });
-            }
-            if ui
-                .button("Reset")
-                .on_hover_text("Back to the case as loaded")
-                .clicked()
-            {
-                let c = self.original.clone();
-                self.set_case(c);
-            }
-            ui.separator();
-            ui.checkbox(&mut self.settings.overlay, "Overlay")
-                .on_hover_text("Instants every 0.05 s up to now (Fig. 11)");
-            if ui
-                .button("Pin baseline")
-                .on_hover_text("Keep this run, faded, under the next ones")
-                .clicked()
-            {
-                self.baseline = self.live.outcome.clone();
-            }
-            if self.baseline.is_some() && ui.button("Clear baseline").clicked() {
-                self.baseline = None;
-            }
-            ui.checkbox(&mut self.settings.show_plots, "Plots");
-            ui.checkbox(&mut self.settings.show_map, "Map")
-                .on_hover_text("A coarse line-sail map of this case over angle of attack and pilot factor, computed after each run; click a cell to load it");
-            ui.separator();
-            ui.weak(&self.adapter)
-                .on_hover_text("The graphics backend drawing this window");
-        });
-        if let Some(s) = &self.status {
-            let color = if s.error {
-                ui.visuals().error_fg_color
-            } else {
-                ui.visuals().text_color()
-            };
-            ui.colored_label(color, &s.text);
-        }
-    }
+/// What the toolbar shows.
+pub struct ToolbarView<'a> {
+    /// Where the case came from: a built-in name, a file, "link".
+    pub source: &'a str,
+    /// The case shown (the web's link carries it).
+    pub case: &'a Case,
+    /// Whether a run is pinned as the baseline.
+    pub has_baseline: bool,
+    /// The graphics backend and adapter.
+    pub adapter: &'a str,
+    /// The status line.
+    pub status: Option<&'a Status>,
 }
 
-impl LinesailApp {
-    /// The Recent menu: case and data files opened before, newest first.
-    #[cfg(not(target_arch = "wasm32"))]
-    fn recent_menu(&mut self, ui: &mut Ui) {
-        let mut open = None;
-        ui.menu_button("Recent", |ui| {
-            if self.settings.recent_files.is_empty() {
-                ui.weak("no files opened yet");
-            }
-            for p in &self.settings.recent_files {
-                if ui.button(p).clicked() {
-                    open = Some(p.clone());
-                    ui.close();
+/// Draws the toolbar; `settings` holds the switches it flips (overlay, plots, map) and the
+/// recent files it lists. What else it asks for comes back, in order.
+pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<Action> {
+    let mut asked = Vec::new();
+    ui.horizontal_wrapped(|ui| {
+        egui::ComboBox::from_label("built-in cases")
+            .selected_text(format!("case: {}", view.source))
+            .show_ui(ui, |ui| {
+                for b in case::BUILTIN {
+                    if ui
+                        .selectable_label(view.source == b.name, b.name)
+                        .on_hover_text(b.title)
+                        .clicked()
+                    {
+                        asked.push(Action::LoadBuiltin(b.name));
+                    }
                 }
-            }
-        });
-        if let Some(p) = open {
-            match FileAction::for_file(&p) {
-                Some(action) => self.perform(action, &p),
-                None => {
-                    self.status = Some(Status {
-                        text: format!("{p}: not a .ron case or .csv data file"),
-                        error: true,
-                    })
-                }
+            });
+        let actions: &[FileAction] = &[
+            FileAction::OpenCase,
+            FileAction::OpenData,
+            FileAction::SaveCase,
+            FileAction::ExportPng,
+            FileAction::ExportCsv,
+            // The animation needs the off-screen renderer: native only.
+            #[cfg(not(target_arch = "wasm32"))]
+            FileAction::ExportAnimation,
+        ];
+        for &action in actions {
+            if ui.button(format!("{}...", action.title())).clicked() {
+                asked.push(Action::Begin(action));
             }
         }
+        #[cfg(not(target_arch = "wasm32"))]
+        recent_menu(ui, &settings.recent_files, &mut asked);
+        #[cfg(target_arch = "wasm32")]
+        if ui
+            .button("Copy link")
+            .on_hover_text("A link that opens this case: the case is in the address")
+            .clicked()
+        {
+            asked.push(Action::Status(match super::web::link_to(view.case) {
+                Ok(url) => {
+                    ui.ctx().copy_text(url.clone());
+                    Status {
+                        text: format!(
+                            "link copied ({} characters); the address bar has it too",
+                            url.len()
+                        ),
+                        error: false,
+                    }
+                }
+                Err(e) => Status {
+                    text: format!("no link: {e}"),
+                    error: true,
+                },
+            }));
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        let _ = view.case;
+        if ui
+            .button("Reset")
+            .on_hover_text("Back to the case as loaded")
+            .clicked()
+        {
+            asked.push(Action::Reset);
+        }
+        ui.separator();
+        ui.checkbox(&mut settings.overlay, "Overlay")
+            .on_hover_text("Instants every 0.05 s up to now (Fig. 11)");
+        let mut has_baseline = view.has_baseline;
+        if ui
+            .button("Pin baseline")
+            .on_hover_text("Keep this run, faded, under the next ones")
+            .clicked()
+        {
+            asked.push(Action::PinBaseline);
+            // Pinned from this frame on: its Clear button is drawn at once.
+            has_baseline = true;
+        }
+        if has_baseline && ui.button("Clear baseline").clicked() {
+            asked.push(Action::ClearBaseline);
+        }
+        ui.checkbox(&mut settings.show_plots, "Plots");
+        ui.checkbox(&mut settings.show_map, "Map")
+            .on_hover_text("A coarse line-sail map of this case over angle of attack and pilot factor, computed after each run; click a cell to load it");
+        ui.separator();
+        ui.weak(view.adapter)
+            .on_hover_text("The graphics backend drawing this window");
+    });
+    if let Some(s) = view.status {
+        let color = if s.error {
+            ui.visuals().error_fg_color
+        } else {
+            ui.visuals().text_color()
+        };
+        ui.colored_label(color, &s.text);
     }
+    asked
+}
+
+/// The Recent menu: case and data files opened before, newest first.
+#[cfg(not(target_arch = "wasm32"))]
+fn recent_menu(ui: &mut Ui, recent: &[String], asked: &mut Vec<Action>) {
+    ui.menu_button("Recent", |ui| {
+        if recent.is_empty() {
+            ui.weak("no files opened yet");
+        }
+        for p in recent {
+            if ui.button(p).clicked() {
+                asked.push(match FileAction::for_file(p) {
+                    Some(action) => Action::Perform(action, p.clone()),
+                    None => Action::Status(Status {
+                        text: format!("{p}: not a .ron case or .csv data file"),
+                        error: true,
+                    }),
+                });
+                ui.close();
+            }
+        }
+    });
 }

@@ -20,8 +20,7 @@ fn renders_one_instant_and_an_overlay() {
         "640x360",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let img = image::open(&one).unwrap();
-    assert_eq!((img.width(), img.height()), (640, 360));
+    common::png_of_size(&one, (640, 360));
 
     let many = dir.path().join("many.png");
     let o = linesail(&[
@@ -68,8 +67,7 @@ fn writes_a_numbered_frame_sequence() {
     assert_eq!(names.len(), 19, "{names:?}");
     assert_eq!(names[0], "frame_00000.png");
     assert_eq!(names[18], "frame_00018.png");
-    let first = image::open(frames.join(&names[0])).unwrap();
-    assert_eq!((first.width(), first.height()), (320, 180));
+    common::png_of_size(&frames.join(&names[0]), (320, 180));
     assert_ne!(
         std::fs::read(frames.join(&names[0])).unwrap(),
         std::fs::read(frames.join(&names[18])).unwrap()
@@ -185,8 +183,7 @@ fn converge_plot_draws_each_variant_against_node_spacing() {
         "1200x800",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let img = image::open(&path).unwrap().to_rgba8();
-    assert_eq!(img.dimensions(), (1200, 800));
+    let img = common::png_of_size(&path, (1200, 800));
     // A light page with both variants' colours on it (blue: the case as given, orange: the
     // compared variant), and nothing else left in the folder.
     let near = |c: [u8; 3]| {

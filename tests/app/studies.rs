@@ -153,8 +153,7 @@ fn the_map_picture_has_its_scale_boundary_and_point() {
         "20,3.5,pilot x4",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let img = image::open(&png).unwrap().to_rgba8();
-    assert_eq!(img.dimensions(), (800, 500));
+    let img = common::png_of_size(&png, (800, 500));
     let count = |f: &dyn Fn(&image::Rgba<u8>) -> bool| img.pixels().filter(|p| f(p)).count();
     // The colour bar's ends (viridis' first and last stops), the case's red diamond, the
     // orange mark and the white boundary all appear.
@@ -522,8 +521,7 @@ fn the_histograms_draw() {
         "900x600",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let img = image::open(&png).unwrap().to_rgba8();
-    assert_eq!(img.dimensions(), (900, 600));
+    let img = common::png_of_size(&png, (900, 600));
     // Bars in the histogram blue.
     let bars = img
         .pixels()

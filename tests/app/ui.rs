@@ -324,8 +324,7 @@ fn exports_write_png_and_csv() {
     );
     // The file is the view as shown (its scene and pan/zoom) drawn off-screen by the same
     // renderer the headless `render` uses, pixel for pixel.
-    let img = image::open(&png).unwrap().to_rgba8();
-    assert_eq!((img.width(), img.height()), (1600, 900));
+    let img = crate::common::png_of_size(&png, (1600, 900));
     let scene = h.state().scene().unwrap();
     let t = h.state().time().t_s;
     assert!(

@@ -1,4 +1,5 @@
-//! Helpers shared by the command-line tests.
+//! Helpers shared by the tests of both binaries: running the built `linesail`, reading its
+//! pictures, and the F-111 test's line-stretch fit.
 #![allow(dead_code)]
 
 use std::process::{Command, Output};
@@ -33,4 +34,32 @@ pub fn json(args: &[&str]) -> serde_json::Value {
     let o = linesail(args);
     assert!(o.status.success(), "{args:?}: {}", stderr(&o));
     serde_json::from_slice(&o.stdout).expect("JSON on standard output")
+}
+
+/// The PNG file at `path`, decoded, after asserting that it is `size` (width, height) px.
+pub fn png_of_size(path: &std::path::Path, size: (u32, u32)) -> image::RgbaImage {
+    let img = image::open(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgba8();
+    assert_eq!(img.dimensions(), size, "{}: size", path.display());
+    img
+}
+
+/// The pilot drag-area table the paper's fit starts from, CDS ft^2 against Mach (before its
+/// factor), as `--set pilot.cds_ft2_vs_mach=` takes it.
+pub const PAPER_PILOT_START: &str = "[[0,9],[0.8,8.5],[1,7],[1.2,5],[1.4,4.5],[2,4]]";
+
+/// A `fit` of the F-111 drop test's line stretch, 0.33 +- 0.02 s, over `lo..hi` with a
+/// first grid of `grid` points and `rounds` bisection rounds.
+pub fn line_stretch_fit(lo: f64, hi: f64, grid: usize, rounds: usize) -> linesail::study::FitSpec {
+    linesail::study::FitSpec {
+        lo,
+        hi,
+        target: linesail::study::Target {
+            value: 0.33,
+            band: 0.02,
+        },
+        grid,
+        rounds,
+    }
 }

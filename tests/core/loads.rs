@@ -52,15 +52,10 @@ fn record(c: &Case) -> Record {
     r
 }
 
+/// The largest of `x[from..to]` as the loads stamp a peak: the library's own `peak_in`
+/// (held to hand values by its unit tests), over the record kept here by hand.
 fn peak(x: &[f64], from: usize, to: usize, dt: f64) -> Peak {
-    let (i, lb) = x[from..to]
-        .iter()
-        .enumerate()
-        .fold((0, f64::MIN), |a, (i, &v)| if v > a.1 { (i, v) } else { a });
-    Peak {
-        lb,
-        t_s: (from + i + 1) as f64 * dt,
-    }
+    linesail::sim::loads::peak_in(x, from, to, dt).expect("a non-empty window")
 }
 
 #[test]

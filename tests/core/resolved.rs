@@ -3,11 +3,12 @@
 //! a runaway and on nothing else, the line-sail flag is in feet, and `fit` finds the paper's
 //! own fit again.
 
+use crate::common::{line_stretch_fit, PAPER_PILOT_START};
 use glam::DVec2;
 use linesail::case::{self, with_overrides, Case, NodeLoad};
 use linesail::model::bending::joint_forces;
 use linesail::sim::Summary;
-use linesail::study::{self, FitSpec, Target};
+use linesail::study;
 use linesail::{run, Error, SimError};
 use rayon::prelude::*;
 
@@ -280,22 +281,10 @@ fn fit_finds_the_paper_s_pilot_factor_again() {
     // (cases/f111_paper.ron, fitted on a 0.0025 grid: 0.50 to 0.5525).
     let base = with_overrides(
         &builtin("f111_paper"),
-        [(
-            "pilot.cds_ft2_vs_mach",
-            "[[0,9],[0.8,8.5],[1,7],[1.2,5],[1.4,4.5],[2,4]]",
-        )],
+        [("pilot.cds_ft2_vs_mach", PAPER_PILOT_START)],
     )
     .unwrap();
-    let spec = FitSpec {
-        lo: 0.4,
-        hi: 0.7,
-        target: Target {
-            value: 0.33,
-            band: 0.02,
-        },
-        grid: 31,
-        rounds: 4,
-    };
+    let spec = line_stretch_fit(0.4, 0.7, 31, 4);
     let r = study::fit(&spec, |xs| {
         xs.par_iter()
             .map(|x| {

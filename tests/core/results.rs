@@ -15,9 +15,10 @@
 //! The refined runs (16x and 32x the paper's nodes) make this the slowest module (about a
 //! minute on two cores).
 
+use crate::common::{line_stretch_fit, PAPER_PILOT_START};
 use linesail::case::{self, with_overrides};
+use linesail::study::fit;
 use linesail::study::refined;
-use linesail::study::{fit, FitSpec, Target};
 use linesail::{run, Summary};
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -529,16 +530,7 @@ fn the_resolved_model_against_the_test() {
     // What each input alone would need: the pilot factor never lifts line stretch past the
     // unfitted run's, the crossflow off and the ejection speed at zero fall short, and 3000 lb
     // of line friction is not yet enough.
-    let spec = FitSpec {
-        lo: 0.25,
-        hi: 4.0,
-        target: Target {
-            value: 0.33,
-            band: 0.02,
-        },
-        grid: 21,
-        rounds: 8,
-    };
+    let spec = line_stretch_fit(0.25, 4.0, 21, 8);
     let f111 = case::builtin("f111").unwrap();
     let pilot = fit(&spec, |xs| line_stretch_with_pilot(&f111, xs));
     let highest = pilot.points.iter().filter_map(|p| p.1).fold(0.0, f64::max);
@@ -755,17 +747,8 @@ fn the_summary_pictures_fit_and_guard_figures() {
         ls(&x4)
     ));
     // The paper's fit reproduced: its windows and its run count.
-    let start = "[[0,9],[0.8,8.5],[1,7],[1.2,5],[1.4,4.5],[2,4]]";
-    let spec = FitSpec {
-        lo: 0.4,
-        hi: 0.7,
-        target: Target {
-            value: 0.33,
-            band: 0.02,
-        },
-        grid: 61,
-        rounds: 6,
-    };
+    let start = PAPER_PILOT_START;
+    let spec = line_stretch_fit(0.4, 0.7, 61, 6);
     let base = with_overrides(
         &case::builtin("f111_paper").unwrap(),
         [("pilot.cds_ft2_vs_mach", start)],
@@ -1649,6 +1632,12 @@ fn figures_stated(page: &str) -> Vec<String> {
     .unwrap();
     number
         .captures_iter(&prose)
+        .filter(|c| {
+            // A version or an address (0.21.14, 127.0.0.1) is not a figure.
+            let rest = &prose[c.get(1).unwrap().end()..];
+            let mut r = rest.chars();
+            !(r.next() == Some('.') && r.next().is_some_and(|d| d.is_ascii_digit()))
+        })
         .map(|c| c[1].to_string())
         .collect()
 }
@@ -1677,8 +1666,11 @@ fn appears(text: &str, figure: &str) -> bool {
     })
 }
 
-/// Every figure the README and the model pages state is in results.md (or in a benchmark
-/// table): a stale number fails here, while the sentences are free to change.
+/// Every figure the README, the guide, the model pages and the rounding floor's page state
+/// is in results.md (or in a benchmark block): a stale number fails here, while the
+/// sentences are free to change. The refinement and loads studies' pages quote the tables
+/// their own scripts write (docs/validation/convergence/, docs/model/loads/), and the
+/// performance pages are benchmarks: those are not held here.
 #[test]
 fn readme_figures_are_in_results() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -1686,12 +1678,25 @@ fn readme_figures_are_in_results() {
     // The measured figures the file quotes beside the model's are in it too.
     let results = collapse(&results);
     let mut missing = Vec::new();
-    for page in [
+    let mut pages: Vec<String> = [
         "README.md",
+        "docs/model/options.md",
         "docs/model/paper.md",
         "docs/model/test.md",
         "docs/model/runaway.md",
-    ] {
+        "docs/validation/rounding.md",
+    ]
+    .map(String::from)
+    .to_vec();
+    let mut guide: Vec<String> = std::fs::read_dir(root.join("docs/guide"))
+        .unwrap()
+        .map(|e| format!("docs/guide/{}", e.unwrap().file_name().to_string_lossy()))
+        .filter(|p| p.ends_with(".md"))
+        .collect();
+    guide.sort();
+    assert!(guide.len() >= 6, "{guide:?}");
+    pages.extend(guide);
+    for page in &pages {
         let text = std::fs::read_to_string(root.join(page)).unwrap();
         for f in figures_stated(&text) {
             if !appears(&results, &f) {
@@ -1720,6 +1725,7 @@ fn results_file_has_the_sections_in_order() {
 #[test]
 fn the_figure_reader_finds_what_a_page_states() {
     let page = "Line stretch 0.181 s (+7.6 %), 40 208 lb and 25 % of it; `linesail run --set x=0.5`;\n\
+                trunk 0.21.14 on 127.0.0.1;\n\
                 see [the file](docs/a_1.5.md).\n```sh\nlinesail map 0.25:4:16\n```\n\
                 <!-- benchmarks -->\n| run | 5.02 ms |\n<!-- /benchmarks -->\n1.2e-6 relative, 30 + 20 nodes.";
     assert_eq!(
