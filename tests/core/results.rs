@@ -594,30 +594,31 @@ fn the_refinement_table_and_its_reading() {
         ],
     );
     c.table(&["level", "1x", "2x", "4x", "8x", "16x", "32x"]);
-    c.says(format!(
-        "| dt, s | {} |",
-        row("f111", NONE, |s| format!("{:.2e}", s.dt_s))
-    ));
-    c.says(format!(
-        "| `f111` (centred) line stretch, s | {} |",
-        row("f111", NONE, |s| format!("{:.4}", ls(s)))
-    ));
-    c.says(format!(
-        "| `f111` canopy stretch, s | {} |",
-        row("f111", NONE, |s| format!("{:.4}", cs(s)))
-    ));
-    c.says(format!(
-        "| `f111` max overshoot, ft | {} |",
-        row("f111", NONE, |s| format!("{:.2}", os(s)))
-    ));
-    c.says(format!(
-        "| `f111` with the paper's scheme, line stretch, s | {} |",
-        row("f111", paper_scheme, |s| format!("{:.4}", ls(s)))
-    ));
-    c.says(format!(
-        "| `f111_paper`, line stretch, s | {} |",
-        row("f111_paper", NONE, |s| format!("{:.4}", ls(s)))
-    ));
+    type Cell = fn(&Summary) -> String;
+    let rows: [(&str, &'static str, Sets, Cell); 6] = [
+        ("dt, s", "f111", NONE, |s| format!("{:.2e}", s.dt_s)),
+        ("`f111` (centred) line stretch, s", "f111", NONE, |s| {
+            format!("{:.4}", ls(s))
+        }),
+        ("`f111` canopy stretch, s", "f111", NONE, |s| {
+            format!("{:.4}", cs(s))
+        }),
+        ("`f111` max overshoot, ft", "f111", NONE, |s| {
+            format!("{:.2}", os(s))
+        }),
+        (
+            "`f111` with the paper's scheme, line stretch, s",
+            "f111",
+            paper_scheme,
+            |s| format!("{:.4}", ls(s)),
+        ),
+        ("`f111_paper`, line stretch, s", "f111_paper", NONE, |s| {
+            format!("{:.4}", ls(s))
+        }),
+    ];
+    for (label, name, sets, get) in rows {
+        c.says(format!("| {label} | {} |", row(name, sets, get)));
+    }
     let f = |k: u32| summary("f111", NONE, k);
     let change = |a: f64, b: f64| pct(b, a).abs();
     c.says(format!(
