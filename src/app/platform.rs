@@ -7,7 +7,7 @@
 
 use super::runner::{self, Stepper};
 use crate::case::Case;
-use crate::view::{self, Scene, ViewControl};
+use crate::view::{Scene, ViewControl};
 use eframe::egui;
 
 /// A screenshot on its way, for the web's PNG export: the browser fills the slot.
@@ -98,7 +98,7 @@ pub fn linked(case: Case, source: String) -> (Case, String, Option<String>) {
 pub fn first_drawn(generation: u64, rect: egui::Rect, scene: &Scene, control: &ViewControl) {
     #[cfg(target_arch = "wasm32")]
     if generation == 1 {
-        let map = view::paint::mapping(rect, scene, control);
+        let map = crate::view::paint::mapping(rect, scene, control);
         let nodes: Vec<egui::Pos2> = scene.instants[0]
             .line_nodes
             .iter()
@@ -108,5 +108,5 @@ pub fn first_drawn(generation: u64, rect: egui::Rect, scene: &Scene, control: &V
         super::web::report_first_draw(super::web::since_page_load_ms(), rect, &nodes);
     }
     #[cfg(not(target_arch = "wasm32"))]
-    let _ = (generation, rect, scene, control, view::paint::mapping);
+    let _ = (generation, rect, scene, control);
 }

@@ -81,6 +81,7 @@ pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<
                 },
             }));
         }
+        // Only the web's link reads the case.
         #[cfg(not(target_arch = "wasm32"))]
         let _ = view.case;
         if ui

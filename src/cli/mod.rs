@@ -240,21 +240,24 @@ fn merge(a: &shard::MergeArgs) -> Result<(), Failure> {
 /// Opens the desktop app, on a case and data file from the command line if given (both
 /// read before the window opens, so that a bad file is an error here, not a status line).
 fn open_app(case: Option<&str>, data: Option<&std::path::Path>) -> Result<(), Failure> {
-    let case = case
-        .map(|c| load::load_case(c, &[]).map(|k| (k, c.to_string())))
-        .transpose()
-        .map_err(Failure::input)?;
-    let data = data
-        .map(load::load_data)
-        .transpose()
-        .map_err(Failure::input)?;
-    #[cfg(feature = "gui")]
-    return linesail::app::run_native(linesail::app::Startup { case, data })
-        .map_err(|e| Failure::Run(anyhow::anyhow!("the window could not open: {e}")));
+    // Without the renderer the app is refused before any file is read.
     #[cfg(not(feature = "gui"))]
     {
         let _ = (case, data);
         Err(chart::no_renderer("the desktop app"))
+    }
+    #[cfg(feature = "gui")]
+    {
+        let case = case
+            .map(|c| load::load_case(c, &[]).map(|k| (k, c.to_string())))
+            .transpose()
+            .map_err(Failure::input)?;
+        let data = data
+            .map(load::load_data)
+            .transpose()
+            .map_err(Failure::input)?;
+        linesail::app::run_native(linesail::app::Startup { case, data })
+            .map_err(|e| Failure::Run(anyhow::anyhow!("the window could not open: {e}")))
     }
 }
 

@@ -13,6 +13,7 @@ mod bits;
 mod cases;
 mod deployment;
 mod formulas;
+mod headless;
 mod invariants;
 mod loads;
 mod options;

@@ -92,6 +92,17 @@ count (30 + 20 for the F-111 cases), \"16x\" sixteen times that with the time st
 following the segment (`study::refined`).
 ";
 
+/// The columns of the paper comparison's tables.
+const PAPER_COLUMNS: [&str; 7] = [
+    "figure",
+    "measured",
+    "paper's model",
+    "linesail, resolved (`f111`)",
+    "resolution error (against 16x)",
+    "linesail, paper's model (`f111_paper`)",
+    "its resolution error (against 32x)",
+];
+
 /// One section of the results file being written.
 struct Section {
     title: &'static str,
@@ -328,15 +339,7 @@ fn linesail_beside_the_paper() {
             "linesail converge f111_paper --levels 6   # 32x: the paper's model's",
         ],
     );
-    c.table(&[
-        "figure",
-        "measured",
-        "paper's model",
-        "linesail, resolved (`f111`)",
-        "resolution error (against 16x)",
-        "linesail, paper's model (`f111_paper`)",
-        "its resolution error (against 32x)",
-    ]);
+    c.table(&PAPER_COLUMNS);
     c.says(format!(
         "| F-111 line stretch | 0.33 +- 0.02 s | 0.29 s | {:.3} s | {:+.1} % (16x: {:.3} s) | {:.3} s (fitted) | {:+.0} % (32x: {:.3} s) |",
         ls(&f), pct(ls(&f), ls(&f16)), ls(&f16), ls(&p), pct(ls(&p), ls(&p32)), ls(&p32)
@@ -406,15 +409,7 @@ fn linesail_beside_the_paper() {
         "`f111_paper` has the look of the paper's Fig. 11: the lines hook up to {:.1} ft past the bag (at {:.2} s), line stretch at {:.3} s.",
         os(&p), p.max_overshoot_t_s.unwrap(), ls(&p)
     ));
-    c.table(&[
-        "figure",
-        "measured",
-        "paper's model",
-        "linesail, resolved (`f111`)",
-        "resolution error (against 16x)",
-        "linesail, paper's model (`f111_paper`)",
-        "its resolution error (against 32x)",
-    ]);
+    c.table(&PAPER_COLUMNS);
     c.says("| practical tie strengths | cannot remove the sail | cannot | 0 to 2000 lb ties all sail, identically |");
     // The ground test.
     let (g, g16) = (summary("ground", NONE, 1), summary("ground", NONE, 16));
