@@ -1,45 +1,124 @@
-//! How the app starts a file action and takes in its result, and opens a file's text
-//! (picked, dropped or recent). Native: the file dialog of
-//! [`super::picker`] (the system's, or the window's own browser), then
-//! [`super::dialogs::perform`]. Web: the browser's file picker, downloads, and the
-//! screenshot the PNG export is cropped from.
+//! The file actions' panel: it owns their state (natively the file dialog of
+//! [`super::picker`] and an animation export under way; on the web the screenshot a PNG
+//! export is cropped from), starts an action, takes in what the platform delivered, and
+//! returns what that changes of the app as [`Action`]s, like the other panels. Natively
+//! the action itself is [`super::dialogs::perform`]; on the web the browser's picker and
+//! downloads stand in for it.
 
 use super::dialogs::FileAction;
 #[cfg(not(target_arch = "wasm32"))]
 use super::dialogs::{self, Done};
 #[cfg(target_arch = "wasm32")]
 use super::web;
-use super::{LinesailApp, Status};
+use super::{Action, Status};
+use crate::case::Case;
+use crate::measured::Measured;
+use crate::sim::Outcome;
+use crate::view::{Scene, ViewControl};
 use crate::{case, measured};
 use eframe::egui;
-use eframe::egui::Ui;
 
-impl LinesailApp {
-    /// Starts a file action: the system's file dialog, or the window's own browser.
+/// A screenshot on its way, for the web's PNG export: the browser fills the slot.
+#[cfg(target_arch = "wasm32")]
+type Screenshot = std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>;
+
+/// What a file action reads of the app: what is shown now. The web's actions (the
+/// browser's picker, downloads, a screenshot) read only the case and the run.
+#[cfg_attr(target_arch = "wasm32", allow(dead_code))]
+pub struct Shown<'a> {
+    /// The case being shown.
+    pub case: &'a Case,
+    /// The finished run, if it has finished.
+    pub outcome: Option<&'a Outcome>,
+    /// What the view draws now (the PNG and animation exports draw it).
+    pub scene: Option<&'a Scene>,
+    /// The view's pan and zoom.
+    pub view: ViewControl,
+    /// The measured data drawn over the model, if any.
+    pub data: Option<&'a Measured>,
+    /// The recent files, newest first (a dialog opens in the newest one's folder).
+    pub recent: &'a [String],
+}
+
+/// The file actions' state.
+pub struct FilesPanel {
+    /// The file dialogs: the system's, or the window's own browser.
     #[cfg(not(target_arch = "wasm32"))]
-    pub(super) fn begin(&mut self, action: FileAction, ctx: &egui::Context) {
-        let dir = self
-            .settings
-            .recent_files
+    pub picker: super::picker::Picker,
+    /// An animation export under way.
+    #[cfg(not(target_arch = "wasm32"))]
+    export: Option<dialogs::Export>,
+    /// A screenshot asked for, to export the view as PNG: it lands here.
+    #[cfg(target_arch = "wasm32")]
+    screenshot: Option<Screenshot>,
+}
+
+impl Default for FilesPanel {
+    /// Native: the window's own file browser until [`FilesPanel::detect_dialogs`] finds the
+    /// system's.
+    fn default() -> Self {
+        Self {
+            #[cfg(not(target_arch = "wasm32"))]
+            picker: super::picker::Picker::new(super::picker::Backend::InApp),
+            #[cfg(not(target_arch = "wasm32"))]
+            export: None,
+            #[cfg(target_arch = "wasm32")]
+            screenshot: None,
+        }
+    }
+}
+
+fn error(text: String) -> Action {
+    Action::Status(Status { text, error: true })
+}
+
+fn note(text: String) -> Action {
+    Action::Status(Status { text, error: false })
+}
+
+impl FilesPanel {
+    /// Takes the system's file dialogs where the desktop offers them (native; the browser
+    /// has its own picker).
+    pub fn detect_dialogs(&mut self) {
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            self.picker.backend = super::picker::Backend::detect();
+        }
+    }
+
+    /// Whether an animation export is under way (never on the web, which has none).
+    pub fn exporting(&self) -> bool {
+        #[cfg(not(target_arch = "wasm32"))]
+        return self.export.is_some();
+        #[cfg(target_arch = "wasm32")]
+        return false;
+    }
+
+    /// Starts a file action: the system's file dialog or the window's own browser, in the
+    /// newest recent file's folder.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn begin(&mut self, action: FileAction, shown: &Shown, ctx: &egui::Context) -> Vec<Action> {
+        let dir = shown
+            .recent
             .first()
             .and_then(|p| std::path::Path::new(p).parent())
-            .filter(|d| d.is_dir())
-            .map(std::path::Path::to_path_buf);
-        self.platform.picker.begin(action, dir.as_deref(), ctx);
+            .filter(|d| d.is_dir());
+        self.picker.begin(action, dir, ctx);
+        Vec::new()
     }
 
     /// Starts a file action: the browser's picker or a download.
     #[cfg(target_arch = "wasm32")]
-    pub(super) fn begin(&mut self, action: FileAction, ctx: &egui::Context) {
+    pub fn begin(&mut self, action: FileAction, shown: &Shown, ctx: &egui::Context) -> Vec<Action> {
         let result = match action {
             FileAction::OpenCase => web::pick_file(ctx.clone(), ".ron,text/plain"),
             FileAction::OpenData => web::pick_file(ctx.clone(), ".csv,text/csv,text/plain"),
             FileAction::SaveCase => web::download(
                 "linesail_case.ron",
                 "text/plain",
-                crate::case::to_ron(&self.case).as_bytes(),
+                case::to_ron(shown.case).as_bytes(),
             ),
-            FileAction::ExportCsv => match &self.live.outcome {
+            FileAction::ExportCsv => match shown.outcome {
                 Some(o) => {
                     let mut bytes = Vec::new();
                     crate::export::write_csv(&mut bytes, o)
@@ -63,252 +142,182 @@ impl LinesailApp {
                         wake.request_repaint();
                     }),
                 ));
-                self.platform.screenshot = Some(slot);
+                self.screenshot = Some(slot);
                 Ok(())
             }
         };
-        if let Err(e) = result {
-            self.status = Some(Status {
-                text: e,
-                error: true,
-            });
-        }
-    }
-
-    /// Takes in a file the browser delivered, or a screenshot to export.
-    #[cfg(target_arch = "wasm32")]
-    fn web_files(&mut self, ui: &Ui) {
-        if let Some(got) = web::take_opened() {
-            match got {
-                Ok((name, text)) => self.open_text(&name, &text),
-                Err(e) => {
-                    self.status = Some(Status {
-                        text: e,
-                        error: true,
-                    })
-                }
-            }
-        }
-        let shot = self
-            .platform
-            .screenshot
-            .as_ref()
-            .and_then(|s| s.lock().ok().and_then(|mut g| g.take()));
-        if self.platform.screenshot.is_some() && shot.is_none() {
-            // Keep frames coming until the screenshot lands.
-            ui.ctx().request_repaint();
-        }
-        {
-            if let Some(img) = shot {
-                self.platform.screenshot = None;
-                let ppp = ui.ctx().pixels_per_point();
-                let rect = self.view_rect.unwrap_or(egui::Rect::EVERYTHING);
-                let region = img.region(&rect, Some(ppp));
-                let rgba = image::RgbaImage::from_raw(
-                    region.size[0] as u32,
-                    region.size[1] as u32,
-                    region.pixels.iter().flat_map(|c| c.to_array()).collect(),
-                );
-                let result = rgba
-                    .ok_or_else(|| "bad screenshot".to_string())
-                    .and_then(|i| {
-                        web::download(
-                            "linesail_view.png",
-                            "image/png",
-                            &crate::export::encode_png(&i),
-                        )
-                    });
-                if let Err(e) = result {
-                    self.status = Some(Status {
-                        text: e,
-                        error: true,
-                    });
-                }
-            }
-        }
-    }
-
-    /// Takes in, at the start of a frame, what the platform delivered since the last one:
-    /// on the web a file the browser read or a screenshot to export; nothing natively
-    /// (a dialog's file arrives in [`LinesailApp::file_dialogs`]).
-    pub(super) fn files_arrived(&mut self, ui: &Ui) {
-        #[cfg(target_arch = "wasm32")]
-        self.web_files(ui);
-        #[cfg(not(target_arch = "wasm32"))]
-        let _ = ui;
-    }
-
-    /// Draws the file dialog open, if any, carries out what it picked, and follows an
-    /// animation export (native); nothing on the web, whose picker is the browser's.
-    pub(super) fn file_dialogs(&mut self, ctx: &egui::Context) {
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            self.dialog(ctx);
-            self.follow_export(ctx);
-        }
-        #[cfg(target_arch = "wasm32")]
-        let _ = ctx;
-    }
-
-    #[cfg(not(target_arch = "wasm32"))]
-    fn dialog(&mut self, ctx: &egui::Context) {
-        let picked = self.platform.picker.show(ctx);
-        if let Some(note) = self.platform.picker.take_note() {
-            self.status = Some(Status {
-                text: note,
-                error: false,
-            });
-        }
-        if let Some((action, path)) = picked {
-            self.perform(action, &path.to_string_lossy());
-        }
+        result.err().map(error).into_iter().collect()
     }
 
     /// Carries out a file action on a path chosen in a dialog, dropped on the window or
     /// picked from the recent files; a file opened is put first among the recent ones.
     #[cfg(not(target_arch = "wasm32"))]
-    pub fn perform(&mut self, action: FileAction, path: &str) {
-        let scene = self.scene();
+    pub fn perform(&mut self, action: FileAction, path: &str, shown: &Shown) -> Vec<Action> {
         let result = dialogs::perform(
             action,
             path,
-            &self.case,
-            self.live.outcome.as_ref(),
-            scene.as_ref(),
-            self.view,
-            self.data.data(),
+            shown.case,
+            shown.outcome,
+            shown.scene,
+            shown.view,
+            shown.data,
         );
+        let mut out = Vec::new();
         if result.is_ok() && action.opens() {
-            self.settings.remember(path);
+            out.push(Action::Remember(path.to_string()));
         }
-        match result {
+        out.extend(match result {
             Ok(Done::Opened(c, source)) => {
-                self.status = Some(Status {
-                    text: format!("opened {source}"),
-                    error: false,
-                });
-                self.load(*c, source);
+                vec![note(format!("opened {source}")), Action::Open(c, source)]
             }
-            Ok(Done::Data(m)) => self.set_data(*m),
-            Ok(Done::Wrote(msg)) => {
-                self.status = Some(Status {
-                    text: msg,
-                    error: false,
-                })
-            }
+            Ok(Done::Data(m)) => vec![Action::ShowData(m)],
+            Ok(Done::Wrote(msg)) => vec![note(msg)],
             Ok(Done::Exporting(job)) => {
-                self.status = Some(Status {
-                    text: format!("exporting {} frames to {}", job.total, job.path),
-                    error: false,
-                });
-                self.platform.export = Some(job);
+                let msg = format!("exporting {} frames to {}", job.total, job.path);
+                self.export = Some(job);
+                vec![note(msg)]
             }
-            Err(e) => {
-                self.status = Some(Status {
-                    text: e,
-                    error: true,
-                })
-            }
-        }
+            Err(e) => vec![error(e)],
+        });
+        out
     }
-}
 
-impl LinesailApp {
+    /// Takes in what the platform delivered since the last frame and draws what is open:
+    /// natively the file dialog (what it picked comes back as [`Action::Perform`]) and an
+    /// animation export's progress; on the web a file the browser read, or a screenshot
+    /// to crop and download.
+    /// `view_rect` is where the view was drawn, points (the web's PNG export crops to it).
+    pub fn show(&mut self, ctx: &egui::Context, view_rect: Option<egui::Rect>) -> Vec<Action> {
+        let mut out = Vec::new();
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let _ = view_rect;
+            let picked = self.picker.show(ctx);
+            out.extend(self.picker.take_note().map(note));
+            out.extend(picked.map(|(a, p)| Action::Perform(a, p.to_string_lossy().into_owned())));
+            out.extend(self.follow_export(ctx));
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            if let Some(got) = web::take_opened() {
+                match got {
+                    Ok((name, text)) => out.extend(open_text(&name, &text)),
+                    Err(e) => out.push(error(e)),
+                }
+            }
+            out.extend(self.screenshot_arrived(ctx, view_rect));
+        }
+        out
+    }
+
     /// Follows an animation export: its progress on the status line, then its result.
     #[cfg(not(target_arch = "wasm32"))]
-    fn follow_export(&mut self, ctx: &egui::Context) {
-        let Some(job) = &self.platform.export else {
-            return;
-        };
+    fn follow_export(&mut self, ctx: &egui::Context) -> Option<Action> {
+        let job = self.export.as_ref()?;
         match job.result.try_recv() {
             Ok(r) => {
-                self.status = Some(match r {
-                    Ok(()) => Status {
-                        text: format!("wrote {} frames to {}", job.total, job.path),
-                        error: false,
-                    },
-                    Err(e) => Status {
-                        text: format!("the animation failed: {e}"),
-                        error: true,
-                    },
-                });
-                self.platform.export = None;
+                let done = match r {
+                    Ok(()) => note(format!("wrote {} frames to {}", job.total, job.path)),
+                    Err(e) => error(format!("the animation failed: {e}")),
+                };
+                self.export = None;
+                Some(done)
             }
             Err(_) => {
                 let n = job.done.load(std::sync::atomic::Ordering::Relaxed);
-                self.status = Some(Status {
-                    text: format!(
-                        "exporting the animation: {n} of {} frames to {}",
-                        job.total, job.path
-                    ),
-                    error: false,
-                });
                 ctx.request_repaint_after(web_time::Duration::from_millis(100));
+                Some(note(format!(
+                    "exporting the animation: {n} of {} frames to {}",
+                    job.total, job.path
+                )))
             }
         }
     }
 
-    /// Whether an animation export is under way.
-    pub fn exporting(&self) -> bool {
-        self.platform.exporting()
+    /// Crops a screenshot that landed to the view and downloads it as PNG.
+    #[cfg(target_arch = "wasm32")]
+    fn screenshot_arrived(
+        &mut self,
+        ctx: &egui::Context,
+        view_rect: Option<egui::Rect>,
+    ) -> Option<Action> {
+        let slot = self.screenshot.as_ref()?;
+        let Some(img) = slot.lock().ok().and_then(|mut g| g.take()) else {
+            // Keep frames coming until the screenshot lands.
+            ctx.request_repaint();
+            return None;
+        };
+        self.screenshot = None;
+        let rect = view_rect.unwrap_or(egui::Rect::EVERYTHING);
+        let region = img.region(&rect, Some(ctx.pixels_per_point()));
+        image::RgbaImage::from_raw(
+            region.size[0] as u32,
+            region.size[1] as u32,
+            region.pixels.iter().flat_map(|c| c.to_array()).collect(),
+        )
+        .ok_or_else(|| "bad screenshot".to_string())
+        .and_then(|i| {
+            web::download(
+                "linesail_view.png",
+                "image/png",
+                &crate::export::encode_png(&i),
+            )
+        })
+        .err()
+        .map(error)
     }
 }
 
-impl LinesailApp {
-    /// Opens a file's text by its name's extension: a `.csv` is measured data, a `.ron` a
-    /// case. A bad file leaves what is loaded as it was and says why.
-    pub fn open_text(&mut self, name: &str, text: &str) {
-        let result = match FileAction::for_file(name) {
-            Some(FileAction::OpenData) => {
-                let got = measured::from_csv(text, name).map_err(|e| e.to_string());
-                #[cfg(target_arch = "wasm32")]
-                super::web::report_data(got.as_ref().map(|_| name).map_err(String::as_str));
-                got.map(|m| self.set_data(m))
-            }
-            Some(_) => case::from_ron(text, name)
-                .map(|c| {
-                    self.status = Some(Status {
-                        text: format!("opened {name}"),
-                        error: false,
-                    });
-                    #[cfg(target_arch = "wasm32")]
-                    super::web::show_case_name(&c.name);
-                    self.load(c, name.to_string());
-                })
-                .map_err(|e| e.to_string()),
-            None => Err(format!(
-                "{name}: linesail opens .ron case files and .csv measured-data files"
-            )),
-        };
-        if let Err(e) = result {
-            self.status = Some(Status {
-                text: e,
-                error: true,
-            });
-        }
-    }
-
-    /// Opens the files dropped on the window this frame: by path on the desktop; in the
-    /// browser their bytes are read in the background and arrive like a picked file.
-    pub(super) fn take_dropped(&mut self, ui: &Ui) {
-        let dropped = ui.input(|i| i.raw.dropped_files.clone());
-        for f in dropped {
-            let name = f.path().to_string_lossy().into_owned();
-            if FileAction::for_file(&name).is_none() {
-                self.status = Some(Status {
-                    text: format!(
-                        "{name}: linesail opens .ron case files and .csv measured-data files"
-                    ),
-                    error: true,
-                });
-                continue;
-            }
-            #[cfg(not(target_arch = "wasm32"))]
-            if let Some(action) = FileAction::for_file(&name) {
-                self.perform(action, &name);
-            }
+/// Opens a file's text by its name's extension: a `.csv` is measured data, a `.ron` a
+/// case. A bad file leaves what is loaded as it was and says why.
+pub fn open_text(name: &str, text: &str) -> Vec<Action> {
+    match FileAction::for_file(name) {
+        Some(FileAction::OpenData) => {
+            let got = measured::from_csv(text, name).map_err(|e| e.to_string());
             #[cfg(target_arch = "wasm32")]
-            super::web::read_dropped(f, ui.ctx().clone());
+            web::report_data(got.as_ref().map(|_| name).map_err(String::as_str));
+            match got {
+                Ok(m) => vec![Action::ShowData(Box::new(m))],
+                Err(e) => vec![error(e)],
+            }
+        }
+        Some(_) => match case::from_ron(text, name) {
+            Ok(c) => {
+                #[cfg(target_arch = "wasm32")]
+                web::show_case_name(&c.name);
+                vec![
+                    note(format!("opened {name}")),
+                    Action::Open(Box::new(c), name.to_string()),
+                ]
+            }
+            Err(e) => vec![error(e.to_string())],
+        },
+        None => vec![error(not_a_file_we_open(name))],
+    }
+}
+
+fn not_a_file_we_open(name: &str) -> String {
+    format!("{name}: linesail opens .ron case files and .csv measured-data files")
+}
+
+/// Opens the files dropped on the window this frame: by path on the desktop (as
+/// [`Action::Perform`]); in the browser their bytes are read in the background and arrive
+/// like a picked file.
+pub fn dropped(ui: &egui::Ui) -> Vec<Action> {
+    let mut out = Vec::new();
+    for f in ui.input(|i| i.raw.dropped_files.clone()) {
+        let name = f.path().to_string_lossy().into_owned();
+        let Some(action) = FileAction::for_file(&name) else {
+            out.push(error(not_a_file_we_open(&name)));
+            continue;
+        };
+        #[cfg(not(target_arch = "wasm32"))]
+        out.push(Action::Perform(action, name));
+        #[cfg(target_arch = "wasm32")]
+        {
+            let _ = action;
+            web::read_dropped(f, ui.ctx().clone());
         }
     }
+    out
 }

@@ -2,8 +2,8 @@
 //! the case editor, the timeline and the plots. Every change re-runs the model through a
 //! [`runner::Stepper`] so that the window never waits for a run. This file holds the app's
 //! state and its frame. The panels own their state and draw it (`controls`: the left panel,
-//! `data_panel`, `map_panel`), returning what they change as an [`Action`]; the toolbar is
-//! in `toolbar`, file actions in `files`.
+//! `data_panel`, `map_panel`, the file actions' `files`), returning what they change as an
+//! [`Action`]; the toolbar is in `toolbar`.
 
 pub mod controls;
 pub mod data_panel;
@@ -76,6 +76,27 @@ pub enum Action {
     ClearBaseline,
     /// Show this on the status line.
     Status(Status),
+    /// Open this case from this source (it becomes the case as loaded).
+    Open(Box<Case>, String),
+    /// Show this measured data over the model (it replaces any shown before).
+    ShowData(Box<crate::measured::Measured>),
+    /// Put this file first among the recent ones.
+    Remember(String),
+}
+
+/// What a file action reads of the app (a macro, not a method, so that the file panel's
+/// own field stays free to borrow mutably beside it).
+macro_rules! shown {
+    ($app:ident, $scene:ident) => {
+        files::Shown {
+            case: &$app.case,
+            outcome: $app.live.outcome.as_ref(),
+            scene: $scene.as_ref(),
+            view: $app.view,
+            data: $app.data.data(),
+            recent: &$app.settings.recent_files,
+        }
+    };
 }
 
 /// The app.
@@ -91,8 +112,9 @@ pub struct LinesailApp {
     time: TimeControl,
     view: ViewControl,
     status: Option<Status>,
-    /// What the desktop and the web hold apart: the file dialogs, an export under way.
-    platform: platform::Platform,
+    /// The file actions: natively the dialogs and an export under way, on the web a
+    /// screenshot on its way.
+    files: files::FilesPanel,
     /// Measured data drawn over the model, and its comparison with the run.
     data: data_panel::DataPanel,
     /// The left panel.
@@ -156,7 +178,7 @@ impl LinesailApp {
         let (case, source) = startup.case.unwrap_or((case, source));
         let mut app = Self::with_case(cc.egui_ctx.clone(), settings, case, source);
         app.adapter = adapter;
-        app.platform.detect_dialogs();
+        app.files.detect_dialogs();
         // Files named on the command line join the recent ones, as opened files do.
         if from_command_line && std::path::Path::new(&app.source).is_file() {
             let source = app.source.clone();
@@ -192,7 +214,7 @@ impl LinesailApp {
             time,
             view: ViewControl::default(),
             status: None,
-            platform: platform::Platform::default(),
+            files: files::FilesPanel::default(),
             data: data_panel::DataPanel::default(),
             controls: controls::ControlsPanel::default(),
             map: map_panel::MapPanel::default(),
@@ -233,7 +255,7 @@ impl LinesailApp {
     /// Which file dialogs the app opens (the system's, or its own browser).
     #[cfg(not(target_arch = "wasm32"))]
     pub fn set_file_dialogs(&mut self, backend: picker::Backend) {
-        self.platform.picker.backend = backend;
+        self.files.picker.backend = backend;
     }
 
     /// The recent files, newest first.
@@ -313,15 +335,50 @@ impl LinesailApp {
                 let c = self.original.clone();
                 self.set_case(c);
             }
-            Action::Begin(a) => self.begin(a, ctx),
+            Action::Begin(a) => {
+                let scene = self.scene();
+                let more = self.files.begin(a, &shown!(self, scene), ctx);
+                self.apply_all(more, ctx);
+            }
             #[cfg(not(target_arch = "wasm32"))]
-            Action::Perform(a, path) => self.perform(a, &path),
+            Action::Perform(a, path) => {
+                let scene = self.scene();
+                let more = self.files.perform(a, &path, &shown!(self, scene));
+                self.apply_all(more, ctx);
+            }
             #[cfg(target_arch = "wasm32")]
             Action::Perform(..) => {}
             Action::PinBaseline => self.baseline = self.live.outcome.clone(),
             Action::ClearBaseline => self.baseline = None,
             Action::Status(s) => self.status = Some(s),
+            Action::Open(c, source) => self.load(*c, source),
+            Action::ShowData(m) => self.set_data(*m),
+            Action::Remember(path) => self.settings.remember(&path),
         }
+    }
+
+    fn apply_all(&mut self, actions: Vec<Action>, ctx: &egui::Context) {
+        for a in actions {
+            self.apply(a, ctx);
+        }
+    }
+
+    /// Carries out a file action on a path, as a dialog, a drop or the Recent menu does
+    /// (native).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn perform(&mut self, action: dialogs::FileAction, path: &str, ctx: &egui::Context) {
+        self.apply(Action::Perform(action, path.to_string()), ctx);
+    }
+
+    /// Opens a file's text by its name's extension (a `.csv` is measured data, a `.ron` a
+    /// case); a bad file leaves what is loaded as it was and says why.
+    pub fn open_text(&mut self, name: &str, text: &str, ctx: &egui::Context) {
+        self.apply_all(files::open_text(name, text), ctx);
+    }
+
+    /// Whether an animation export is under way.
+    pub fn exporting(&self) -> bool {
+        self.files.exporting()
     }
 
     /// Applies a timeline command.
@@ -438,8 +495,7 @@ impl LinesailApp {
 impl eframe::App for LinesailApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         self.poll();
-        self.files_arrived(ui);
-        self.take_dropped(ui);
+        self.apply_all(files::dropped(ui), &ui.ctx().clone());
         self.keys(ui);
         let now = Instant::now();
         if let Some(prev) = self.last_frame {
@@ -537,7 +593,8 @@ impl eframe::App for LinesailApp {
                 ui.centered_and_justified(|ui| ui.label("running..."));
             }
         });
-        self.file_dialogs(&ctx);
+        let arrived = self.files.show(&ctx, self.view_rect);
+        self.apply_all(arrived, &ctx);
         self.settings.time = self.time.clone();
         if self.time.playing || self.live.busy() || (self.settings.show_map && self.map.pending()) {
             ctx.request_repaint();

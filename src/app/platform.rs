@@ -1,65 +1,12 @@
 //! What the desktop and the web do differently, in one place: the stepper (a background
-//! thread, or a budget inside each frame), the file actions' own state (the desktop's file
-//! dialogs and animation export, the web's screenshot for a PNG export), the case a link
-//! carries, and the web page's report of its first draw. The rest of the app is one code
-//! path on both (ARCHITECTURE.md, "The two seams"); the file actions themselves are in
-//! `files.rs`.
+//! thread, or a budget inside each frame), the case a link carries, and the web page's
+//! report of its first draw. The rest of the app is one code path on both (ARCHITECTURE.md,
+//! "The two seams"); the file actions' platform parts are in `files.rs`, which owns them.
 
 use super::runner::{self, Stepper};
 use crate::case::Case;
 use crate::view::{Scene, ViewControl};
 use eframe::egui;
-
-/// A screenshot on its way, for the web's PNG export: the browser fills the slot.
-#[cfg(target_arch = "wasm32")]
-pub type Screenshot = std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>;
-
-/// The platform's part of the app's state.
-pub struct Platform {
-    /// The file dialogs: the system's, or the window's own browser.
-    #[cfg(not(target_arch = "wasm32"))]
-    pub picker: super::picker::Picker,
-    /// An animation export under way.
-    #[cfg(not(target_arch = "wasm32"))]
-    pub export: Option<super::dialogs::Export>,
-    /// A screenshot asked for, to export the view as PNG: it lands here.
-    #[cfg(target_arch = "wasm32")]
-    pub screenshot: Option<Screenshot>,
-}
-
-impl Default for Platform {
-    /// Native: the window's own file browser until [`Platform::detect_dialogs`] finds the
-    /// system's.
-    fn default() -> Self {
-        Self {
-            #[cfg(not(target_arch = "wasm32"))]
-            picker: super::picker::Picker::new(super::picker::Backend::InApp),
-            #[cfg(not(target_arch = "wasm32"))]
-            export: None,
-            #[cfg(target_arch = "wasm32")]
-            screenshot: None,
-        }
-    }
-}
-
-impl Platform {
-    /// Takes the system's file dialogs where the desktop offers them (native; the browser
-    /// has its own picker).
-    pub fn detect_dialogs(&mut self) {
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            self.picker.backend = super::picker::Backend::detect();
-        }
-    }
-
-    /// Whether an animation export is under way (never on the web, which has none).
-    pub fn exporting(&self) -> bool {
-        #[cfg(not(target_arch = "wasm32"))]
-        return self.export.is_some();
-        #[cfg(target_arch = "wasm32")]
-        return false;
-    }
-}
 
 /// The stepper: natively a named background thread that wakes the window when it has
 /// news; on the web, where there are no threads, steps inside an 8 ms budget each frame.

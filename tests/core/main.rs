@@ -23,3 +23,4 @@ mod regression;
 mod resolved;
 mod results;
 mod sensitivity;
+mod study_pages;

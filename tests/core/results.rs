@@ -28,7 +28,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 type Key = (&'static str, Vec<(&'static str, String)>, u32);
 
 /// The summary of a run, computed once per test binary however many tests ask for it.
-fn summary(name: &'static str, sets: &[(&'static str, &str)], factor: u32) -> Summary {
+pub(crate) fn summary(name: &'static str, sets: &[(&'static str, &str)], factor: u32) -> Summary {
     static RUNS: OnceLock<Mutex<HashMap<Key, Arc<OnceLock<Summary>>>>> = OnceLock::new();
     let key: Key = (
         name,
@@ -62,7 +62,7 @@ fn prefetch(runs: &[Job]) {
 }
 
 /// The results file, from the crate's root.
-const RESULTS: &str = "docs/validation/results.md";
+pub(crate) const RESULTS: &str = "docs/validation/results.md";
 
 /// The file's sections in order: each test's title.
 const ORDER: [&str; 13] = [
@@ -1084,6 +1084,25 @@ fn the_loads_table_and_its_reading() {
         "The snatch window is the time a jerk takes to reach the riser and return from the far end ({:.1} ms for F-111)",
         one.loads.snatch_window_s * 1000.0
     ));
+    // The window's parts, the filter's ceiling and the strength the margins are against.
+    let f111 = case::builtin("f111").unwrap();
+    let m = sim.model();
+    let (c_l, c_c) = (
+        m.line.elastic.wave_speed_ft_s,
+        m.canopy.elastic.wave_speed_ft_s,
+    );
+    let window = 2.0 * (f111.lines.length_ft / c_l + f111.canopy.length_ft / c_c);
+    assert!((window - one.loads.snatch_window_s).abs() < 1e-12);
+    c.says(format!(
+        "For F-111 the window is 2 ({:.0} / {} + {:.0} / {}) s = {:.1} ms; the filter's cut-off must be under half the step rate, {} Hz at 30 + 20 nodes; the canopy's total strength is {} lb.",
+        f111.lines.length_ft,
+        thousands(c_l.round() as u64),
+        f111.canopy.length_ft,
+        thousands(c_c.round() as u64),
+        window * 1000.0,
+        thousands((0.5 / m.dt_s).floor() as u64),
+        thousands(f111.canopy.total_strength_lb.round() as u64)
+    ));
     c.check();
 }
 
@@ -1590,7 +1609,7 @@ fn the_probe_is_a_lower_bound_figures() {
 /// `code` are commands and inputs) and outside the benchmark tables, whose times come
 /// from `cargo bench` with the machine they ran on (between `<!-- benchmarks -->` and
 /// `<!-- /benchmarks -->`; docs/performance/speed.md).
-fn figures_stated(page: &str) -> Vec<String> {
+pub(crate) fn figures_stated(page: &str) -> Vec<String> {
     let link = regex::Regex::new(r"\]\([^)]*\)").unwrap();
     let mut prose = String::new();
     let (mut fenced, mut bench) = (false, false);
@@ -1639,12 +1658,12 @@ fn figures_stated(page: &str) -> Vec<String> {
 }
 
 /// `s` with every run of white space as one space.
-fn collapse(s: &str) -> String {
+pub(crate) fn collapse(s: &str) -> String {
     s.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
 /// Whether `figure` appears in `text` as a whole number (not inside a longer one).
-fn appears(text: &str, figure: &str) -> bool {
+pub(crate) fn appears(text: &str, figure: &str) -> bool {
     let bare = figure.trim_start_matches(['+', '-']);
     text.match_indices(bare).any(|(i, _)| {
         let before = text[..i].chars().next_back();
