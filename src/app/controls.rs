@@ -106,7 +106,10 @@ impl ControlsPanel {
         summary::show(
             ui,
             live.outcome.as_ref().map(|o| &o.summary),
-            live.check.as_ref(),
+            summary::Checks {
+                nodes: live.check.as_ref(),
+                step: live.check_step.as_ref(),
+            },
             live.probe.as_ref(),
             run.baseline,
         );

@@ -9,7 +9,7 @@ use std::collections::HashMap;
 /// Choices of the option fields.
 const OPTIONS: [(&str, &[&str]); 5] = [
     ("aero.node_load", &["centred", "segment", "paper"]),
-    ("bag.payout", &["discrete", "continuous"]),
+    ("bag.payout", &["discrete", "crossing", "continuous"]),
     ("aero.crossflow_mach", &["normal", "freestream"]),
     ("aero.skin_friction", &["paper", "prandtl"]),
     (

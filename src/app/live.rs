@@ -1,6 +1,6 @@
 //! The run the app is showing: its case and the timeline as it arrives from the stepper.
 
-use super::runner::RunUpdate;
+use super::runner::{Check, RunUpdate};
 use crate::case::Case;
 use crate::sim::{Outcome, Summary, Timeline};
 use web_time::Duration;
@@ -26,6 +26,8 @@ pub struct LiveRun {
     pub times: Vec<f64>,
     /// The resolution check: the same case at twice the nodes (`None` until it is back).
     pub check: Option<Result<Summary, String>>,
+    /// The step check: the same case at half the step (`None` until it is back).
+    pub check_step: Option<Result<Summary, String>>,
     /// The rounding probe: the case's reruns with the step moved by at most 1e-12 of
     /// itself (`None` until they are back).
     pub probe: Option<Result<Vec<Summary>, String>>,
@@ -44,6 +46,7 @@ impl LiveRun {
             elapsed: None,
             times: Vec::new(),
             check: None,
+            check_step: None,
             probe: None,
         }
     }
@@ -78,8 +81,16 @@ impl LiveRun {
                 self.fraction = 1.0;
                 true
             }
-            RunUpdate::Checked { generation, result } if generation == self.generation => {
-                self.check = Some(result.map(|s| *s));
+            RunUpdate::Checked {
+                generation,
+                check,
+                result,
+            } if generation == self.generation => {
+                let got = Some(result.map(|s| *s));
+                match check {
+                    Check::Nodes => self.check = got,
+                    Check::Step => self.check_step = got,
+                }
                 true
             }
             RunUpdate::Probed { generation, result } if generation == self.generation => {
@@ -105,7 +116,9 @@ impl LiveRun {
     /// Whether the run, its resolution check or its rounding probe is still coming in (a
     /// stepper that works between frames needs frames until all are done).
     pub fn busy(&self) -> bool {
-        self.running() || (self.error.is_none() && (self.check.is_none() || self.probe.is_none()))
+        self.running()
+            || (self.error.is_none()
+                && (self.check.is_none() || self.check_step.is_none() || self.probe.is_none()))
     }
 }
 

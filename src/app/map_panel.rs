@@ -170,7 +170,7 @@ mod tests {
         // A new angle: the same map, only the 49 missing cells asked again.
         let mut moved = f111.clone();
         moved.flight.aoa_deg = 8.0;
-        moved.pilot.cds_scale = 2.125;
+        moved.pilot.cds_scale = 3.25;
         let req = p.want(2, &moved).unwrap();
         assert_eq!(req.cells, (50..99).collect::<Vec<_>>());
         p.absorb(1, 70, Item::failed("from the cancelled job"));

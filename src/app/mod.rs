@@ -518,7 +518,7 @@ impl eframe::App for LinesailApp {
         });
         egui::Panel::left("controls")
             .resizable(true)
-            .default_size(330.0)
+            .default_size(390.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     let run = controls::RunShown {

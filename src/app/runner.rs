@@ -38,11 +38,13 @@ pub enum RunUpdate {
         /// Wall time it took.
         elapsed: Duration,
     },
-    /// The resolution check of the run: the same case at twice the nodes (it runs after
-    /// the run itself is done, so it never delays it).
+    /// One resolution check of the run: the same case at twice the nodes, or at half the
+    /// step (they run after the run itself is done, so they never delay it).
     Checked {
         /// The run this belongs to.
         generation: u64,
+        /// Which check this is.
+        check: Check,
         /// The refined run's summary, or why it failed.
         result: Result<Box<Summary>, String>,
     },
@@ -102,8 +104,32 @@ struct MapJob {
     current: Option<(usize, Run)>,
 }
 
-/// Node-count factor of the resolution check.
-pub const CHECK_FACTOR: u32 = 2;
+/// Refinement factor of the resolution checks: twice the nodes, half the step.
+pub const CHECK_FACTOR: u32 = study::resolution::FACTOR;
+
+/// A resolution check: what it refines. The Courant rule ties the step to the segments,
+/// so the node check halves both; the step check halves the step alone and tells the
+/// time error from the space error (docs/validation/convergence.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Check {
+    /// The case at [`CHECK_FACTOR`] times the nodes, the step following the segments.
+    Nodes,
+    /// The case at its step over [`CHECK_FACTOR`], the nodes as given.
+    Step,
+}
+
+impl Check {
+    /// The checks, in the order they run.
+    pub const ALL: [Check; 2] = [Check::Nodes, Check::Step];
+
+    /// The check's case.
+    pub fn case(self, case: &Case) -> Result<Case, crate::CaseError> {
+        match self {
+            Check::Nodes => study::resolution::nodes_case(case),
+            Check::Step => study::resolution::step_case(case),
+        }
+    }
+}
 
 /// The rounding probe's reruns, one at a time.
 struct Probe {
@@ -159,8 +185,9 @@ struct Job {
     sent_samples: usize,
     sent_events: usize,
     started: Instant,
-    /// The case at [`CHECK_FACTOR`] times the nodes, started once the run is done.
-    check: Option<Run>,
+    /// The resolution checks still to come (see [`Check`]), made once the run is done and
+    /// stepped in turn: each check's run, or why it could not be made.
+    checks: std::collections::VecDeque<(Check, Result<Run, String>)>,
     /// The rounding probe, made once the run is done and stepped after the check.
     probe: Option<Result<Probe, String>>,
     /// The run itself is done and reported.
@@ -178,7 +205,7 @@ impl Job {
                 sent_samples: 0,
                 sent_events: 0,
                 started: Instant::now(),
-                check: None,
+                checks: Default::default(),
                 probe: None,
                 reported: false,
                 map: None,
@@ -198,7 +225,7 @@ impl Job {
             sent_samples: 0,
             sent_events: 0,
             started: Instant::now(),
-            check: None,
+            checks: Default::default(),
             probe: None,
             reported: true,
             map: None,
@@ -231,12 +258,13 @@ impl Job {
     /// Steps one chunk; returns the updates it makes and whether the job is over.
     fn chunk(&mut self) -> (Vec<RunUpdate>, bool) {
         if self.reported {
-            if self.check.is_some() {
+            if !self.checks.is_empty() {
                 let (out, done) = self.check_chunk();
                 if done {
-                    self.check = None;
+                    self.checks.pop_front();
                 }
-                return (out, done && self.probe.is_none() && self.map_done());
+                let over = self.checks.is_empty() && self.probe.is_none() && self.map_done();
+                return (out, over);
             }
             if self.probe.is_some() {
                 let out = self.probe_chunk();
@@ -278,10 +306,14 @@ impl Job {
         });
         self.reported = true;
         self.probe = Some(Probe::new(run.case()));
-        match study::refined(run.case(), CHECK_FACTOR).and_then(|c| Run::new(&c)) {
-            Ok(check) => self.check = Some(check),
-            Err(e) => out.push(self.checked(Err(e.to_string()))),
-        }
+        let case = run.case().clone();
+        self.checks = Check::ALL
+            .into_iter()
+            .map(|check| {
+                let run = check.case(&case).and_then(|c| Run::new(&c));
+                (check, run.map_err(|e| e.to_string()))
+            })
+            .collect();
         (out, false)
     }
 
@@ -302,26 +334,35 @@ impl Job {
         }]
     }
 
-    fn checked(&self, result: Result<Box<Summary>, String>) -> RunUpdate {
+    fn checked(&self, check: Check, result: Result<Box<Summary>, String>) -> RunUpdate {
         RunUpdate::Checked {
             generation: self.generation,
+            check,
             result,
         }
     }
 
-    /// Steps the resolution check one chunk.
+    /// Steps the first resolution check one chunk; whether it is over.
     fn check_chunk(&mut self) -> (Vec<RunUpdate>, bool) {
-        let Some(check) = &mut self.check else {
+        let Some((check, run)) = self.checks.front_mut() else {
             return (Vec::new(), true);
         };
-        if let Err(e) = check.advance(CHUNK) {
-            return (vec![self.checked(Err(e.to_string()))], true);
+        let check = *check;
+        let run = match run {
+            Ok(run) => run,
+            Err(e) => {
+                let e = e.clone();
+                return (vec![self.checked(check, Err(e))], true);
+            }
+        };
+        if let Err(e) = run.advance(CHUNK) {
+            return (vec![self.checked(check, Err(e.to_string()))], true);
         }
-        if !check.is_finished() {
+        if !run.is_finished() {
             return (Vec::new(), false);
         }
-        let summary = Box::new(check.summary());
-        (vec![self.checked(Ok(summary))], true)
+        let summary = Box::new(run.summary());
+        (vec![self.checked(check, Ok(summary))], true)
     }
 
     /// Whether no map cell is left.
@@ -645,20 +686,37 @@ mod tests {
     fn the_resolution_check_follows_the_run_at_twice_the_nodes() {
         let case = crate::case::builtin("ground").unwrap();
         let fine = crate::run(&study::refined(&case, CHECK_FACTOR).unwrap()).unwrap();
+        let half = crate::run(&study::refined_step(&case, CHECK_FACTOR).unwrap()).unwrap();
         let mut s = FrameStepper::new(Duration::from_millis(2));
         s.start(5, case);
         let (order, last) = poll_until(&mut s, "checked");
         let RunUpdate::Checked {
             generation: 5,
+            check: Check::Nodes,
             result,
         } = last
         else {
-            panic!("not the check of run 5");
+            panic!("not the node check of run 5");
         };
         let checked = result.unwrap();
         assert_eq!(order, ["done", "checked"]);
         assert_eq!(*checked, fine.summary);
         assert_eq!(checked.line_nodes, 60);
+        // Then the step check: the nodes as given, at half the step.
+        let (_, last) = poll_until(&mut s, "checked");
+        let RunUpdate::Checked {
+            generation: 5,
+            check: Check::Step,
+            result,
+        } = last
+        else {
+            panic!("not the step check of run 5");
+        };
+        let checked = result.unwrap();
+        assert_eq!(*checked, half.summary);
+        assert_eq!(checked.line_nodes, 30);
+        assert_eq!(checked.dt_s, fine.summary.dt_s);
+        assert!((checked.courant - 0.125).abs() < 1e-12);
     }
 
     #[test]
@@ -680,7 +738,7 @@ mod tests {
             panic!("not the probe of run 6");
         };
         let probed = result.unwrap();
-        assert_eq!(order, ["done", "checked", "probed"]);
+        assert_eq!(order, ["done", "checked", "checked", "probed"]);
         assert_eq!(probed.len(), study::rounding::PROBES);
         assert_eq!(probed, reruns);
         // Each rerun's step differs from the run's, by at most 1e-12 of it.
@@ -754,7 +812,7 @@ mod tests {
                 .collect();
             assert_eq!(
                 kinds,
-                ["done", "checked", "cell", "cell", "cell", "cell", "cell", "cell"]
+                ["done", "checked", "checked", "cell", "cell", "cell", "cell", "cell", "cell"]
             );
             for u in &all {
                 if let RunUpdate::MapCell { index, item, .. } = u {

@@ -88,19 +88,11 @@ fn fmt(v: Option<f64>, unit: &str) -> String {
 /// Colour of a flagged resolution change.
 pub const FLAG_COLOR: egui::Color32 = egui::Color32::from_rgb(200, 40, 30);
 
-/// The resolution check's text for one figure: its change at twice the nodes, and whether
-/// that is more than [`FLAG_CHANGE`].
+/// The resolution check's text for one figure: its change from the run's `value` to the
+/// check's `refined`, and whether it is flagged (the command line's `run --check` prints
+/// the same).
 pub fn check_text(value: Option<f64>, refined: Option<f64>) -> (String, bool) {
-    match (value, refined) {
-        (Some(a), Some(b)) if a != 0.0 => {
-            let rel = (b - a) / a.abs();
-            (format!("{:+.1} %", rel * 100.0), rel.abs() > FLAG_CHANGE)
-        }
-        (Some(a), Some(b)) => (format!("{:+.3}", b - a), b != a),
-        (None, None) => ("-".into(), false),
-        // Reached at one resolution and not the other: as bad as a resolution check gets.
-        _ => ("not reached".into(), true),
-    }
+    crate::study::resolution::Change::of(value, refined).text()
 }
 
 /// What the rounding floor's range is not (its label's hover text): the reruns move every
@@ -120,14 +112,23 @@ fn flagged_text(ui: &mut Ui, (text, flagged): (String, bool)) {
     });
 }
 
-/// Draws the summary of `current`, the resolution check `check` (the same case at twice the
-/// nodes: `None` while it runs), the rounding probe `probe` (the case's reruns with the
-/// step moved by at most 1e-12 of itself: `None` while they run), and `baseline` with the
-/// difference, if pinned.
+/// The resolution checks of a run, each `None` while it runs.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Checks<'a> {
+    /// The same case at twice the nodes, the step following the segments.
+    pub nodes: Option<&'a Result<Summary, String>>,
+    /// The same case at half the step, the nodes as given.
+    pub step: Option<&'a Result<Summary, String>>,
+}
+
+/// Draws the summary of `current`, its resolution checks (the change at 2x nodes and at
+/// half the step), the rounding probe `probe` (the case's reruns with the step moved by at
+/// most 1e-12 of itself: `None` while they run), and `baseline` with the difference, if
+/// pinned.
 pub fn show(
     ui: &mut Ui,
     current: Option<&Summary>,
-    check: Option<&Result<Summary, String>>,
+    checks: Checks,
     probe: Option<&Result<Vec<Summary>, String>>,
     baseline: Option<&Summary>,
 ) {
@@ -135,19 +136,26 @@ pub fn show(
         ui.label("running...");
         return;
     };
-    match check {
-        None => {
-            ui.label("resolution check: running the case at 2x nodes...");
+    for (check, what) in [(checks.nodes, "2x nodes"), (checks.step, "half the step")] {
+        match check {
+            None => {
+                ui.label(format!("resolution check: running the case at {what}..."));
+            }
+            Some(Err(e)) => {
+                ui.colored_label(
+                    FLAG_COLOR,
+                    format!("resolution check at {what} failed: {e}"),
+                );
+            }
+            Some(Ok(_)) => {}
         }
-        Some(Err(e)) => {
-            ui.colored_label(FLAG_COLOR, format!("resolution check failed: {e}"));
-        }
-        Some(Ok(_)) => {
-            ui.label(format!(
-                "resolution check: change at 2x nodes; over {:.0} % in red",
-                FLAG_CHANGE * 100.0
-            ));
-        }
+    }
+    if checks.nodes.is_some_and(Result::is_ok) || checks.step.is_some_and(Result::is_ok) {
+        ui.label(format!(
+            "resolution check: change at 2x nodes (the step following the segments) and at \
+             half the step (dt/2, the nodes as given); over {:.0} % in red",
+            FLAG_CHANGE * 100.0
+        ));
     }
     match probe {
         None => {
@@ -170,81 +178,97 @@ pub fn show(
             .on_hover_text(PROBE_LOWER_BOUND);
         }
     }
-    let refined = check.and_then(|c| c.as_ref().ok());
+    let refined = checks.nodes.and_then(|c| c.as_ref().ok());
+    let halved = checks.step.and_then(|c| c.as_ref().ok());
     // The run itself first, then its reruns.
     let probed: Option<Vec<&Summary>> = probe
         .and_then(|p| p.as_ref().ok())
         .map(|reruns| std::iter::once(s).chain(reruns).collect());
-    egui::Grid::new("summary")
-        .striped(true)
-        .num_columns(if baseline.is_some() { 6 } else { 4 })
+    // Inside a horizontal scroll area, so that the checks' columns filling in never widen
+    // the panel and move the view beside it.
+    egui::ScrollArea::horizontal()
+        .id_salt("summary")
         .show(ui, |ui| {
-            ui.strong("figure");
-            ui.strong("value");
-            ui.strong("2x nodes");
-            ui.strong("rounding");
-            if baseline.is_some() {
-                ui.strong("baseline");
-                ui.strong("change");
-            }
-            ui.end_row();
-            let filtered: &[Row] = if s.loads.filtered.is_some() {
-                &FILTERED_ROWS
-            } else {
-                &[]
-            };
-            for &(label, unit, get) in ROWS.iter().chain(filtered) {
-                ui.label(format!("{label}, {unit}"));
-                ui.monospace(fmt(get(s), unit));
-                match refined {
-                    Some(r) => flagged_text(ui, check_text(get(s), get(r))),
-                    None => {
+            egui::Grid::new("summary")
+                .striped(true)
+                .num_columns(if baseline.is_some() { 7 } else { 5 })
+                .show(ui, |ui| {
+                    ui.strong("figure");
+                    ui.strong("value");
+                    ui.strong("2x nodes");
+                    ui.strong("dt/2");
+                    ui.strong("rounding");
+                    if baseline.is_some() {
+                        ui.strong("baseline");
+                        ui.strong("change");
+                    }
+                    ui.end_row();
+                    let filtered: &[Row] = if s.loads.filtered.is_some() {
+                        &FILTERED_ROWS
+                    } else {
+                        &[]
+                    };
+                    for &(label, unit, get) in ROWS.iter().chain(filtered) {
+                        ui.label(format!("{label}, {unit}"));
+                        ui.monospace(fmt(get(s), unit));
+                        for check in [refined, halved] {
+                            match check {
+                                Some(r) => flagged_text(ui, check_text(get(s), get(r))),
+                                None => {
+                                    ui.label("");
+                                }
+                            }
+                        }
+                        match &probed {
+                            Some(runs) => {
+                                let values: Vec<Option<f64>> =
+                                    runs.iter().map(|r| get(r)).collect();
+                                flagged_text(ui, probe_text(&values));
+                            }
+                            None => {
+                                ui.label("");
+                            }
+                        }
+                        if let Some(b) = baseline {
+                            ui.monospace(fmt(get(b), unit));
+                            let d = get(s).zip(get(b)).map(|(a, b)| a - b);
+                            ui.monospace(d.map_or("-".into(), |d| format!("{d:+.4}")));
+                        }
+                        ui.end_row();
+                    }
+                    ui.label("line sail");
+                    ui.monospace(if s.line_sail { "yes" } else { "no" });
+                    for check in [refined, halved] {
+                        match check {
+                            Some(r) if r.line_sail != s.line_sail => {
+                                ui.colored_label(
+                                    FLAG_COLOR,
+                                    if r.line_sail { "yes" } else { "no" },
+                                );
+                            }
+                            Some(_) => {
+                                ui.monospace("same");
+                            }
+                            None => {
+                                ui.label("");
+                            }
+                        }
+                    }
+                    match &probed {
+                        Some(runs) => {
+                            let sails: Vec<bool> = runs.iter().map(|r| r.line_sail).collect();
+                            flagged_text(ui, probe_sail_text(&sails));
+                        }
+                        None => {
+                            ui.label("");
+                        }
+                    }
+                    if let Some(b) = baseline {
+                        ui.monospace(if b.line_sail { "yes" } else { "no" });
                         ui.label("");
                     }
-                }
-                match &probed {
-                    Some(runs) => {
-                        let values: Vec<Option<f64>> = runs.iter().map(|r| get(r)).collect();
-                        flagged_text(ui, probe_text(&values));
-                    }
-                    None => {
-                        ui.label("");
-                    }
-                }
-                if let Some(b) = baseline {
-                    ui.monospace(fmt(get(b), unit));
-                    let d = get(s).zip(get(b)).map(|(a, b)| a - b);
-                    ui.monospace(d.map_or("-".into(), |d| format!("{d:+.4}")));
-                }
-                ui.end_row();
-            }
-            ui.label("line sail");
-            ui.monospace(if s.line_sail { "yes" } else { "no" });
-            match refined {
-                Some(r) if r.line_sail != s.line_sail => {
-                    ui.colored_label(FLAG_COLOR, if r.line_sail { "yes" } else { "no" });
-                }
-                Some(_) => {
-                    ui.monospace("same");
-                }
-                None => {
-                    ui.label("");
-                }
-            }
-            match &probed {
-                Some(runs) => {
-                    let sails: Vec<bool> = runs.iter().map(|r| r.line_sail).collect();
-                    flagged_text(ui, probe_sail_text(&sails));
-                }
-                None => {
-                    ui.label("");
-                }
-            }
-            if let Some(b) = baseline {
-                ui.monospace(if b.line_sail { "yes" } else { "no" });
-                ui.label("");
-            }
-            ui.end_row();
+                    ui.end_row();
+                });
         });
     let margin = margin_text(s);
     if !margin.is_empty() {
@@ -259,17 +283,6 @@ pub fn show(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn the_check_text_gives_the_change_and_flags_past_five_percent() {
-        assert_eq!(
-            check_text(Some(0.175), Some(0.175 * 0.988)),
-            ("-1.2 %".into(), false)
-        );
-        assert_eq!(check_text(Some(2.0), Some(2.2)), ("+10.0 %".into(), true));
-        assert_eq!(check_text(Some(0.1), None), ("not reached".into(), true));
-        assert_eq!(check_text(None, None), ("-".into(), false));
-    }
 
     #[test]
     fn the_probe_sail_text_counts_the_runs_that_sail() {

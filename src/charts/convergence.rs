@@ -1,8 +1,8 @@
 //! The convergence chart: each figure of a refinement study against the line segment
-//! length, one line per variant, with Richardson's limit (where the order makes sense) drawn
-//! at zero spacing.
+//! length (or, refining the step alone, against the step), one line per variant, with
+//! Richardson's limit (where the order makes sense) drawn at zero.
 
-use crate::study::{Behaviour, Figure, LevelStudy, FIGURES};
+use crate::study::{Behaviour, Figure, Level, LevelStudy, Refine, FIGURES};
 use eframe::egui::{self, Color32, Ui};
 use egui_plot::{Legend, Line, MarkerShape, Plot, PlotPoints, Points};
 
@@ -19,10 +19,14 @@ const COLUMNS: usize = 4;
 /// Draws every figure of `studies` (one line each) in a grid of plots filling `ui`.
 pub fn show(ui: &mut Ui, title: &str, studies: &[LevelStudy]) {
     ui.heading(title);
-    ui.label(
+    let time = studies.first().is_some_and(|s| s.refine == Refine::Time);
+    ui.label(if time {
+        "Each figure against the time step dt (microseconds; the case's own step at the right). \
+         Hollow markers at dt = 0: Richardson's estimate of the limit from the three finest levels."
+    } else {
         "Each figure against the line segment length s0_L (ft; the paper's 30 line nodes at the right). \
-         Hollow markers at s0_L = 0: Richardson's estimate of the limit from the three finest levels.",
-    );
+         Hollow markers at s0_L = 0: Richardson's estimate of the limit from the three finest levels."
+    });
     let rows = FIGURES.len().div_ceil(COLUMNS);
     let spacing = ui.spacing().item_spacing;
     let width = (ui.available_width() - spacing.x * (COLUMNS as f32 - 1.0)) / COLUMNS as f32;
@@ -34,19 +38,28 @@ pub fn show(ui: &mut Ui, title: &str, studies: &[LevelStudy]) {
                 ui.vertical(|ui| {
                     ui.set_width(width);
                     ui.strong(format!("{} ({})", figure.key, figure.unit));
-                    panel(ui, figure, studies, width, height - label_height);
+                    panel(ui, figure, studies, time, width, height - label_height);
                 });
             }
         });
     }
 }
 
-fn panel(ui: &mut Ui, figure: &Figure, studies: &[LevelStudy], width: f32, height: f32) {
+/// One figure's plot: against the step (`time`, in microseconds) or the segment length.
+fn panel(
+    ui: &mut Ui,
+    figure: &Figure,
+    studies: &[LevelStudy],
+    time: bool,
+    width: f32,
+    height: f32,
+) {
+    let x = |l: &Level| if time { l.dt_s * 1e6 } else { l.spacing_ft };
     Plot::new(("convergence", figure.key))
         .width(width)
         .height(height)
         .legend(Legend::default().position(egui_plot::Corner::LeftTop))
-        .x_axis_label("s0_L, ft")
+        .x_axis_label(if time { "dt, microseconds" } else { "s0_L, ft" })
         .include_x(0.0)
         .allow_scroll(false)
         .show(ui, |p| {
@@ -56,7 +69,7 @@ fn panel(ui: &mut Ui, figure: &Figure, studies: &[LevelStudy], width: f32, heigh
                     .levels
                     .iter()
                     .zip(study.values(figure))
-                    .filter_map(|(l, v)| v.map(|v| [l.spacing_ft, v]))
+                    .filter_map(|(l, v)| v.map(|v| [x(l), v]))
                     .collect();
                 p.line(
                     Line::new(study.label.clone(), PlotPoints::from(pts.clone()))

@@ -74,10 +74,17 @@ pub enum Command {
         /// times): the rms distances and each measured figure beside the model's.
         #[arg(long, value_name = "FILE.csv")]
         data: Option<PathBuf>,
+        /// Also run the resolution check, as the app does: the case at twice the nodes (the
+        /// step following the segments) and at half the step (the nodes as given), with
+        /// each figure's change under each; a change past 5 % is flagged.
+        #[arg(long)]
+        check: bool,
     },
     /// Rerun a case at 1x, 2x, 4x, ... its node counts (the time step following the
-    /// segments) and show how each figure moves: the change between the two finest levels,
-    /// the observed order of convergence and Richardson's estimate of the limit.
+    /// segments), its step alone refined (`--refine time`) or its nodes alone
+    /// (`--refine space`), and show how each figure moves: the change between the two
+    /// finest levels, the observed order of convergence and Richardson's estimate of the
+    /// limit.
     Converge(study::ConvergeArgs),
     /// Find the values of one input that put a figure in a target band (a grid refined
     /// around every crossing and band edge; the response may jump).
@@ -191,7 +198,8 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
             events,
             csv,
             data,
-        } => run(&case, json, events, csv, data.as_deref()),
+            check,
+        } => run(&case, json, events, csv, data.as_deref(), check),
         Command::Converge(args) => study::converge(&args),
         Command::Fit(args) => study::fit(&args),
         Command::Sweep(args) => sweep::sweep(&args),
@@ -267,8 +275,19 @@ fn run(
     events: bool,
     csv: Option<PathBuf>,
     data: Option<&std::path::Path>,
+    check: bool,
 ) -> Result<(), Failure> {
     let c = load::load_case(&args.case, &args.set).map_err(Failure::input)?;
+    // The checks' cases are made before anything runs, so that a case they cannot refine
+    // fails at once.
+    let checks = check
+        .then(|| {
+            let nodes = linesail::study::resolution::nodes_case(&c)?;
+            let step = linesail::study::resolution::step_case(&c)?;
+            Ok::<_, linesail::CaseError>((nodes, step))
+        })
+        .transpose()
+        .map_err(Failure::input)?;
     let data = data
         .map(load::load_data)
         .transpose()
@@ -277,7 +296,22 @@ fn run(
     if let Some(path) = &csv {
         check_writable(path).map_err(Failure::Input)?;
     }
-    let out = linesail::run(&c).map_err(classify)?;
+    let (out, checked) = match &checks {
+        None => (linesail::run(&c).map_err(classify)?, None),
+        Some((nodes, step)) => {
+            let (run, (n, s)) = rayon::join(
+                || linesail::run(&c),
+                || rayon::join(|| linesail::run(nodes), || linesail::run(step)),
+            );
+            let (run, n, s) = (
+                run.map_err(classify)?,
+                n.map_err(classify)?,
+                s.map_err(classify)?,
+            );
+            let rows = linesail::study::resolution::rows(&run.summary, &n.summary, &s.summary);
+            (run, Some(rows))
+        }
+    };
     if let Some(path) = &csv {
         linesail::files::write_atomic_with(path, |w| linesail::export::write_csv(w, &out))
             .map_err(Failure::Input)?;
@@ -290,6 +324,7 @@ fn run(
             case: &c.name,
             summary: &out.summary,
             measured: comparison.as_ref(),
+            resolution: checked.as_deref(),
         };
         println!(
             "{}",
@@ -302,6 +337,9 @@ fn run(
         }
         if let Some(cmp) = &comparison {
             print!("{}", report::comparison_table(cmp));
+        }
+        if let Some(rows) = &checked {
+            print!("{}", report::resolution_table(rows));
         }
     }
     Ok(())

@@ -14,6 +14,43 @@ pub struct RunReport<'a> {
     /// The comparison with a measured-data file (`--data`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub measured: Option<&'a linesail::measured::Comparison>,
+    /// The resolution check (`--check`): each figure at twice the nodes and at half the
+    /// step, with its changes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub resolution: Option<&'a [linesail::study::resolution::Row]>,
+}
+
+/// The resolution check as an aligned table: each figure, its value, and its change at
+/// twice the nodes and at half the step, a flagged change marked with `*`.
+pub fn resolution_table(rows: &[linesail::study::resolution::Row]) -> String {
+    use linesail::study::resolution::Change;
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "resolution check: change at 2x nodes (the step following the segments) and at dt/2 \
+         (the nodes as given); * past {:.0} %",
+        linesail::study::rounding::FLAG_CHANGE * 100.0
+    );
+    let _ = writeln!(
+        o,
+        "  {:<40} {:>12} {:>13} {:>13}",
+        "figure", "value", "2x nodes", "dt/2"
+    );
+    for r in rows {
+        let cell = |refined: Option<f64>| {
+            let (text, flagged) = Change::of(r.value, refined).text();
+            format!("{text}{}", if flagged { " *" } else { "  " })
+        };
+        let _ = writeln!(
+            o,
+            "  {:<40} {:>12} {:>13} {:>13}",
+            format!("{} ({})", r.figure, r.unit),
+            super::study::fmt(r.value),
+            cell(r.nodes),
+            cell(r.step)
+        );
+    }
+    o
 }
 
 /// The comparison with measured data as an aligned table.

@@ -24,10 +24,14 @@ pub fn fmt(v: Option<f64>) -> String {
 pub struct ConvergeArgs {
     #[command(flatten)]
     pub case: CaseArgs,
-    /// Refinement levels: node counts 1x, 2x, ..., 2^(N-1)x, the time step following the
-    /// segments (1 to 6; 5 reaches 16x).
+    /// Refinement levels: factors 1x, 2x, ..., 2^(N-1)x (1 to 6; 5 reaches 16x).
     #[arg(long, default_value_t = 4, value_name = "N")]
     pub levels: u32,
+    /// What the levels refine: `both` doubles the nodes with the step following the
+    /// segments; `time` halves the step at fixed nodes; `space` doubles the nodes at one
+    /// step, the finest level's.
+    #[arg(long, default_value = "both", value_name = "space|time|both", value_parser = study::Refine::parse)]
+    pub refine: study::Refine,
     /// A second variant on the same table and chart: PATH=VALUE applied to the case, for
     /// example aero.node_load=paper. Repeatable: one variant each.
     #[arg(long = "compare", value_name = "PATH=VALUE", value_parser = load::parse_set)]
@@ -58,13 +62,16 @@ fn progress(total: u64, what: &str) -> ProgressBar {
 }
 
 /// Runs every level of every study in parallel, with one progress bar.
-pub fn run_levels(studies: Vec<(String, Vec<Level>)>) -> Result<Vec<LevelStudy>, Failure> {
+pub fn run_levels(
+    studies: Vec<(String, Vec<Level>)>,
+    refine: study::Refine,
+) -> Result<Vec<LevelStudy>, Failure> {
     let jobs: Vec<(usize, &Level)> = studies
         .iter()
         .enumerate()
         .flat_map(|(i, (_, levels))| levels.iter().map(move |l| (i, l)))
         .collect();
-    let cost = |l: &Level| u64::from(l.factor) * u64::from(l.factor);
+    let cost = |l: &Level| l.cost;
     let bar = progress(jobs.iter().map(|(_, l)| cost(l)).sum(), "refining");
     // The most expensive first, so that the finest level does not start last.
     let mut order: Vec<usize> = (0..jobs.len()).collect();
@@ -89,6 +96,7 @@ pub fn run_levels(studies: Vec<(String, Vec<Level>)>) -> Result<Vec<LevelStudy>,
             .collect::<Result<Vec<_>, _>>()?;
         out.push(LevelStudy {
             label,
+            refine,
             levels,
             summaries,
         });
@@ -128,13 +136,19 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
     }
     let mut studies = Vec::new();
     for (label, c) in variants {
-        let levels = study::refinement_levels(&c, a.levels).map_err(Failure::input)?;
+        let levels = study::refinement_levels(&c, a.levels, a.refine).map_err(Failure::input)?;
         studies.push((label, levels));
     }
-    let studies = run_levels(studies)?;
+    let studies = run_levels(studies, a.refine)?;
     #[cfg(feature = "gui")]
     if let Some(path) = &a.plot {
-        let title = format!("{}: refinement study, {} levels", case.name, a.levels);
+        let title = format!(
+            "{}: refinement study, {} levels ({}: {})",
+            case.name,
+            a.levels,
+            a.refine.name(),
+            a.refine.describe()
+        );
         let png = super::chart::png(a.size, |ui| {
             linesail::charts::convergence::show(ui, &title, &studies)
         })?;
@@ -171,13 +185,21 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
             .collect();
         println!(
             "{}",
-            serde_json::to_string_pretty(&json!({"case": case.name, "variants": rows}))
-                .expect("json")
+            serde_json::to_string_pretty(
+                &json!({"case": case.name, "refine": a.refine, "variants": rows})
+            )
+            .expect("json")
         );
         return Ok(());
     }
     for st in &studies {
-        println!("{}: refinement study, {}", case.name, st.label);
+        println!(
+            "{}: refinement study ({}: {}), {}",
+            case.name,
+            a.refine.name(),
+            a.refine.describe(),
+            st.label
+        );
         print!("  {:<40}", "level");
         for l in &st.levels {
             print!(" {:>10}", l.variant.label);

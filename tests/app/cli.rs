@@ -184,8 +184,126 @@ fn converge_runs_the_levels_with_the_step_following_the_segments() {
     }
 }
 
+/// The (line nodes, canopy nodes, dt) of each level of a converge study's first variant.
+fn level_shapes(v: &serde_json::Value) -> Vec<(u64, u64, f64)> {
+    v["variants"][0]["levels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| {
+            (
+                l["line_nodes"].as_u64().unwrap(),
+                l["canopy_nodes"].as_u64().unwrap(),
+                l["dt_s"].as_f64().unwrap(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn converge_refines_the_step_alone_and_the_continuous_payout_is_converged_in_it() {
+    let v = json(&[
+        "converge",
+        "f111",
+        "--set",
+        "bag.payout=continuous",
+        "--levels",
+        "3",
+        "--refine",
+        "time",
+        "--json",
+    ]);
+    assert_eq!(v["refine"], "time");
+    let shapes = level_shapes(&v);
+    let dt0 = shapes[0].2;
+    for (i, &(l, c, dt)) in shapes.iter().enumerate() {
+        assert_eq!((l, c), (30, 20), "the nodes stay");
+        assert!(
+            (dt * f64::from(1u32 << i) / dt0 - 1.0).abs() < 1e-12,
+            "{dt}"
+        );
+    }
+    // Line stretch within 1 % from dt0 to dt0/4 (docs/validation/timestep.md).
+    let ls: Vec<f64> = v["variants"][0]["levels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l["line_stretch_s"].as_f64().unwrap())
+        .collect();
+    for x in &ls[1..] {
+        assert!((x / ls[0] - 1.0).abs() < 0.01, "{ls:?}");
+    }
+    let text = linesail(&["converge", "ground", "--levels", "2", "--refine", "time"]);
+    assert!(stdout(&text).contains("(time: the step halved at each level"));
+}
+
+#[test]
+fn converge_refines_the_nodes_alone_at_the_finest_step() {
+    let args = |refine: &'static str| {
+        [
+            "converge", "ground", "--levels", "3", "--refine", refine, "--json",
+        ]
+    };
+    let (space, both) = (json(&args("space")), json(&args("both")));
+    assert_eq!(space["refine"], "space");
+    assert_eq!(both["refine"], "both");
+    let (s, b) = (level_shapes(&space), level_shapes(&both));
+    let nodes = |x: &[(u64, u64, f64)]| x.iter().map(|t| (t.0, t.1)).collect::<Vec<_>>();
+    assert_eq!(nodes(&s), nodes(&b));
+    assert!(s.iter().all(|t| t.2 == b[2].2), "{s:?} against {b:?}");
+}
+
+#[test]
+fn run_check_gives_the_change_at_twice_the_nodes_and_at_half_the_step() {
+    let v = json(&["run", "f111", "--check", "--json"]);
+    let rows = v["resolution"].as_array().unwrap();
+    let row = rows
+        .iter()
+        .find(|r| r["figure"] == "line_stretch_s")
+        .unwrap();
+    let nodes = json(&[
+        "run",
+        "f111",
+        "--set",
+        "lines.nodes=60",
+        "--set",
+        "canopy.nodes=40",
+        "--json",
+    ]);
+    assert_eq!(row["value"], v["line_stretch_s"]);
+    assert_eq!(row["nodes"], nodes["line_stretch_s"]);
+    let dt = v["dt_s"].as_f64().unwrap() / 2.0;
+    let step = json(&[
+        "run",
+        "f111",
+        "--set",
+        &format!("solver.dt_s={dt}"),
+        "--json",
+    ]);
+    assert_eq!(row["step"], step["line_stretch_s"]);
+    let (a, n, h) = (
+        row["value"].as_f64().unwrap(),
+        row["nodes"].as_f64().unwrap(),
+        row["step"].as_f64().unwrap(),
+    );
+    assert!((row["nodes_change"].as_f64().unwrap() - (n - a) / a).abs() < 1e-12);
+    assert!((row["step_change"].as_f64().unwrap() - (h - a) / a).abs() < 1e-12);
+    let flagged = (n / a - 1.0).abs() > 0.05 || (h / a - 1.0).abs() > 0.05;
+    assert_eq!(row["flagged"], flagged);
+    let text = stdout(&linesail(&["run", "ground", "--check"]));
+    assert!(
+        text.contains("resolution check: change at 2x nodes"),
+        "{text}"
+    );
+    assert!(text.contains("dt/2"), "{text}");
+}
+
 #[test]
 fn converge_and_fit_refuse_bad_arguments() {
+    refused(
+        &["converge", "ground", "--refine", "nodes"],
+        "use one of space, time, both",
+    );
     refused(&["converge", "ground", "--levels", "0"], "--levels");
     refused(&["converge", "ground", "--levels", "7"], "1 to 6");
     refused(

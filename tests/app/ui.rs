@@ -726,6 +726,31 @@ fn the_summary_shows_the_resolution_check_at_twice_the_nodes() {
     assert!(!check_shown(&h, |s| s.canopy_stretch_s).1);
 }
 
+#[test]
+fn the_summary_shows_the_resolution_check_at_half_the_step() {
+    let h = harness();
+    let live = h.state().live();
+    let half = live.check_step.as_ref().unwrap().as_ref().unwrap();
+    let run = &live.outcome.as_ref().unwrap().summary;
+    assert_eq!(
+        (half.line_nodes, half.canopy_nodes),
+        (run.line_nodes, run.canopy_nodes)
+    );
+    assert!((half.dt_s / run.dt_s - 0.5).abs() < 1e-12);
+    assert!(h.query_by_label("dt/2").is_some(), "no dt/2 column");
+    for get in [
+        (|s: &linesail::Summary| s.line_stretch_s) as fn(&linesail::Summary) -> Option<f64>,
+        |s| s.canopy_stretch_s,
+    ] {
+        let (text, _) = linesail::app::summary::check_text(get(run), get(half));
+        assert!(text.ends_with(" %"), "{text}");
+        assert!(
+            h.query_by_label(&text).is_some(),
+            "the summary does not show {text}"
+        );
+    }
+}
+
 /// The rounding floor's text for a figure, as the summary shows it.
 fn probe_shown(
     h: &Harness<'static, LinesailApp>,
@@ -990,7 +1015,7 @@ fn the_map_panel_maps_the_case_and_a_click_loads_a_cell() {
             .is_some(),
         "the panel gives the pilot factor without sail at the case's angle"
     );
-    // Click the cell at 30 deg and pilot factor 2.875 on the chart's own axes.
+    // Click the cell at 30 deg and pilot factor 3.25 on the chart's own axes.
     let memory = egui_plot::PlotMemory::load(
         &h.ctx,
         linesail::charts::map::plot_id(linesail::app::MAP_ID),
@@ -998,12 +1023,12 @@ fn the_map_panel_maps_the_case_and_a_click_loads_a_cell() {
     .expect("the map chart was drawn");
     let at = memory
         .transform()
-        .position_from_point(&egui_plot::PlotPoint::new(30.0, 2.875));
+        .position_from_point(&egui_plot::PlotPoint::new(30.0, 3.25));
     click(&mut h, at);
     let clicked = h.state().case().clone();
     assert_eq!(
         (clicked.flight.aoa_deg, clicked.pilot.cds_scale),
-        (30.0, 2.875)
+        (30.0, 3.25)
     );
     // Only the mapped fields changed, so the map stays whole and only the point moves.
     assert!(!h.state().map_panel().pending());
@@ -1012,7 +1037,7 @@ fn the_map_panel_maps_the_case_and_a_click_loads_a_cell() {
     assert_eq!(live.summary, linesail::run(&clicked).unwrap().summary);
     assert_eq!(
         h.state().map_panel().map(&clicked).unwrap().point,
-        Some([30.0, 2.875])
+        Some([30.0, 3.25])
     );
     // Any other change renews the map: the Mach slider.
     h.get_by_role_and_label(egui::accesskit::Role::Slider, "Mach")
@@ -1289,4 +1314,39 @@ fn the_left_panel_alone_returns_each_slider_s_edit() {
             other => panic!("{}: {other:?}", sl.path),
         }
     }
+}
+
+/// Writes `h`'s picture as an RGB PNG to `assets/NAME`.
+fn picture(h: &mut Harness<'static, LinesailApp>, name: &str) {
+    let img = h.render().expect("the app renders");
+    let rgb = image::DynamicImage::ImageRgba8(img).to_rgb8();
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets")
+        .join(name);
+    rgb.save(&path).unwrap();
+}
+
+/// Redraws the docs' pictures of the app (assets/app.png, app_map.png, app_data.png) from
+/// the real app, as the other tests drive it; not a check, so run by hand after a change
+/// that moves the figures (`cargo test --test app -- --ignored app_pictures`, beside
+/// scripts/pictures.sh), then look at them.
+#[test]
+#[ignore]
+fn app_pictures() {
+    let mut h = harness();
+    picture(&mut h, "app.png");
+    h.get_by_label("Map").click();
+    h.step();
+    map_complete(&mut h);
+    settle(&mut h);
+    picture(&mut h, "app_map.png");
+    h.get_by_label("Map").click();
+    h.step();
+    pick_case(&mut h, "ground");
+    settle(&mut h);
+    let path = ground_data();
+    file_dialog(&mut h, "Open data...", path.to_str().unwrap());
+    h.step();
+    settle(&mut h);
+    picture(&mut h, "app_data.png");
 }

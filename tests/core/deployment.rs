@@ -1,11 +1,12 @@
 //! The deployment rule (MODEL.md section 4) and the summary's event figures, checked by
 //! stepping the simulation here and keeping the books by hand: one node per step at most, a
-//! node leaves when the start-of-step tension of the paying-out segment exceeds its tie, it
+//! node leaves when the tension of the paying-out segment exceeds its tie (the paper's
+//! `discrete` release reads the start-of-step tension, `crossing` the end-of-step one), it
 //! appears at the bag with the bag's velocity and takes its mass out of the bag, the event
 //! carries that tension; and the summary's peak riser tension, lines taut and both bag speeds
-//! are what the steps say.
+//! are what the steps say. The continuous payout's rule is in tests/core/payout.rs.
 
-use linesail::case::{self, Case};
+use linesail::case::{self, Case, Payout};
 use linesail::run;
 use linesail::sim::{EventKind, Simulation};
 
@@ -39,26 +40,33 @@ fn keep_books(c: &Case) -> Books {
             books.peak_riser = (tensions[0], st.t_s);
         }
         let tie = sim.model().tie_threshold_lb[k + 1];
-        let due = tensions[k] > tie;
+        // The tension the release reads: the start-of-step one, or the end-of-step state's
+        // (the release moves no body but the new node, so the state still gives it).
+        let read = match c.bag.payout {
+            Payout::Crossing => {
+                let d = st.bag_pos - st.pos[k];
+                let l = d.length();
+                let sdot = if l > 0.0 {
+                    (st.bag_vel - st.vel[k]).dot(d / l)
+                } else {
+                    0.0
+                };
+                sim.model().constants(k).elastic.tension(l, sdot)
+            }
+            _ => tensions[k],
+        };
+        let due = read > tie;
         match out {
             None => {
-                assert!(
-                    !due,
-                    "step {}: {} > {tie} lb released nothing",
-                    st.step, tensions[k]
-                );
+                assert!(!due, "step {}: {read} > {tie} lb released nothing", st.step);
                 assert_eq!(st.deployed, k);
                 assert_eq!(st.bag_mass_slug, bag_mass);
             }
             Some(d) => {
-                assert!(
-                    due,
-                    "step {}: {} <= {tie} lb released",
-                    st.step, tensions[k]
-                );
+                assert!(due, "step {}: {read} <= {tie} lb released", st.step);
                 assert_eq!(d.node, k + 1, "one node per step, the next one");
                 assert_eq!(st.deployed, k + 1);
-                assert_eq!(d.tension_lb, tensions[k], "the start-of-step tension");
+                assert_eq!(d.tension_lb, read, "the tension the release reads");
                 assert_eq!(d.tie_lb, (tie > 0.0).then_some(tie));
                 assert_eq!(st.pos[k + 1], st.bag_pos, "it appears at the bag");
                 assert_eq!(st.vel[k + 1], st.bag_vel, "with the bag's velocity");
@@ -74,10 +82,20 @@ fn keep_books(c: &Case) -> Books {
     books
 }
 
+/// The built-in case under a release that keeps these books.
+fn released(name: &str, payout: &str) -> Case {
+    case::with_overrides(&case::builtin(name).unwrap(), [("bag.payout", payout)]).unwrap()
+}
+
 fn check_summary_against_the_books(name: &str) {
-    let c = case::builtin(name).unwrap();
-    let books = keep_books(&c);
-    let s = run(&c).unwrap().summary;
+    for payout in ["discrete", "crossing"] {
+        check_books_of(&released(name, payout), &format!("{name}, {payout}"));
+    }
+}
+
+fn check_books_of(c: &Case, name: &str) {
+    let books = keep_books(c);
+    let s = run(c).unwrap().summary;
     let n_l = c.lines.nodes as usize;
     let m = n_l + c.canopy.nodes as usize;
     assert_eq!(s.peak_riser_tension_lb, books.peak_riser.0, "{name}");
@@ -138,7 +156,7 @@ fn the_ground_test_deploys_by_the_rule_and_its_summary_is_what_the_steps_say() {
 fn ties_hold_a_node_until_the_tension_beats_them() {
     // Ties at 150 lb every 3.333 ft on 50/30-ft segments: every second node is tied. A
     // tied node leaves at a tension above 150 lb; with ties ten times stronger, above 1500.
-    let c = case::builtin("f111").unwrap();
+    let c = released("f111", "discrete");
     let model = linesail::model::Model::new(&c).unwrap();
     let tied: Vec<usize> = (1..=model.m)
         .filter(|&n| model.tie_threshold_lb[n] > 0.0)
@@ -155,8 +173,8 @@ fn ties_hold_a_node_until_the_tension_beats_them() {
             .map(|r| r.1)
             .fold(f64::INFINITY, f64::min);
         // The paying-out segment's first taut step jerks far past any practical tie (the
-        // least is 23 855.9 lb here): why the ties' strength hardly matters (the paper's
-        // finding, and tests/core/sensitivity.rs's one insensitive constant).
+        // least is 23 855.9 lb here): why the ties' strength hardly matters under the
+        // paper's release (its finding, and tests/core/sensitivity.rs's insensitive constant).
         assert!(least > 10.0 * tie, "a tied node left at {least} lb");
         for &(node, tension, t) in &books.releases {
             if tied.contains(&node) {
@@ -189,8 +207,8 @@ fn mach124_deploys_along_the_axis_to_canopy_stretch_without_sail() {
         s.max_overshoot_ft
     );
     // Gravity is the only sideways pull, so no node sags off the store-to-bag line by more
-    // than a free fall from rest would take it, g t^2 / 2 (the tension holds it to about
-    // half that); without gravity nothing leaves the line at all.
+    // than a free fall from rest would take it, g t^2 / 2 (the tension holds it to less);
+    // without gravity nothing leaves the line at all.
     let g = linesail::units::G0_FT_S2;
     let largest_offset = |out: &linesail::Outcome| {
         let mut worst = 0.0f64;
@@ -208,8 +226,14 @@ fn mach124_deploys_along_the_axis_to_canopy_stretch_without_sail() {
         }
         worst
     };
+    // Under the paper's release a new node rides free in its slack segment until full
+    // length, and the lines sag by a good part of a free fall; the continuous payout keeps
+    // the line taut at zero strain, and they sag by under 5 % of one.
     let sag = largest_offset(&out);
-    assert!(0.1 < sag && sag < 1.0, "sag over free fall {sag}");
+    assert!(0.001 < sag && sag < 0.05, "sag over free fall {sag}");
+    let discrete = run(&case::with_overrides(&c, [("bag.payout", "discrete")]).unwrap()).unwrap();
+    let sag = largest_offset(&discrete);
+    assert!(0.1 < sag && sag < 1.0, "sag over free fall {sag}, discrete");
     let weightless =
         run(&case::with_overrides(&c, [("flight.gravity", "false")]).unwrap()).unwrap();
     assert!(largest_offset(&weightless) < 1e-9);

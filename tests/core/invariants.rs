@@ -52,41 +52,53 @@ fn plus_and_minus_alpha_mirror_each_other() {
     }
 }
 
-/// Total momentum of forebody, deployed nodes and bag (with its packed material), slug ft/s.
+/// Total momentum of forebody (with any riser paid out into it), deployed nodes and bag
+/// (with its packed material), slug ft/s, from the masses the state holds (the continuous
+/// payout moves mass between bag and nodes).
 fn momentum(sim: &Simulation) -> glam::DVec2 {
     let st = sim.state();
     let m = sim.model();
-    let mut p = m.forebody_mass_slug * st.vel[0] + st.bag_mass_slug * st.bag_vel;
+    let mut p =
+        (m.forebody_mass_slug + st.node_mass_slug[0]) * st.vel[0] + st.bag_mass_slug * st.bag_vel;
     for j in 1..=st.deployed.min(m.m - 1) {
-        p += m.node_mass_slug[j] * st.vel[j];
+        p += st.node_mass_slug[j] * st.vel[j];
     }
     p
 }
 
+/// The payouts, each of which must keep momentum.
+const PAYOUTS: [&str; 3] = ["discrete", "crossing", "continuous"];
+
 #[test]
 fn momentum_is_conserved_without_external_forces() {
     // A free forebody, no aerodynamics, no gravity: tension, bag friction and the release
-    // of nodes are all internal, so the total momentum must not change.
-    let c = case_with(
-        "ground",
-        &[("forebody.fixed", "false"), ("forebody.weight_lb", "300")],
-    );
-    let mut sim = Simulation::new(&c).unwrap();
-    let p0 = momentum(&sim);
-    assert!(p0.length() > 100.0);
-    while !sim.is_finished() {
-        sim.step().unwrap();
-        if sim.canopy_stretched() {
-            break;
-        }
-        let p = momentum(&sim);
-        assert!(
-            (p - p0).length() <= 1e-9 * p0.length(),
-            "momentum drifted to {p} from {p0} at {} s",
-            sim.state().t_s
+    // of nodes are all internal, so the total momentum must not change, under any payout.
+    for payout in PAYOUTS {
+        let c = case_with(
+            "ground",
+            &[
+                ("forebody.fixed", "false"),
+                ("forebody.weight_lb", "300"),
+                ("bag.payout", payout),
+            ],
         );
+        let mut sim = Simulation::new(&c).unwrap();
+        let p0 = momentum(&sim);
+        assert!(p0.length() > 100.0);
+        while !sim.is_finished() {
+            sim.step().unwrap();
+            if sim.canopy_stretched() {
+                break;
+            }
+            let p = momentum(&sim);
+            assert!(
+                (p - p0).length() <= 1e-9 * p0.length(),
+                "{payout}: momentum drifted to {p} from {p0} at {} s",
+                sim.state().t_s
+            );
+        }
+        assert!(sim.canopy_stretched());
     }
-    assert!(sim.canopy_stretched());
 }
 
 #[test]
@@ -158,25 +170,31 @@ fn euler_and_symplectic_agree_on_the_ground_test() {
 #[test]
 fn the_implicit_tension_step_keeps_momentum_and_stays_stable_past_the_explicit_limit() {
     // Courant 2: far past the explicit schemes' limits (0.46 and 0.85).
-    let c = case_with(
-        "ground",
-        &[
-            ("forebody.fixed", "false"),
-            ("forebody.weight_lb", "300"),
-            ("solver.integrator", "implicit_tension"),
-            ("solver.courant", "2"),
-        ],
-    );
-    let mut sim = Simulation::new(&c).unwrap();
-    let p0 = momentum(&sim);
-    while !sim.is_finished() {
-        sim.step().unwrap();
-        if sim.canopy_stretched() {
-            break;
+    for payout in PAYOUTS {
+        let c = case_with(
+            "ground",
+            &[
+                ("forebody.fixed", "false"),
+                ("forebody.weight_lb", "300"),
+                ("solver.integrator", "implicit_tension"),
+                ("solver.courant", "2"),
+                ("bag.payout", payout),
+            ],
+        );
+        let mut sim = Simulation::new(&c).unwrap();
+        let p0 = momentum(&sim);
+        while !sim.is_finished() {
+            sim.step().unwrap();
+            if sim.canopy_stretched() {
+                break;
+            }
+            assert!(
+                (momentum(&sim) - p0).length() <= 1e-9 * p0.length(),
+                "{payout}"
+            );
         }
-        assert!((momentum(&sim) - p0).length() <= 1e-9 * p0.length());
+        assert!(sim.canopy_stretched(), "{payout}");
     }
-    assert!(sim.canopy_stretched());
 }
 
 #[test]

@@ -137,9 +137,10 @@ fn the_envelope_snatch_loads_and_margins_are_what_the_steps_say() {
 
 #[test]
 fn the_filtered_loads_are_the_same_record_through_the_zero_phase_filter() {
+    // The paper's release, whose node jerks the filter takes off.
     let c = with_overrides(
         &case::builtin("f111").unwrap(),
-        [("loads.filter_hz", "500")],
+        [("loads.filter_hz", "500"), ("bag.payout", "discrete")],
     )
     .unwrap();
     let model = Model::new(&c).unwrap();

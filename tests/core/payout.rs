@@ -1,8 +1,9 @@
 //! Continuous payout (`bag.payout: continuous`, docs/model/loads.md): mass and momentum kept
 //! exactly, the paying-out segment at zero strain until full length, each node released at
 //! zero strain with the velocity of the node before it, the symmetric node masses at canopy
-//! stretch; and the paper's discrete release left as it was (the regression guard holds
-//! every built-in case, all discrete).
+//! stretch; the paper's discrete release left as it was (the bits guard holds every
+//! built-in case under it); and every payout against the closed form of a straight payout
+//! (docs/model/payout.md).
 
 use glam::DVec2;
 use linesail::case::{self, with_overrides, Case, Payout};
@@ -32,10 +33,21 @@ fn totals(sim: &Simulation) -> (f64, DVec2) {
 }
 
 #[test]
-fn the_default_is_the_paper_s_discrete_release() {
+fn the_resolved_cases_pay_out_continuously_and_the_paper_s_release_it_s_own() {
     for b in case::BUILTIN {
-        assert_eq!(case::builtin(b.name).unwrap().bag.payout, Payout::Discrete);
+        let want = if b.name.ends_with("_paper") {
+            Payout::Discrete
+        } else {
+            Payout::Continuous
+        };
+        assert_eq!(
+            case::builtin(b.name).unwrap().bag.payout,
+            want,
+            "{}",
+            b.name
+        );
     }
+    assert_eq!(case::Case::default().bag.payout, Payout::Continuous);
 }
 
 #[test]
@@ -122,9 +134,15 @@ fn nodes_leave_at_zero_strain_with_the_line_s_velocity_and_nothing_snaps() {
 fn the_line_stretch_snatch_comes_down_without_the_jerks() {
     // At the paper's 30 + 20 nodes the raw snatch at line stretch is the jerk of the node
     // that snapped taut last; paid out continuously it is well under it.
-    let discrete = linesail::run(&case::builtin("f111").unwrap())
-        .unwrap()
-        .summary;
+    let discrete = linesail::run(
+        &with_overrides(
+            &case::builtin("f111").unwrap(),
+            [("bag.payout", "discrete")],
+        )
+        .unwrap(),
+    )
+    .unwrap()
+    .summary;
     let smooth = linesail::run(&continuous("f111", &[])).unwrap().summary;
     let lb = |s: &linesail::Summary| s.loads.raw.line_stretch_snatch.unwrap().lb;
     assert!(
@@ -134,4 +152,73 @@ fn the_line_stretch_snatch_comes_down_without_the_jerks() {
         lb(&discrete)
     );
     assert_eq!(smooth.events.len(), discrete.events.len());
+}
+
+/// The closed form's three figures for `payout` at `factor` times the nodes, the step
+/// over `divisor`: (riser tension / lambda u^2, force on the bag / lambda u^2, power
+/// dissipated / (lambda u^3 / 2)), averaged while the lines go from 30 to 90 % out.
+fn balance(payout: Payout, factor: u32, divisor: u32) -> (f64, f64, f64) {
+    use linesail::study::payout::{steady_payout, straight_payout_case};
+    let c = straight_payout_case(payout, factor).unwrap();
+    let c = linesail::study::refined_step(&c, divisor).unwrap();
+    let b = steady_payout(&c, 0.3, 0.9).unwrap();
+    assert!(
+        (b.speed_ft_s / 190.0 - 1.0).abs() < 1e-4,
+        "the bag keeps its speed"
+    );
+    assert!(
+        b.releases >= 17 * factor as usize,
+        "{} releases",
+        b.releases
+    );
+    (
+        b.forebody_tension_lb / b.momentum_flux_lb(),
+        b.bag_force_lb / b.momentum_flux_lb(),
+        b.dissipated_ft_lb_s / b.stopping_power_ft_lb_s(),
+    )
+}
+
+#[test]
+fn a_straight_payout_carries_lambda_u_squared_and_dissipates_half_lambda_u_cubed() {
+    // A bag at a steady 190 ft/s paying a straight line out from a fixed forebody, no
+    // aerodynamics, no ties, no friction (docs/model/payout.md, "The closed form"): the
+    // forebody carries lambda u^2, the stopping material dissipates lambda u^3 / 2, and the
+    // bag feels nothing, within 2 % (of lambda u^2, for the bag's force) at the default step.
+    for payout in [Payout::Continuous, Payout::Crossing] {
+        for factor in [2, 4] {
+            let (riser, bag, power) = balance(payout, factor, 1);
+            let what = format!("{payout:?} at {factor}x");
+            assert!((riser - 1.0).abs() < 0.02, "{what}: riser {riser}");
+            assert!(bag.abs() < 0.02, "{what}: bag {bag}");
+            assert!((power - 1.0).abs() < 0.02, "{what}: power {power}");
+        }
+    }
+}
+
+#[test]
+fn the_paper_s_release_drags_the_bag_by_a_force_proportional_to_the_step() {
+    // The paper's release reads the start-of-step tension: the full-length segment's jerk
+    // (its damping term at the payout speed) pulls the bag for one step before the node
+    // leaves. The bag's drag is about lambda u^2 C (2 B0 + C / 2), C the Courant number:
+    // 0.24 lambda u^2 at C = 0.25, whatever the node count, and half that at half the step.
+    // The forebody carries it on top of lambda u^2, and the power dissipated grows with it.
+    let mut drags = Vec::new();
+    for divisor in [1, 2, 4] {
+        let (riser, bag, power) = balance(Payout::Discrete, 4, divisor);
+        drags.push(-bag);
+        if divisor == 1 {
+            assert!((0.2..0.32).contains(&-bag), "bag {bag}");
+            assert!((riser - 1.0 + bag).abs() < 0.03, "riser {riser}, bag {bag}");
+            assert!(power > 1.4, "power {power}");
+        }
+    }
+    for w in drags.windows(2) {
+        assert!((w[1] / w[0] - 0.5).abs() < 0.05, "{drags:?}");
+    }
+    let (_, at_2x, _) = balance(Payout::Discrete, 2, 1);
+    assert!(
+        (at_2x + drags[0]).abs() < 0.02,
+        "the node count leaves it: {at_2x}, {}",
+        -drags[0]
+    );
 }

@@ -46,7 +46,9 @@ fn current() -> Map<String, Value> {
         "f111 continuous payout".into(),
         Value::Object(figures(&run(&smooth).unwrap().summary)),
     );
-    for level in study::refinement_levels(&case::builtin("f111").unwrap(), 4).unwrap() {
+    for level in
+        study::refinement_levels(&case::builtin("f111").unwrap(), 4, study::Refine::Both).unwrap()
+    {
         let s = run(&level.variant.case).unwrap().summary;
         all.insert(
             format!("f111 at {}", level.variant.label),

@@ -253,14 +253,15 @@ fn the_line_sail_threshold_is_in_feet_and_stays_put_as_nodes_are_added() {
 fn the_shape_at_line_stretch_tells_a_resolved_loop_from_the_paper_s_straight_lines() {
     // MODEL.md section 3: at line stretch the resolved F-111 lines are a loop, the paper's
     // nearly straight. On the paper's inputs: path 2.8 and 1.15 times the chord; the
-    // built-in resolved case (unfitted pilot, earlier line stretch): 1.76.
+    // built-in resolved case (unfitted pilot, earlier line stretch, continuous payout):
+    // 2.16.
     let shape = |c: &Case| run(c).unwrap().summary.shape_at_line_stretch.unwrap();
     let resolved = shape(&f111_inputs_resolved());
     let paper = shape(&builtin("f111_paper"));
     let builtin_resolved = shape(&builtin("f111"));
     assert!((2.5..3.1).contains(&resolved.tortuosity), "{resolved:?}");
     assert!(
-        (1.6..1.9).contains(&builtin_resolved.tortuosity),
+        (1.9..2.4).contains(&builtin_resolved.tortuosity),
         "{builtin_resolved:?}"
     );
     assert!((1.0..1.3).contains(&paper.tortuosity), "{paper:?}");

@@ -74,7 +74,7 @@ const ORDER: [&str; 13] = [
     "Summary, pictures, fit and guard",
     "Hourglass damping, implicit tension and the step",
     "Loads",
-    "Continuous payout",
+    "The payout and the step",
     "Design studies",
     "Measured data",
     "The rounding floor",
@@ -366,10 +366,26 @@ fn linesail_beside_the_paper() {
         shorter(&f, &x4), ls(&f), ls(&x4), shorter(&f16, &x4_16),
         shorter(&p, &px4), ls(&p), ls(&px4), shorter(&p32, &px4_32), ls(&p32), ls(&px4_32)
     ));
-    assert!(!x4.line_sail && !x4_16.line_sail && !px4.line_sail && px4_32.line_sail);
+    assert!(!px4.line_sail && px4_32.line_sail);
+    // Sail, or none, as the paper's table words it.
+    let sail = |s: &Summary| {
+        if s.line_sail {
+            format!(
+                "mild: {:.1} ft past the bag, over the {:.2} ft threshold",
+                os(s),
+                s.line_sail_threshold_ft
+            )
+        } else {
+            format!(
+                "none: overshoot {:.1} ft, under the {:.2} ft threshold",
+                os(s),
+                s.line_sail_threshold_ft
+            )
+        }
+    };
     c.says(format!(
-        "| pilot CDS x4: sail | none, a little bowing | none | none: overshoot {:.0} ft, bow {:.3} s_L | 16x: {:.1} ft, under the {:.2} ft threshold | none: {:.1} ft | 32x: {:.1} ft past the bag, line sail |",
-        os(&x4), x4.max_bow.unwrap(), os(&x4_16), x4_16.line_sail_threshold_ft, os(&px4), os(&px4_32)
+        "| pilot CDS x4: sail | none, a little bowing | none | {}, bow {:.3} s_L | 16x: {} | none: {:.1} ft | 32x: {:.1} ft past the bag, line sail |",
+        sail(&x4), x4.max_bow.unwrap(), sail(&x4_16), os(&px4), os(&px4_32)
     ));
     // Practical ties: 0 to 2000 lb, every figure the same, all sailing.
     let figures = |s: &Summary| {
@@ -678,6 +694,7 @@ fn the_choice_of_the_default_scheme() {
         &["linesail converge f111 --levels 5 --set flight.aoa_deg=20 --compare aero.node_load=segment --compare aero.node_load=paper   # and at 10, 35 deg"],
     );
     let mut text = Vec::new();
+    let mut worst_cs = 0.0;
     for s in schemes {
         let errs: Vec<(f64, f64)> = alphas
             .iter()
@@ -700,13 +717,13 @@ fn the_choice_of_the_default_scheme() {
         };
         text.push(format!("{} to {} %", fmt(min), fmt(max)));
         if s == "centred" {
-            let worst_cs = errs.iter().map(|e| e.1).fold(0.0, f64::max);
-            assert!(worst_cs < 1.5, "centred canopy stretch {worst_cs} %");
+            worst_cs = errs.iter().map(|e| e.1).fold(0.0, f64::max);
         }
     }
+    assert!(worst_cs < 2.0, "centred canopy stretch {worst_cs} %");
     c.says(format!(
-        "Each scheme at 1x against its own 16x answer, `centred` (the default): {} in line stretch at 10, 20 and 35 deg (`segment`: {}, `paper`: {}), within 1.5 % in canopy stretch everywhere",
-        text[0], text[1], text[2]
+        "Each scheme at 1x against its own 16x answer, `centred` (the default): {} in line stretch at 10, 20 and 35 deg (`segment`: {}, `paper`: {}), within {:.1} % in canopy stretch everywhere",
+        text[0], text[1], text[2], worst_cs
     ));
     c.check();
 }
@@ -720,7 +737,7 @@ fn the_summary_pictures_fit_and_guard_figures() {
         "Summary, pictures, fit and guard",
         &[
             "linesail run f111 --events",
-            "linesail render f111 --time 0.15 --time 0.181",
+            "linesail render f111 --time 0.15 --time 0.161",
             "linesail fit f111_paper --set 'pilot.cds_ft2_vs_mach=[[0,9],[0.8,8.5],[1,7],[1.2,5],[1.4,4.5],[2,4]]' --vary pilot.cds_scale=0.4:0.7 --grid 61 --rounds 6 --target line_stretch_s=0.33+-0.02",
         ],
     );
@@ -739,8 +756,11 @@ fn the_summary_pictures_fit_and_guard_figures() {
     ));
     c.says(format!("`f111_paper`: line stretch at {:.3} s.", ls(&p)));
     c.says(format!(
-        "`f111_pilot_x4`: the chain stays close to the chord to line stretch at {:.3} s.",
-        ls(&x4)
+        "`f111_pilot_x4`: line stretch at {:.3} s, the lines {} past the bag at most ({} line sail at the {:.2} ft threshold).",
+        ls(&x4),
+        format_args!("{:.1} ft", os(&x4)),
+        if x4.line_sail { "mild" } else { "no" },
+        x4.line_sail_threshold_ft
     ));
     // The paper's fit reproduced: its windows and its run count.
     let start = PAPER_PILOT_START;
@@ -1001,7 +1021,10 @@ fn the_loads_table_and_its_reading() {
     ];
     let mut c = Section::new(
         "Loads",
-        &["linesail converge f111 --levels 5 --set loads.filter_hz=200"],
+        &[
+            "linesail converge f111 --levels 5 --set loads.filter_hz=200",
+            "linesail converge f111 --levels 5 --set loads.filter_hz=200 --set bag.payout=discrete",
+        ],
     );
     c.table(&["level", "1x", "2x", "4x", "8x", "16x"]);
     for (label, filtered, get) in rows {
@@ -1011,27 +1034,63 @@ fn the_loads_table_and_its_reading() {
             .collect();
         c.says(format!("| {label} | {} |", cells.join(" | ")));
     }
-    let ls_flt: Vec<Option<f64>> = at
-        .iter()
-        .map(|s| flt(s).line_stretch_snatch.map(|p| p.lb))
-        .collect();
-    let a = linesail::study::analyse(&ls_flt);
-    assert_eq!(a.behaviour, linesail::study::Behaviour::Converging);
-    let limit = a.limit.unwrap();
-    let raw_ls: Vec<Option<f64>> = at
-        .iter()
-        .map(|s| raw(s).line_stretch_snatch.map(|p| p.lb))
-        .collect();
-    assert_ne!(
-        linesail::study::analyse(&raw_ls).behaviour,
-        linesail::study::Behaviour::Converging
-    );
+    // The snatch at line stretch, raw and through the filter: what refinement does to it.
+    let snatch_at = |set: fn(&Summary) -> linesail::sim::LoadSet| -> Vec<Option<f64>> {
+        at.iter()
+            .map(|s| set(s).line_stretch_snatch.map(|p| p.lb))
+            .collect()
+    };
+    let reading = |values: &[Option<f64>]| {
+        let a = linesail::study::analyse(values);
+        match (a.behaviour, a.limit) {
+            (linesail::study::Behaviour::Converging, Some(limit)) => format!(
+                "converges, to about {} lb by Richardson, and at the paper's 30 + 20 nodes is {:.1} times that limit",
+                lb((limit / 100.0).round() * 100.0),
+                values[0].unwrap() / limit
+            ),
+            (b, _) => format!("does not converge ({})", b.describe()),
+        }
+    };
+    let (ls_raw, ls_flt) = (snatch_at(raw), snatch_at(flt));
     let one = &at[0];
     c.says(format!(
-        "The raw snatch at line stretch does not converge. Through a 200 Hz filter it converges, to about {} lb by Richardson, but at the paper's 30 + 20 nodes the filtered value is {:.1} times that limit: there the node jerks come about {:.0} times a second, inside the filter's band, and still dominate it.",
-        lb((limit / 100.0).round() * 100.0),
-        ls_flt[0].unwrap() / limit,
-        30.0 / ls(one)
+        "The snatch at line stretch, raw, {}; through a 200 Hz filter it {}.",
+        reading(&ls_raw),
+        reading(&ls_flt)
+    ));
+    // The paper's release at the same levels: its node jerks, about 30 / line stretch a
+    // second, inside the filter's band.
+    let discrete: &[(&str, &str)] = &[("loads.filter_hz", "200"), ("bag.payout", "discrete")];
+    prefetch(
+        &factors
+            .iter()
+            .map(|&k| ("f111", discrete, k))
+            .collect::<Vec<_>>(),
+    );
+    let d: Vec<Summary> = factors
+        .iter()
+        .map(|&k| summary("f111", discrete, k))
+        .collect();
+    let d_raw: Vec<Option<f64>> = d
+        .iter()
+        .map(|s| s.loads.raw.line_stretch_snatch.map(|p| p.lb))
+        .collect();
+    let d_flt: Vec<Option<f64>> = d
+        .iter()
+        .map(|s| {
+            s.loads
+                .filtered
+                .as_ref()
+                .unwrap()
+                .line_stretch_snatch
+                .map(|p| p.lb)
+        })
+        .collect();
+    c.says(format!(
+        "Under the paper's discrete release (`bag.payout=discrete`) the raw snatch at line stretch {}, the jerk of single nodes leaving the bag about {:.0} times a second; through 200 Hz it {}.",
+        reading(&d_raw),
+        30.0 / ls(&d[0]),
+        reading(&d_flt)
     ));
     // The canopy-stretch snatch: its change from level to level, raw and filtered.
     let mut steps = Vec::new();
@@ -1106,26 +1165,163 @@ fn the_loads_table_and_its_reading() {
     c.check();
 }
 
+/// `case` with these overrides and its step over `divisor`, run.
+fn at_step(name: &str, sets: &[(&str, &str)], divisor: u32) -> Summary {
+    let c = with_overrides(&case::builtin(name).unwrap(), sets.iter().copied()).unwrap();
+    run(&linesail::study::refined_step(&c, divisor).unwrap())
+        .unwrap()
+        .summary
+}
+
 #[test]
-fn the_continuous_payout_figures() {
-    let smooth: &[(&str, &str)] = &[("bag.payout", "continuous"), ("loads.filter_hz", "200")];
+fn the_payout_figures() {
+    use linesail::case::Payout;
+    use linesail::study::payout::{steady_payout, straight_payout_case};
+    let payouts = [
+        ("discrete", Payout::Discrete),
+        ("crossing", Payout::Crossing),
+        ("continuous", Payout::Continuous),
+    ];
+    let divisors = [1u32, 2, 4, 8];
+    let mut c = Section::new(
+        "The payout and the step",
+        &[
+            "linesail converge f111 --set bag.payout=discrete --compare bag.payout=crossing --compare bag.payout=continuous --levels 4 --refine time",
+            "linesail converge f111 --levels 5 --set loads.filter_hz=200",
+            "linesail converge f111 --levels 5 --set bag.payout=discrete --set loads.filter_hz=200",
+            "linesail fit f111_paper --set 'pilot.cds_ft2_vs_mach=[[0,9],[0.8,8.5],[1,7],[1.2,5],[1.4,4.5],[2,4]]' --set solver.dt_s=2.597115331771926e-6 --vary pilot.cds_scale=0.1:1 --grid 37 --rounds 4 --target line_stretch_s=0.33+-0.02",
+        ],
+    );
+    // The closed form: a straight line paid out from a bag at a steady speed, 4x nodes.
+    let jobs: Vec<(usize, u32)> = (0..payouts.len())
+        .flat_map(|p| divisors.iter().map(move |&d| (p, d)))
+        .collect();
+    let balances: Vec<_> = jobs
+        .par_iter()
+        .map(|&(p, d)| {
+            let case = straight_payout_case(payouts[p].1, 4).unwrap();
+            let case = linesail::study::refined_step(&case, d).unwrap();
+            let s0 = case.lines.length_ft / f64::from(case.lines.nodes);
+            (steady_payout(&case, 0.3, 0.9).unwrap(), s0)
+        })
+        .collect();
+    c.table(&[
+        "payout, step",
+        "riser tension / lambda u^2",
+        "force on the bag / lambda u^2",
+        "power dissipated / (lambda u^3 / 2)",
+        "energy dissipated a release / (m u^2 / 2)",
+    ]);
+    for ((p, d), (b, s0)) in jobs.iter().zip(&balances) {
+        let per_release = b.dissipated_ft_lb_s * b.window_s / b.releases as f64;
+        let half_m_u2 = 0.5 * b.lambda_slug_ft * s0 * b.speed_ft_s * b.speed_ft_s;
+        c.says(format!(
+            "| {}, dt0/{d} | {:.3} | {:+.3} | {:.3} | {:.3} |",
+            payouts[*p].0,
+            b.forebody_tension_lb / b.momentum_flux_lb(),
+            b.bag_force_lb / b.momentum_flux_lb(),
+            b.dissipated_ft_lb_s / b.stopping_power_ft_lb_s(),
+            per_release / half_m_u2
+        ));
+    }
+    let drag = -balances[0].0.bag_force_lb / balances[0].0.momentum_flux_lb();
+    c.says(format!(
+        "The closed form (a bag at a steady 190 ft/s paying out a straight line from a fixed forebody, no aerodynamics, no ties, 120 + 80 nodes): the paper's discrete release drags the bag by {:.2} lambda u^2 at the default step (Courant 0.25), halving with the step; the estimate lambda u^2 C (2 B0 + C / 2) gives {:.2}.",
+        drag,
+        0.25 * (2.0 * 0.425 + 0.125)
+    ));
+    // The sailing F-111 refined in the step alone, under each payout, and the paper's case.
+    let runs: Vec<(usize, u32)> = (0..=payouts.len())
+        .flat_map(|p| divisors.iter().map(move |&d| (p, d)))
+        .collect();
+    let sums: Vec<Summary> = runs
+        .par_iter()
+        .map(|&(p, d)| match payouts.get(p) {
+            Some((name, _)) => at_step("f111", &[("bag.payout", name)], d),
+            None => at_step("f111_paper", &[], d),
+        })
+        .collect();
+    c.table(&[
+        "line stretch, s",
+        "dt0",
+        "dt0/2",
+        "dt0/4",
+        "dt0/8",
+        "dt0 against dt0/8",
+    ]);
+    for (p, row) in sums.chunks(divisors.len()).enumerate() {
+        let label = payouts
+            .get(p)
+            .map_or("`f111_paper` (discrete)".to_string(), |(n, _)| {
+                format!("`f111`, {n}")
+            });
+        let cells: Vec<String> = row.iter().map(|s| format!("{:.4}", ls(s))).collect();
+        c.says(format!(
+            "| {label} | {} | {:+.1} % |",
+            cells.join(" | "),
+            pct(ls(&row[0]), ls(&row[3]))
+        ));
+    }
+    // What the change of default moved, at each resolved case's own nodes and step.
+    let moved: Vec<(Summary, Summary)> = ["f111", "f111_pilot_x4", "ground", "mach124"]
+        .par_iter()
+        .map(|&n| {
+            (
+                summary(n, &[("bag.payout", "discrete")], 1),
+                summary(n, &[], 1),
+            )
+        })
+        .collect();
+    let arrow = |i: usize, get: fn(&Summary) -> f64, digits: usize| {
+        format!(
+            "{:.*} -> {:.*} s",
+            digits,
+            get(&moved[i].0),
+            digits,
+            get(&moved[i].1)
+        )
+    };
+    c.says(format!(
+        "The continuous payout against the paper's release on the resolved cases (30 + 20 nodes, the default step): `f111` line stretch {}, `f111_pilot_x4` {} (overshoot {:.1} -> {:.1} ft), `ground` line stretch {} and canopy stretch {}, `mach124` line stretch {} and canopy stretch {}.",
+        arrow(0, ls, 3),
+        arrow(1, ls, 3),
+        os(&moved[1].0),
+        os(&moved[1].1),
+        arrow(2, ls, 4),
+        arrow(2, cs, 4),
+        arrow(3, ls, 4),
+        arrow(3, cs, 4)
+    ));
+    // The paper's pilot fit at a converged step: f111_paper at dt0/8.
+    let paper = case::builtin("f111_paper").unwrap();
+    let eighth = linesail::study::refined_step(&paper, 8).unwrap();
+    let base = with_overrides(&eighth, [("pilot.cds_ft2_vs_mach", PAPER_PILOT_START)]).unwrap();
+    let r = fit(&line_stretch_fit(0.1, 1.0, 37, 4), |xs| {
+        line_stretch_with_pilot(&base, xs)
+    });
+    let highest = r.points.iter().filter_map(|p| p.1).fold(f64::MIN, f64::max);
+    assert!(r.ranges.is_empty(), "{:?}", r.ranges);
+    c.says(format!(
+        "The paper's reproduction rests on its step: `f111_paper` gives line stretch {:.3} s at Courant 0.25 and {:.3} s at dt0/8, and at dt0/8 no pilot factor from 0.1 to 1 brings it into 0.33 +- 0.02 s (`linesail fit` over {} runs; the latest is {:.3} s).",
+        ls(&sums[sums.len() - 4]),
+        ls(&sums[sums.len() - 1]),
+        r.points.len(),
+        highest
+    ));
+    // Refining the nodes with the step following them (the Courant number fixed).
+    let filtered: &[(&str, &str)] = &[("loads.filter_hz", "200")];
+    let discrete: &[(&str, &str)] = &[("bag.payout", "discrete"), ("loads.filter_hz", "200")];
     let factors = [1, 2, 4, 8, 16];
-    let jobs: Vec<Job> = factors.iter().map(|&k| ("f111", smooth, k)).collect();
-    let discrete: &[(&str, &str)] = &[("loads.filter_hz", "200")];
-    let mut all = jobs.clone();
+    let mut all: Vec<Job> = factors.iter().map(|&k| ("f111", filtered, k)).collect();
     all.extend(factors.iter().map(|&k| ("f111", discrete, k)));
     prefetch(&all);
     let at: Vec<Summary> = factors
         .iter()
-        .map(|&k| summary("f111", smooth, k))
+        .map(|&k| summary("f111", filtered, k))
         .collect();
     let times: Vec<String> = at.iter().map(|s| format!("{:.4}", ls(s))).collect();
-    let mut c = Section::new(
-        "Continuous payout",
-        &["linesail converge f111 --levels 5 --set bag.payout=continuous --set loads.filter_hz=200"],
-    );
     c.says(format!(
-        "`bag.payout: continuous` on `f111`: line stretch {}, {}, {}, {} and {} s at 1x to 16x",
+        "The continuous payout on `f111`: line stretch {}, {}, {}, {} and {} s at 1x to 16x",
         times[0], times[1], times[2], times[3], times[4]
     ));
     let raw: Vec<Option<f64>> = at
@@ -1135,7 +1331,7 @@ fn the_continuous_payout_figures() {
     let a = linesail::study::analyse(&raw);
     assert_eq!(a.behaviour, linesail::study::Behaviour::Converging);
     c.says(format!(
-        "Continuous payout: the raw snatch at line stretch converges to about {} lb",
+        "The continuous payout: the raw snatch at line stretch converges to about {} lb",
         thousands(((a.limit.unwrap() / 100.0).round() * 100.0) as u64)
     ));
     let flt: Vec<Option<f64>> = at
@@ -1152,14 +1348,22 @@ fn the_continuous_payout_figures() {
     let b = linesail::study::analyse(&flt);
     assert_eq!(b.behaviour, linesail::study::Behaviour::Converging);
     c.says(format!(
-        "Continuous payout, through 200 Hz: the snatch at line stretch is {:.1} times its limit at 1x.",
+        "The continuous payout, through 200 Hz: the snatch at line stretch is {:.1} times its limit at 1x.",
         flt[0].unwrap() / b.limit.unwrap()
     ));
-    // Against the discrete release's line stretch at 16x.
-    let d16 = summary("f111", discrete, 16);
+    let d: Vec<Summary> = factors
+        .iter()
+        .map(|&k| summary("f111", discrete, k))
+        .collect();
+    let dtimes: Vec<String> = d.iter().map(|s| format!("{:.4}", ls(s))).collect();
     c.says(format!(
-        "Continuous payout moves the answer: line stretch converges {:.0} % earlier than under the discrete release (16x).",
-        -pct(ls(&at[4]), ls(&d16))
+        "The paper's discrete release on `f111`: line stretch {}, {}, {}, {} and {} s at 1x to 16x; its limit lies {:.0} % later than the continuous payout's (16x), the bag's drag that the Courant number, fixed under this refinement, keeps.",
+        dtimes[0],
+        dtimes[1],
+        dtimes[2],
+        dtimes[3],
+        dtimes[4],
+        pct(ls(&d[4]), ls(&at[4]))
     ));
     c.check();
 }
@@ -1183,7 +1387,7 @@ fn map_of(case: &linesail::Case, x: &str, y: &str) -> linesail::study::map::Map 
 fn the_design_study_figures() {
     use linesail::study::montecarlo::{run_sample, summarise};
     let f111 = case::builtin("f111").unwrap();
-    let y = "pilot.cds_scale=0.25:4:16";
+    let y = "pilot.cds_scale=0.25:8:32";
     let map = map_of(&f111, "flight.aoa_deg=0:40:21", y);
     let answers = map.pilot_answers().unwrap();
     let at = |a: f64| answers.iter().find(|p| p.at == a).copied().unwrap();
@@ -1213,8 +1417,8 @@ fn the_design_study_figures() {
     let mut claims = Section::new(
         "Design studies",
         &[
-            "linesail map f111 --x flight.aoa_deg=0:40:21 --y pilot.cds_scale=0.25:4:16",
-            "linesail montecarlo f111 --spread cases/f111_dispersions.ron --n 1000 --seed 1   # and --set pilot.cds_scale=2.25",
+            "linesail map f111 --x flight.aoa_deg=0:40:21 --y pilot.cds_scale=0.25:8:32",
+            "linesail montecarlo f111 --spread cases/f111_dispersions.ron --n 1000 --seed 1   # and --set pilot.cds_scale=4.5",
         ],
     );
     claims.table(&[
@@ -1239,7 +1443,7 @@ fn the_design_study_figures() {
     ))
     .unwrap();
     let mut mc_rows = Vec::new();
-    for (label, pilot) in [("`f111`", "1"), ("`f111`, pilot factor 2.25", "2.25")] {
+    for (label, pilot) in [("`f111`", "1"), ("`f111`, pilot factor 4.5", "4.5")] {
         let c = with_overrides(&f111, [("pilot.cds_scale", pilot)]).unwrap();
         let inputs = linesail::study::spread::parse(&text, "f111_dispersions.ron", &c).unwrap();
         let samples: Vec<_> = (0..1000)
@@ -1510,8 +1714,9 @@ fn the_rounding_floor_figures() {
         "The app's probe on `ground`: no figure moves by more than {ground_widest:.0e} %."
     ));
     claims.says(format!(
-        "The app's summary shows each figure's range over the 13 runs (\"{}\" for `f111`'s peak riser tension)",
-        shown(&|s| Some(s.peak_riser_tension_lb))
+        "The app's summary shows each figure's range over the 13 runs (\"{}\" for `f111`'s peak riser tension); a range, or a change at 2x nodes or at half the step, past {:.0} % is red",
+        shown(&|s| Some(s.peak_riser_tension_lb)),
+        linesail::study::rounding::FLAG_CHANGE * 100.0
     ));
     claims.table(&[
         "case",

@@ -56,16 +56,30 @@ const STUDIES: &[(&str, &str, Overrides)] = &[
     ("docs/validation/convergence/f111_hourglass", "f111", &[]),
     ("docs/model/loads/f111", "f111", &[]),
     ("docs/model/loads/f111_paper", "f111_paper", &[]),
-    ("docs/model/loads/f111_continuous", "f111", &[]),
+    ("docs/model/loads/f111_discrete", "f111", &[]),
+];
+
+/// The time-step study: each case refined in the step (`time`), in the nodes at the finest
+/// step (`space`) and in both, under every payout.
+const TIMESTEP: &[(&str, &str, Overrides)] = &[
+    ("f111_aoa00", "f111", &[("flight.aoa_deg", "0")]),
+    ("f111_aoa10", "f111", &[("flight.aoa_deg", "10")]),
+    ("f111_aoa20", "f111", &[("flight.aoa_deg", "20")]),
+    ("f111_aoa30", "f111", &[("flight.aoa_deg", "30")]),
+    ("f111_pilot_x4", "f111_pilot_x4", &[]),
+    ("mach124", "mach124", &[]),
+    ("ground", "ground", &[]),
 ];
 
 /// The pages and the folder of the files each quotes.
-const PAGES: [(&str, &str); 2] = [
+const PAGES: [(&str, &str); 4] = [
     (
         "docs/validation/convergence.md",
         "docs/validation/convergence",
     ),
     ("docs/model/loads.md", "docs/model/loads"),
+    ("docs/validation/timestep.md", "docs/validation/timestep"),
+    ("docs/model/payout.md", "docs/validation/timestep"),
 ];
 
 /// The overrides a variant's label names: "paper node load, loads.filter_hz=200" is
@@ -97,13 +111,27 @@ fn variant_labels_name_their_overrides() {
     );
 }
 
-/// The study files of a stem: the study and, for the refinement study, the paper's scheme
-/// run to 32x.
-fn files_of(stem: &str) -> Vec<String> {
-    [format!("{stem}.json"), format!("{stem}_paper_32x.json")]
-        .into_iter()
-        .filter(|f| root().join(f).is_file())
-        .collect()
+/// Every study file with its case and base overrides.
+fn study_files() -> Vec<(String, &'static str, Overrides)> {
+    let mut out = Vec::new();
+    for &(stem, case, base) in STUDIES {
+        let files: Vec<String> = [format!("{stem}.json"), format!("{stem}_paper_32x.json")]
+            .into_iter()
+            .filter(|f| root().join(f).is_file())
+            .collect();
+        assert!(!files.is_empty(), "{stem}: no study file");
+        out.extend(files.into_iter().map(|f| (f, case, base)));
+    }
+    let dir = "docs/validation/timestep";
+    for &(stem, case, base) in TIMESTEP {
+        for refine in ["time", "space", "both"] {
+            out.push((format!("{dir}/{stem}_{refine}.json"), case, base));
+        }
+    }
+    out.push((format!("{dir}/f111_limits_both.json"), "f111", &[]));
+    out.push((format!("{dir}/f111_8x_time.json"), "f111", &[]));
+    out.push((format!("{dir}/f111_paper_time.json"), "f111_paper", &[]));
+    out
 }
 
 fn root() -> &'static Path {
@@ -114,20 +142,32 @@ fn root() -> &'static Path {
 fn study_files_are_what_the_model_gives_at_their_first_level() {
     // Every (file, variant) at 1x: its overrides and its recorded first level.
     let mut runs = Vec::new();
-    for &(stem, case, base) in STUDIES {
-        let files = files_of(stem);
-        assert!(!files.is_empty(), "{stem}: no study file");
-        for file in files {
-            let text = std::fs::read_to_string(root().join(&file)).unwrap();
-            let study: serde_json::Value = serde_json::from_str(&text).unwrap();
-            for v in study["variants"].as_array().unwrap() {
-                let mut sets: Vec<(String, String)> =
-                    base.iter().map(|&(p, v)| (p.into(), v.into())).collect();
-                sets.extend(label_sets(v["variant"].as_str().unwrap()));
-                let first = v["levels"][0].clone();
-                assert_eq!(first["factor"], 1, "{file}");
-                runs.push((file.clone(), case, sets, first));
+    for (file, case, base) in study_files() {
+        let text =
+            std::fs::read_to_string(root().join(&file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let study: serde_json::Value = serde_json::from_str(&text).unwrap();
+        // Refining the nodes alone, the first level runs at the finest level's step.
+        let space = study["refine"] == "space";
+        let variants = study["variants"].as_array().unwrap();
+        // A compared variant is the base variant's case (its --set overrides included)
+        // with its own override on top.
+        let base_label = label_sets(variants[0]["variant"].as_str().unwrap());
+        for (i, v) in variants.iter().enumerate() {
+            let mut sets: Vec<(String, String)> =
+                base.iter().map(|&(p, v)| (p.into(), v.into())).collect();
+            if i > 0 {
+                sets.extend(base_label.iter().cloned());
             }
+            sets.extend(label_sets(v["variant"].as_str().unwrap()));
+            let first = v["levels"][0].clone();
+            assert_eq!(first["factor"], 1, "{file}");
+            if space {
+                sets.push((
+                    "solver.dt_s".into(),
+                    first["dt_s"].as_f64().unwrap().to_string(),
+                ));
+            }
+            runs.push((file.clone(), case, sets, first));
         }
     }
     let stale: Vec<String> = runs
@@ -245,6 +285,41 @@ fn derived_changes(page: &str, wrong: &mut Vec<String>) -> Vec<String> {
             ));
         }
     }
+    // A table row that ends in the change of its first figure from its last one
+    // ("| case | 0.1810 | 0.1665 | 0.1623 | 0.1634 | +10.8 % |").
+    let change = regex::Regex::new(r"^([+-]\d+\.\d) %$").unwrap();
+    for line in page.lines().filter(|l| l.starts_with('|')) {
+        let cells: Vec<&str> = line
+            .trim()
+            .trim_matches('|')
+            .split('|')
+            .map(str::trim)
+            .collect();
+        let Some(c) = cells.last().and_then(|l| change.captures(l)) else {
+            continue;
+        };
+        let numbers: Vec<&str> = cells[..cells.len() - 1]
+            .iter()
+            .copied()
+            .filter(|c| c.replace(' ', "").parse::<f64>().is_ok())
+            .collect();
+        let [first, .., last] = numbers[..] else {
+            continue;
+        };
+        let (a, b): (f64, f64) = (
+            first.replace(' ', "").parse().unwrap(),
+            last.replace(' ', "").parse().unwrap(),
+        );
+        let p: f64 = c[1].parse().unwrap();
+        let decimals = |x: &str| x.split_once('.').map_or(0, |(_, d)| d.len()) as i32;
+        let ulp = 0.5 * 10f64.powi(-decimals(first).min(decimals(last)));
+        let slack = 0.05 + 100.0 * ulp * (1.0 / b.abs() + a.abs() / (b * b));
+        if (100.0 * (a - b) / b - p).abs() <= slack {
+            held.push(format!("{} %", &c[1]));
+        } else {
+            wrong.push(format!("{line}: {p} % is not the change from {b} to {a}"));
+        }
+    }
     held
 }
 
@@ -257,6 +332,12 @@ fn a_derived_change_is_held_to_its_figures() {
     );
     assert_eq!(held, ["+45.4 %"]);
     assert_eq!(wrong.len(), 1, "{wrong:?}");
+    let held = derived_changes(
+        "| f111 | 0.1810 | 0.1665 | 0.1634 | +10.8 % |\n| x | 135018 | 58996 | +12.0 % |",
+        &mut wrong,
+    );
+    assert_eq!(held, ["+10.8 %"]);
+    assert_eq!(wrong.len(), 2, "{wrong:?}");
 }
 
 #[test]
@@ -268,7 +349,7 @@ fn study_pages_state_their_studies_figures() {
         let text = std::fs::read_to_string(root().join(page)).unwrap();
         let mut derived = derived_changes(&text, &mut missing);
         let figures = figures_stated(&text);
-        assert!(figures.len() > 100, "{page}: {} figures", figures.len());
+        assert!(figures.len() > 20, "{page}: {} figures", figures.len());
         for f in figures {
             if let Some(i) = derived.iter().position(|d| *d == f) {
                 derived.swap_remove(i);

@@ -9,8 +9,9 @@ use super::{case, run};
 use serde_json::{Map, Value};
 
 /// Every named option of the model away from its default (MODEL.md's resolved ambiguities,
-/// the integrators, the controls), each on every built-in case.
-pub const OPTIONS: [(&str, &str); 11] = [
+/// the integrators, the controls, the payouts), each on every built-in case (the paper's
+/// cases' own discrete payout included, which repeats their base run).
+pub const OPTIONS: [(&str, &str); 12] = [
     ("aero.node_load", "paper"),
     ("aero.node_load", "segment"),
     ("solver.integrator", "euler"),
@@ -19,7 +20,8 @@ pub const OPTIONS: [(&str, &str); 11] = [
     ("lines.hourglass_damping", "0.2"),
     ("aero.reynolds_factor", "true"),
     ("aero.crossflow_mach", "freestream"),
-    ("bag.payout", "continuous"),
+    ("bag.payout", "discrete"),
+    ("bag.payout", "crossing"),
     ("bag.extraction_stroke_ft", "3"),
     ("forebody.fixed", "true"),
 ];

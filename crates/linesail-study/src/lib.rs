@@ -14,5 +14,5 @@ pub mod measured;
 pub mod study;
 
 // The core's modules under the names the studies use.
-use linesail_core::{case, error, sim};
+use linesail_core::{case, error, model, sim};
 use linesail_core::{run, Case, CaseError};

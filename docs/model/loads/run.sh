@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Reruns the loads study of docs/model/loads.md: the F-111 cases at 1x..16x nodes, their loads raw
-# and through the telemetry filter at 200 Hz and 1 kHz, and F-111 with continuous payout, as JSON, text tables and charts in
+# and through the telemetry filter at 200 Hz and 1 kHz, and F-111 under the paper's discrete release, as JSON, text tables and charts in
 # this folder. About 2 minutes on 2 cores. Needs a graphics adapter for the charts (Mesa's
 # lavapipe will do).
 set -euo pipefail
@@ -15,8 +15,8 @@ study() { # name case
 }
 study f111 f111
 study f111_paper f111_paper
-# The continuous payout against the paper's discrete release.
-"$linesail" converge f111 --levels 5 --set bag.payout=continuous --set loads.filter_hz=200 \
-  --json > f111_continuous.json
-"$linesail" converge f111 --levels 5 --set bag.payout=continuous --set loads.filter_hz=200 \
-  --plot f111_continuous.png > f111_continuous.txt
+# The paper's discrete release against the continuous payout (the resolved default).
+"$linesail" converge f111 --levels 5 --set bag.payout=discrete --set loads.filter_hz=200 \
+  --json > f111_discrete.json
+"$linesail" converge f111 --levels 5 --set bag.payout=discrete --set loads.filter_hz=200 \
+  --plot f111_discrete.png > f111_discrete.txt

@@ -234,7 +234,8 @@ pub struct Bag {
     /// Extraction stroke: the bag slides along the forebody axis for this distance, ft.
     /// Default 0.
     pub extraction_stroke_ft: f64,
-    /// How the paying-out segment leaves the bag. Default `discrete` (the paper's).
+    /// How the paying-out segment leaves the bag. Default `continuous`, whose figures do
+    /// not depend on the step; `discrete` is the paper's (docs/model/payout.md).
     pub payout: Payout,
 }
 
@@ -245,24 +246,30 @@ impl Default for Bag {
             diameter_ft: 1.25,
             ejection_speed_ft_s: 50.0,
             extraction_stroke_ft: 0.0,
-            payout: Payout::Discrete,
+            payout: Payout::Continuous,
         }
     }
 }
 
-/// How material leaves the bag (docs/model/loads.md, "Continuous payout").
+/// How material leaves the bag (docs/model/payout.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Payout {
     /// The paper's: a node leaves the bag whole, at the bag with the bag's velocity, when
     /// the start-of-step tension of the full-length segment before it beats its tie; that
-    /// segment snaps taut at the payout speed (the node jerk).
-    #[default]
+    /// segment snaps taut at the payout speed (the node jerk), and the step has already
+    /// applied that jerk to the bag, a drag that grows with the step.
     Discrete,
+    /// As `discrete`, but the node leaves in the step its segment comes taut (the
+    /// end-of-step tension beats its tie), so the step never applies an untied segment's
+    /// jerk to the bag (docs/model/payout.md). Mass and momentum exact, as in `discrete`.
+    Crossing,
     /// The paying-out segment's rest length follows the payout at zero strain, its new
     /// material merged into the node before it (mass and momentum exact); at full length
     /// the next node is released at zero strain with that node's velocity, so nothing
-    /// snaps. Node masses are the symmetric lumping (the riser whole to node 1).
+    /// snaps. Node masses are the symmetric lumping (the riser whole to node 1). The
+    /// default.
+    #[default]
     Continuous,
 }
 

@@ -745,8 +745,13 @@ impl Simulation {
         st.bag_vel = st.vel[0] + rv.dot(d) * d;
     }
 
-    /// Releases node k+1 when the start-of-step tension of segment k exceeds its tie (or
-    /// zero): it appears at the bag with the bag's velocity, and its mass leaves the bag.
+    /// Releases node k+1 when the tension of segment k exceeds its tie (or zero): it
+    /// appears at the bag with the bag's velocity, and its mass leaves the bag. The paper's
+    /// release (`discrete`) reads the start-of-step tension, which the step has already
+    /// applied to the bag: the release comes a step late, and the segment's jerk pulls the
+    /// bag back for that step. `crossing` reads the tension the end-of-step state gives, so
+    /// the node leaves in the step its segment came taut and the bag feels no untied
+    /// segment (docs/model/payout.md).
     fn deploy(&mut self, k: usize) -> Option<Deployment> {
         let m = self.model.m;
         if k >= m {
@@ -754,7 +759,19 @@ impl Simulation {
         }
         let next = k + 1;
         let threshold = self.model.tie_threshold_lb[next];
-        let t = self.tension[k];
+        let t = if self.model.payout == Payout::Crossing {
+            let st = &self.state;
+            let d_vec = st.bag_pos - st.pos[k];
+            let d = d_vec.length();
+            let sdot = if d > 0.0 {
+                (st.bag_vel - st.vel[k]).dot(d_vec / d)
+            } else {
+                0.0
+            };
+            self.model.constants(k).elastic.tension(d, sdot)
+        } else {
+            self.tension[k]
+        };
         if t <= threshold {
             return None;
         }

@@ -49,7 +49,7 @@ impl State {
             bag_vel: model.v0 + model.ejection_speed_ft_s * model.deploy_dir,
             bag_mass_slug: model.bag_mass_slug + model.chain_mass_slug,
             node_mass_slug: match model.payout {
-                crate::case::Payout::Discrete => {
+                crate::case::Payout::Discrete | crate::case::Payout::Crossing => {
                     let mut m = model.node_mass_slug.clone();
                     m[0] = 0.0;
                     m

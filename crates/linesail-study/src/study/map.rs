@@ -71,8 +71,8 @@ impl MapSpec {
 pub const ANGLE_OF_ATTACK: &str = "flight.aoa_deg";
 
 /// The app's coarse map of `case`: 9 angles of attack from 0 to 40 deg by 5, and 11 pilot
-/// factors from 0.25 to 4 by 0.375 (the paper's two runs, 20 deg at 1 and at 4, on grid
-/// points),
+/// factors from 0.25 to 7.75 by 0.75 (the paper's two runs, 20 deg at 1 and at 4, on grid
+/// points; the resolved F-111 stops sailing at 20 deg near 4.4, docs/guide/studies.md),
 /// each range widened in whole steps to take in the case's own point (the pilot factor
 /// upward only).
 pub fn coarse(case: &Case) -> MapSpec {
@@ -88,7 +88,7 @@ pub fn coarse(case: &Case) -> MapSpec {
     };
     let (alo, ahi, an) = widen(0.0, 40.0, 9, case.flight.aoa_deg.clamp(-180.0, 180.0));
     // Upward only: below 0.25 the next step would be a negative drag area.
-    let (plo, phi, pn) = widen(0.25, 4.0, 11, case.pilot.cds_scale.max(0.25));
+    let (plo, phi, pn) = widen(0.25, 7.75, 11, case.pilot.cds_scale.max(0.25));
     MapSpec {
         x: Axis {
             path: ANGLE_OF_ATTACK.into(),
@@ -300,16 +300,16 @@ mod tests {
         let c = coarse(&f111);
         assert_eq!(
             (c.x.lo, c.x.hi, c.x.n, c.y.lo, c.y.hi, c.y.n),
-            (0.0, 40.0, 9, 0.25, 4.0, 11)
+            (0.0, 40.0, 9, 0.25, 7.75, 11)
         );
-        assert_eq!(c.y.value(2), 1.0);
+        assert_eq!((c.y.value(1), c.y.value(5)), (1.0, 4.0));
         assert_eq!(c.x.value(4), 20.0);
         let mut wide = f111.clone();
         wide.flight.aoa_deg = 45.0;
-        wide.pilot.cds_scale = 6.0;
+        wide.pilot.cds_scale = 9.0;
         let c = coarse(&wide);
         assert_eq!((c.x.hi, c.x.n), (45.0, 10));
-        assert_eq!((c.y.hi, c.y.n), (6.25, 17));
+        assert_eq!((c.y.hi, c.y.n), (9.25, 13));
         wide.flight.aoa_deg = -3.0;
         let c = coarse(&wide);
         assert_eq!((c.x.lo, c.x.hi, c.x.n), (-5.0, 40.0, 10));

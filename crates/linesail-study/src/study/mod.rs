@@ -9,14 +9,16 @@ mod grid;
 mod item;
 pub mod map;
 pub mod montecarlo;
+pub mod payout;
+pub mod resolution;
 pub mod rounding;
 pub mod shard;
 pub mod spread;
 pub mod stats;
 
 pub use convergence::{
-    analyse, refined, refinement_levels, Analysis, Behaviour, Level, LevelStudy, MAX_LEVELS,
-    REFINEMENT_RATIO,
+    analyse, refined, refined_step, refinement_levels, Analysis, Behaviour, Level, LevelStudy,
+    Refine, MAX_LEVELS, REFINEMENT_RATIO,
 };
 pub use fit::{fit, parse_range, parse_target, FitResult, FitSpec, Target};
 pub use grid::{Axis, MAX_AXIS};
