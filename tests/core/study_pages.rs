@@ -206,7 +206,7 @@ fn study_files_are_what_the_model_gives_at_their_first_level() {
     );
 }
 
-/// Every number in a folder's JSON and text files, as a magnitude.
+/// Every number in a folder's JSON, CSV and text files, as a magnitude.
 fn recorded_numbers(dir: &str) -> Vec<f64> {
     let number = regex::Regex::new(r"\d+(?:\.\d+)?(?:e[+-]?\d+)?").unwrap();
     let mut nums = Vec::new();
@@ -214,7 +214,7 @@ fn recorded_numbers(dir: &str) -> Vec<f64> {
         let path = e.unwrap().path();
         if !matches!(
             path.extension().and_then(|x| x.to_str()),
-            Some("json" | "txt")
+            Some("json" | "txt" | "csv")
         ) {
             continue;
         }

@@ -38,3 +38,10 @@ done
 # The rounding probe of the marginal 10 deg case at the default step.
 "$linesail" montecarlo f111 --set flight.aoa_deg=10 --spread ../../../cases/rounding_probe.ron \
   --n 64 --seed 1 --json > f111_aoa10_probe.json
+# F-111's snatch loads at line stretch through the filter: the rounding probe at the default
+# step, and a sweep over the Courant number.
+"$linesail" montecarlo f111 --set loads.filter_hz=200 --spread ../../../cases/rounding_probe.ron \
+  --n 64 --seed 1 --csv f111_probe.csv > /dev/null
+"$linesail" sweep f111 --set loads.filter_hz=200 \
+  --vary solver.courant=0.25,0.225,0.2,0.175,0.15,0.125,0.1,0.075,0.05,0.03125 --json \
+  > f111_courant_continuous.json
