@@ -265,6 +265,20 @@ fn line_stretch_with_pilot(base: &linesail::Case, xs: &[f64]) -> Vec<Option<f64>
         .collect()
 }
 
+/// Each summary's snatch at line stretch, lb: raw, or through its telemetry filter.
+fn line_stretch_snatches(runs: &[Summary], filtered: bool) -> Vec<Option<f64>> {
+    runs.iter()
+        .map(|s| {
+            let set = if filtered {
+                s.loads.filtered.as_ref().unwrap()
+            } else {
+                &s.loads.raw
+            };
+            set.line_stretch_snatch.map(|p| p.lb)
+        })
+        .collect()
+}
+
 /// A load in lb as the docs write it.
 fn lb_cell(p: Option<linesail::sim::Peak>) -> String {
     thousands(p.unwrap().lb.round() as u64)
@@ -1035,11 +1049,6 @@ fn the_loads_table_and_its_reading() {
         c.says(format!("| {label} | {} |", cells.join(" | ")));
     }
     // The snatch at line stretch, raw and through the filter: what refinement does to it.
-    let snatch_at = |set: fn(&Summary) -> linesail::sim::LoadSet| -> Vec<Option<f64>> {
-        at.iter()
-            .map(|s| set(s).line_stretch_snatch.map(|p| p.lb))
-            .collect()
-    };
     let reading = |values: &[Option<f64>]| {
         let a = linesail::study::analyse(values);
         match (a.behaviour, a.limit) {
@@ -1051,7 +1060,10 @@ fn the_loads_table_and_its_reading() {
             (b, _) => format!("does not converge ({})", b.describe()),
         }
     };
-    let (ls_raw, ls_flt) = (snatch_at(raw), snatch_at(flt));
+    let (ls_raw, ls_flt) = (
+        line_stretch_snatches(&at, false),
+        line_stretch_snatches(&at, true),
+    );
     let one = &at[0];
     c.says(format!(
         "The snatch at line stretch, raw, {}; through a 200 Hz filter it {}.",
@@ -1071,21 +1083,10 @@ fn the_loads_table_and_its_reading() {
         .iter()
         .map(|&k| summary("f111", discrete, k))
         .collect();
-    let d_raw: Vec<Option<f64>> = d
-        .iter()
-        .map(|s| s.loads.raw.line_stretch_snatch.map(|p| p.lb))
-        .collect();
-    let d_flt: Vec<Option<f64>> = d
-        .iter()
-        .map(|s| {
-            s.loads
-                .filtered
-                .as_ref()
-                .unwrap()
-                .line_stretch_snatch
-                .map(|p| p.lb)
-        })
-        .collect();
+    let (d_raw, d_flt) = (
+        line_stretch_snatches(&d, false),
+        line_stretch_snatches(&d, true),
+    );
     c.says(format!(
         "Under the paper's discrete release (`bag.payout=discrete`) the raw snatch at line stretch {}, the jerk of single nodes leaving the bag about {:.0} times a second; through 200 Hz it {}.",
         reading(&d_raw),
@@ -1324,27 +1325,14 @@ fn the_payout_figures() {
         "The continuous payout on `f111`: line stretch {}, {}, {}, {} and {} s at 1x to 16x",
         times[0], times[1], times[2], times[3], times[4]
     ));
-    let raw: Vec<Option<f64>> = at
-        .iter()
-        .map(|s| s.loads.raw.line_stretch_snatch.map(|p| p.lb))
-        .collect();
+    let raw = line_stretch_snatches(&at, false);
     let a = linesail::study::analyse(&raw);
     assert_eq!(a.behaviour, linesail::study::Behaviour::Converging);
     c.says(format!(
         "The continuous payout: the raw snatch at line stretch converges to about {} lb",
         thousands(((a.limit.unwrap() / 100.0).round() * 100.0) as u64)
     ));
-    let flt: Vec<Option<f64>> = at
-        .iter()
-        .map(|s| {
-            s.loads
-                .filtered
-                .as_ref()
-                .unwrap()
-                .line_stretch_snatch
-                .map(|p| p.lb)
-        })
-        .collect();
+    let flt = line_stretch_snatches(&at, true);
     let b = linesail::study::analyse(&flt);
     assert_eq!(b.behaviour, linesail::study::Behaviour::Converging);
     c.says(format!(
