@@ -12,6 +12,16 @@ fn full_runs(c: &mut Criterion) {
         let case = case::builtin(name).unwrap();
         g.bench_function(name, |b| b.iter(|| run(black_box(&case)).unwrap()));
     }
+    // The resolved F-111 under the paper's discrete release: what the continuous payout,
+    // the resolved default, costs beside it.
+    let discrete = case::with_overrides(
+        &case::builtin("f111").unwrap(),
+        [("bag.payout", "discrete")],
+    )
+    .unwrap();
+    g.bench_function("f111_discrete", |b| {
+        b.iter(|| run(black_box(&discrete)).unwrap())
+    });
     // The implicit-tension step at courant 1 (4x the explicit step).
     let implicit = case::with_overrides(
         &case::builtin("f111_paper").unwrap(),
