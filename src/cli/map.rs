@@ -12,7 +12,6 @@ use linesail::study::shard::Fingerprint;
 use linesail::study::{Axis, Figure, Item, FIGURES};
 use linesail::Case;
 use serde::{Deserialize, Serialize};
-use serde_json::json;
 use std::path::PathBuf;
 
 /// Arguments of `linesail map`.
@@ -222,38 +221,7 @@ fn csv(map: &Map) -> String {
 }
 
 fn json_text(case: &Case, map: &Map) -> String {
-    let s = &map.spec;
-    let cells: Vec<_> = map
-        .items
-        .iter()
-        .enumerate()
-        .map(|(i, it)| {
-            let (ix, iy) = s.cell(i);
-            let mut o = serde_json::Map::new();
-            o.insert("ix".into(), json!(ix));
-            o.insert("iy".into(), json!(iy));
-            o.insert("x".into(), json!(s.x.value(ix)));
-            o.insert("y".into(), json!(s.y.value(iy)));
-            o.insert("line_sail".into(), json!(it.line_sail));
-            for (f, v) in FIGURES.iter().zip(&it.figures) {
-                o.insert(f.key.into(), json!(v));
-            }
-            o.insert("error".into(), json!(it.error));
-            serde_json::Value::Object(o)
-        })
-        .collect();
-    let doc = json!({
-        "case": case.name,
-        "x": s.x,
-        "y": s.y,
-        "metric": s.metric,
-        "point": map.point,
-        "line_sail_threshold_ft": map.items.iter().find(|i| i.error.is_none()).map(|i| i.threshold_ft),
-        "cells": cells,
-        "boundary": map.boundary(),
-        "smallest_pilot_factor_without_sail": map.pilot_answers(),
-    });
-    serde_json::to_string_pretty(&doc).expect("json") + "\n"
+    serde_json::to_string_pretty(&linesail::report::map(case, map)).expect("json") + "\n"
 }
 
 fn short(v: f64) -> String {

@@ -11,7 +11,6 @@ use linesail::study::spread::{self, Resolved};
 use linesail::study::FIGURES;
 use linesail::Case;
 use serde::{Deserialize, Serialize};
-use serde_json::json;
 use std::path::{Path, PathBuf};
 
 /// Arguments of `linesail montecarlo`.
@@ -178,22 +177,13 @@ fn csv(params: &Params, samples: &[Sample]) -> String {
 }
 
 fn json_text(case: &Case, params: &Params, summary: &McSummary) -> String {
-    let figures: serde_json::Map<_, _> = summary
-        .figures
-        .iter()
-        .map(|(k, d)| (k.clone(), json!(d)))
-        .collect();
-    let doc = json!({
-        "case": case.name,
-        "spread": params.spread,
-        "inputs": params.inputs,
-        "n": params.n,
-        "seed": params.seed,
-        "samples": summary.samples,
-        "failed": summary.failed,
-        "figures": figures,
-        "line_sail": summary.line_sail,
-    });
+    let asked = linesail::report::MonteCarloAsked {
+        spread: &params.spread,
+        inputs: &params.inputs,
+        n: params.n,
+        seed: params.seed,
+    };
+    let doc = linesail::report::montecarlo(case, &asked, summary);
     serde_json::to_string_pretty(&doc).expect("json") + "\n"
 }
 

@@ -2,23 +2,9 @@
 
 use linesail::sim::{End, EventKind, LoadSet, Peak, Summary};
 use linesail::Case;
-use serde::Serialize;
 use std::fmt::Write;
 
-/// What `linesail run --json` prints.
-#[derive(Serialize)]
-pub struct RunReport<'a> {
-    pub case: &'a str,
-    #[serde(flatten)]
-    pub summary: &'a Summary,
-    /// The comparison with a measured-data file (`--data`).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub measured: Option<&'a linesail::measured::Comparison>,
-    /// The resolution check (`--check`): each figure at twice the nodes and at half the
-    /// step, with its changes.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub resolution: Option<&'a [linesail::study::resolution::Row]>,
-}
+pub use linesail::report::RunReport;
 
 /// The resolution check as an aligned table: each figure, its value, and its change at
 /// twice the nodes and at half the step, a flagged change marked with `*`.

@@ -124,10 +124,7 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
         check_writable(path).map_err(Failure::Input)?;
     }
     // The base variant is named by its node load and by whatever --set changed.
-    let base = std::iter::once(format!("{} node load", case.aero.node_load.name()))
-        .chain(a.case.set.iter().map(|(p, v)| format!("{p}={v}")))
-        .collect::<Vec<_>>()
-        .join(", ");
+    let base = linesail::report::converge_base_label(&case, &a.case.set);
     let mut variants = vec![(base, case.clone())];
     for (path, value) in &a.compare {
         let c = linesail::case::with_overrides(&case, [(path.as_str(), value.as_str())])
@@ -155,41 +152,8 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
         linesail::files::write_atomic(path, &png).map_err(Failure::Input)?;
     }
     if a.json {
-        let rows: Vec<_> = studies
-            .iter()
-            .map(|st| {
-                let levels: Vec<_> = st
-                    .levels
-                    .iter()
-                    .zip(&st.summaries)
-                    .map(|(l, s)| {
-                        let mut o = serde_json::Map::new();
-                        o.insert("factor".into(), json!(l.factor));
-                        o.insert("line_nodes".into(), json!(s.line_nodes));
-                        o.insert("canopy_nodes".into(), json!(s.canopy_nodes));
-                        o.insert("spacing_ft".into(), json!(l.spacing_ft));
-                        o.insert("dt_s".into(), json!(s.dt_s));
-                        o.insert("line_sail".into(), json!(s.line_sail));
-                        for f in FIGURES {
-                            o.insert(f.key.into(), json!((f.get)(s)));
-                        }
-                        serde_json::Value::Object(o)
-                    })
-                    .collect();
-                let analysis: serde_json::Map<_, _> = FIGURES
-                    .iter()
-                    .map(|f| (f.key.to_string(), json!(st.analyse(f))))
-                    .collect();
-                json!({"variant": st.label, "levels": levels, "analysis": analysis})
-            })
-            .collect();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(
-                &json!({"case": case.name, "refine": a.refine, "variants": rows})
-            )
-            .expect("json")
-        );
+        let doc = linesail::report::converge(&case, a.refine, &studies);
+        println!("{}", serde_json::to_string_pretty(&doc).expect("json"));
         return Ok(());
     }
     for st in &studies {

@@ -7,7 +7,6 @@ use anyhow::anyhow;
 use clap::Args;
 use linesail::study::{self, shard::Fingerprint, Item, FIGURES};
 use serde::{Deserialize, Serialize};
-use serde_json::json;
 use std::path::{Path, PathBuf};
 
 /// Arguments of `linesail sweep`.
@@ -135,19 +134,6 @@ fn csv(params: &Params, items: &[Item]) -> String {
 }
 
 fn json_text(params: &Params, items: &[Item]) -> String {
-    let rows: Vec<_> = params
-        .values
-        .iter()
-        .zip(items)
-        .map(|(v, it)| {
-            let mut o = serde_json::Map::new();
-            o.insert(params.path.clone(), json!(v));
-            o.insert("line_sail".into(), json!(it.line_sail));
-            for (f, x) in FIGURES.iter().zip(&it.figures) {
-                o.insert(f.key.into(), json!(x));
-            }
-            serde_json::Value::Object(o)
-        })
-        .collect();
-    serde_json::to_string_pretty(&rows).expect("json") + "\n"
+    let doc = linesail::report::sweep(&params.path, &params.values, items);
+    serde_json::to_string_pretty(&doc).expect("json") + "\n"
 }

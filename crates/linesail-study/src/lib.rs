@@ -11,6 +11,7 @@ pub mod export;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod files;
 pub mod measured;
+pub mod report;
 pub mod study;
 
 // The core's modules under the names the studies use.
