@@ -64,6 +64,7 @@ FieldPath = Literal[
     "lines.rated_strength_lb",
     "lines.weight_lb_per_ft",
     "lines.width_ft",
+    "lines.zigzag_damping",
     "loads.filter_hz",
     "loads.snatch_window_s",
     "name",

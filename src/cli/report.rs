@@ -157,10 +157,11 @@ pub fn summary_table(case: &Case, s: &Summary) -> String {
         "lines at line stretch",
         s.shape_at_line_stretch.map_or("-".into(), |x| {
             format!(
-                "tortuosity {:.3}, zigzag rms {:.1} deg (largest {:.1} deg), {:.0} % of segments slack",
+                "tortuosity {:.3}, zigzag rms {:.1} deg (largest {:.1} deg; odd-even part {:.1} deg), {:.0} % of segments slack",
                 x.tortuosity,
                 x.zigzag_rms_deg,
                 x.zigzag_max_deg,
+                x.odd_even_rms_deg,
                 x.slack_fraction * 100.0
             )
         }),

@@ -66,6 +66,15 @@ fn click(h: &mut Harness<'static, LinesailApp>, at: egui::Pos2) {
 
 /// Steps frames until the run in flight, its resolution check and its rounding probe have
 /// arrived.
+/// Opens the field editor ("All case fields") at one section of the case.
+fn open_fields(h: &mut Harness<'static, LinesailApp>, section: &str) {
+    h.get_by_label("All case fields").click();
+    h.step();
+    h.get_by_label(section).click();
+    h.step();
+    h.step();
+}
+
 fn settle(h: &mut Harness<'static, LinesailApp>) {
     let start = Instant::now();
     loop {
@@ -551,11 +560,7 @@ fn clicking_a_plot_sets_the_time_under_the_click() {
 #[test]
 fn the_field_editor_changes_any_case_field() {
     let mut h = harness();
-    h.get_by_label("All case fields").click();
-    h.step();
-    h.get_by_label("bag").click();
-    h.step();
-    h.step();
+    open_fields(&mut h, "bag");
     h.get_by_role_and_label(egui::accesskit::Role::SpinButton, "ejection speed, ft/s")
         .set_value_accesskit(80.0);
     h.step();
@@ -582,6 +587,24 @@ fn the_field_editor_changes_any_case_field() {
         h.query_by_label_contains("must be > 0").is_some(),
         "the error is shown"
     );
+}
+
+#[test]
+fn the_field_editor_turns_the_zigzag_control_on() {
+    // A tall window, so that the lines' fields fit.
+    let mut h = harness_sized(0.25, egui::vec2(1500.0, 1700.0));
+    settle(&mut h);
+    open_fields(&mut h, "lines");
+    h.get_by_role_and_label(egui::accesskit::Role::SpinButton, "zigzag damping")
+        .set_value_accesskit(0.3);
+    h.step();
+    assert_eq!(h.state().case().lines.zigzag_damping, 0.3);
+    settle(&mut h);
+    let out = h.state().live().outcome.as_ref().unwrap();
+    assert_eq!(out.case.lines.zigzag_damping, 0.3);
+    // The run is the library's for that case.
+    let want = linesail::run(&out.case).unwrap();
+    assert_eq!(out.summary.line_stretch_s, want.summary.line_stretch_s);
 }
 
 #[test]
@@ -939,11 +962,7 @@ fn the_loads_show_in_the_summary_the_riser_plot_and_along_the_chain() {
     assert!(chain.bounds().max()[1] >= 192_000.0, "{:?}", chain.bounds());
     assert!(h.query_by_label_contains("largest so far").is_some());
     // Turn the telemetry filter on in the field editor: loads, filter, Hz.
-    h.get_by_label("All case fields").click();
-    h.step();
-    h.get_by_label("loads").click();
-    h.step();
-    h.step();
+    open_fields(&mut h, "loads");
     let field = h.get_by_label("filter, Hz");
     field.focus();
     h.step();
@@ -1363,11 +1382,7 @@ fn the_field_editor_makes_the_bag_a_body_and_sets_its_bridle() {
     let mut h = harness_sized(0.25, egui::vec2(1500.0, 1700.0));
     settle(&mut h);
     assert!(h.query_by_label("peak bridle tension, lb").is_none());
-    h.get_by_label("All case fields").click();
-    h.step();
-    h.get_by_label("bag").click();
-    h.step();
-    h.step();
+    open_fields(&mut h, "bag");
     h.get_by_label("model").click();
     h.step();
     h.step();

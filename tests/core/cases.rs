@@ -264,6 +264,52 @@ fn bending_stiffness_enters_the_time_step_and_its_stability_check() {
 }
 
 #[test]
+fn zigzag_damping_is_a_fraction_whose_limit_adds_to_the_hourglass_damping() {
+    let m = invalid(&[("lines.zigzag_damping", "-0.1")]);
+    assert!(
+        m.starts_with("lines.zigzag_damping: must be between 0 and 1"),
+        "{m}"
+    );
+    let f111 = case::builtin("f111").unwrap();
+    let model =
+        |sets: &[(&str, &str)]| Model::new(&with_overrides(&f111, sets.iter().copied()).unwrap());
+    // Courant 0.6 under explicit Euler: a zigzag damped at 0.8 of critical is stable to
+    // 1 / (2 x 0.8) = 0.625; with hourglass damping 0.1 beside it, only to 1 / 1.8 = 0.556.
+    let euler = [("solver.integrator", "euler"), ("solver.courant", "0.6")];
+    assert!(model(&[euler[0], euler[1], ("lines.zigzag_damping", "0.8")]).is_ok());
+    let e = model(&[
+        euler[0],
+        euler[1],
+        ("lines.zigzag_damping", "0.8"),
+        ("lines.hourglass_damping", "0.1"),
+    ])
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.starts_with("solver.courant:")
+            && e.contains("lines.hourglass_damping = 0.1 and lines.zigzag_damping = 0.8")
+            && e.contains("up to courant 0.5556"),
+        "{e}"
+    );
+    let e = model(&[euler[0], euler[1], ("lines.zigzag_damping", "1")])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("lines.zigzag_damping = 1 is explicit and stable up to courant 0.5000"),
+        "{e}"
+    );
+    // Every built-in case has it off.
+    for b in case::BUILTIN {
+        assert_eq!(
+            case::builtin(b.name).unwrap().lines.zigzag_damping,
+            0.0,
+            "{}",
+            b.name
+        );
+    }
+}
+
+#[test]
 fn hourglass_damping_is_a_fraction_and_explicit_terms_keep_their_limits() {
     let m = invalid(&[("lines.hourglass_damping", "1.5")]);
     assert!(

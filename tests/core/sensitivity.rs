@@ -107,7 +107,7 @@ fn a_one_percent_change_of_any_f111_constant_moves_the_guarded_figures() {
     let (physical, skipped): (Vec<_>, Vec<_>) = all
         .into_iter()
         .partition(|(p, _)| !NOT_PHYSICAL.iter().any(|(q, _)| p.starts_with(q)));
-    // Zeros (no line friction, no bending, no hourglass damping) stay zero at +1 %.
+    // Zeros (no line friction, no bending, no hourglass or zigzag damping) stay zero at +1 %.
     let (physical, zeros): (Vec<_>, Vec<_>) = physical
         .into_iter()
         .partition(|(p, _)| value_at(&json, p).as_f64() != Some(0.0));
@@ -123,6 +123,7 @@ fn a_one_percent_change_of_any_f111_constant_moves_the_guarded_figures() {
             "lines.bag_friction_lb",
             "lines.bending_stiffness_lb_ft2",
             "lines.hourglass_damping",
+            "lines.zigzag_damping",
             "pilot.fill_time_s",
         ]
     );

@@ -11,13 +11,14 @@ use serde_json::{Map, Value};
 /// Every named option of the model away from its default (MODEL.md's resolved ambiguities,
 /// the integrators, the controls, the payouts), each on every built-in case (the paper's
 /// cases' own discrete payout included, which repeats their base run).
-pub const OPTIONS: [(&str, &str); 12] = [
+pub const OPTIONS: [(&str, &str); 13] = [
     ("aero.node_load", "paper"),
     ("aero.node_load", "segment"),
     ("solver.integrator", "euler"),
     ("solver.integrator", "implicit_tension"),
     ("lines.bending_stiffness_lb_ft2", "5"),
     ("lines.hourglass_damping", "0.2"),
+    ("lines.zigzag_damping", "0.2"),
     ("aero.reynolds_factor", "true"),
     ("aero.crossflow_mach", "freestream"),
     ("bag.payout", "discrete"),

@@ -156,6 +156,15 @@ pub struct Lines {
     /// normal part of v_(j-1) - 2 v_j + v_(j+1): it opposes the zigzag and vanishes for a
     /// smooth motion, and momentum is kept. Default 0 (the paper has none).
     pub hourglass_damping: f64,
+    /// Damping of the chain's odd-even (zigzag) mode on the line nodes, as a fraction of
+    /// that mode's critical damping (docs/model/zigzag.md): at each line node i whose two
+    /// neighbours are line nodes, d_i = v_i - (v_(i-1) + v_(i+1)) / 2 taken normal to the
+    /// centred tangent x_(i+1) - x_(i-1); node i gets -c_i d_i and each neighbour
+    /// +c_i d_i / 2, with c_i = this times sqrt(T_i lambda) and T_i the mean tension of the
+    /// node's two segments (lb s/ft; none where both are slack). d_i is zero for any
+    /// velocity linear along the chain (translation, rigid rotation, uniform stretching),
+    /// so a smooth motion feels it only at O(h^2), and momentum is kept exactly. Default 0.
+    pub zigzag_damping: f64,
     /// How far a line node must lie past the bag, along the chord, for the run to count as
     /// line sail, ft. Default `None`: s_L / 30, the paper's segment at its 30 line nodes, so
     /// the flag does not shrink as nodes are added (1.67 ft for F-111).
@@ -175,6 +184,7 @@ impl Default for Lines {
             bag_friction_lb: 0.0,
             bending_stiffness_lb_ft2: 0.0,
             hourglass_damping: 0.0,
+            zigzag_damping: 0.0,
             line_sail_threshold_ft: None,
         }
     }

@@ -149,6 +149,7 @@ pub fn validate(c: &Case) -> Result<(), CaseError> {
     non_negative("lines.bag_friction_lb", l.bag_friction_lb)?;
     non_negative("lines.bending_stiffness_lb_ft2", l.bending_stiffness_lb_ft2)?;
     within("lines.hourglass_damping", l.hourglass_damping, 0.0, 1.0)?;
+    within("lines.zigzag_damping", l.zigzag_damping, 0.0, 1.0)?;
     if let Some(t) = l.line_sail_threshold_ft {
         positive("lines.line_sail_threshold_ft", t)?;
     }

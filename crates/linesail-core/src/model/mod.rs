@@ -187,6 +187,9 @@ pub struct Model {
     /// Hourglass damping of the lines' zigzag as a fraction of its critical damping
     /// (0: none).
     pub hourglass_damping: f64,
+    /// Damping of the line nodes' odd-even mode as a fraction of its critical damping
+    /// (0: none; docs/model/zigzag.md).
+    pub zigzag_damping: f64,
     /// Overshoot past the bag that counts as line sail, ft.
     pub line_sail_threshold_ft: f64,
     /// Runaway guard: the speed relative to the forebody no body may exceed, ft/s (see
@@ -245,11 +248,13 @@ pub fn hourglass_courant_limit(zeta: f64) -> f64 {
     }
 }
 
-/// The bending and hourglass forces are explicit under every integrator (the implicit
-/// step takes only the tensions implicitly), so their own limits hold for all of them:
-/// dt under the bending mode's time scale (undamped, omega dt <= 2) and under
-/// [`hourglass_courant_limit`] of the line transit. The error names `solver.dt_s` when
-/// the case fixes the step, else `solver.courant`.
+/// The bending, hourglass and zigzag forces are explicit under every integrator (the
+/// implicit step takes only the tensions implicitly), so their own limits hold for all of
+/// them: dt under the bending mode's time scale (undamped, omega dt <= 2) and under
+/// [`hourglass_courant_limit`] of the line transit, taken at the sum of the two damping
+/// fractions: both damp the same odd-even mode, each at a rate 4 c / m with c its fraction
+/// of sqrt(T lambda) (docs/model/zigzag.md). The error names `solver.dt_s` when the case
+/// fixes the step, else `solver.courant`.
 fn explicit_terms_stable(
     case: &Case,
     dt_s: f64,
@@ -262,14 +267,26 @@ fn explicit_terms_stable(
         "solver.courant"
     };
     let zeta = case.lines.hourglass_damping;
-    let hourglass = hourglass_courant_limit(zeta);
-    if dt_s / line_transit_s > hourglass {
+    let zigzag = case.lines.zigzag_damping;
+    let limit = hourglass_courant_limit(zeta + zigzag);
+    if dt_s / line_transit_s > limit {
+        let which = match (zeta > 0.0, zigzag > 0.0) {
+            (true, false) => format!(
+                "lines.hourglass_damping = {zeta} is explicit and stable up to courant {limit:.4} (1 / (2 x the fraction))"
+            ),
+            (false, _) => format!(
+                "lines.zigzag_damping = {zigzag} is explicit and stable up to courant {limit:.4} (1 / (2 x the fraction))"
+            ),
+            (true, true) => format!(
+                "lines.hourglass_damping = {zeta} and lines.zigzag_damping = {zigzag} damp the same mode, explicitly, and are stable together up to courant {limit:.4} (1 / (2 x their sum))"
+            ),
+        };
         return Err(CaseError::invalid(
             field,
             format!(
-                "a step of {dt_s:.3e} s is courant {:.4} on the line segments; lines.hourglass_damping = {zeta} is explicit and stable up to courant {hourglass:.4} (1 / (2 x the fraction)), so the step must be <= {:.3e} s",
+                "a step of {dt_s:.3e} s is courant {:.4} on the line segments; {which}, so the step must be <= {:.3e} s",
                 dt_s / line_transit_s,
-                hourglass * line_transit_s
+                limit * line_transit_s
             ),
         ));
     }
@@ -517,6 +534,7 @@ impl Model {
             node_load: case.aero.node_load,
             bending_ei_lb_ft2: ei,
             hourglass_damping: l.hourglass_damping,
+            zigzag_damping: l.zigzag_damping,
             line_sail_threshold_ft: l
                 .line_sail_threshold_ft
                 .unwrap_or(l.length_ft / DEFAULT_SAIL_THRESHOLD_SEGMENTS),

@@ -77,6 +77,14 @@ pub struct Shape {
     pub zigzag_rms_deg: f64,
     /// Largest angle between consecutive line segments, deg (180: folded back).
     pub zigzag_max_deg: f64,
+    /// The odd-even part of the zigzag, deg: the root mean square of half the second
+    /// difference of the segments' direction angle, (tau_(j+1) - tau_j) / 2 with tau_j the
+    /// signed turn at joint j. A smooth bend, whose turns change slowly, has almost none; a
+    /// node-to-node alternation of turns +-a gives a, as `zigzag_rms_deg` does. So the two
+    /// side by side tell crumpling of the line from the chain's numerical mode
+    /// (docs/model/zigzag.md).
+    #[serde(default)]
+    pub odd_even_rms_deg: f64,
     /// Fraction of the deployed line segments that are slack (no longer than s0_L).
     pub slack_fraction: f64,
 }
@@ -99,6 +107,7 @@ pub fn shape(
     let mut slack = 0usize;
     let mut prev: Option<DVec2> = None;
     let (mut sum_sq, mut max_angle, mut joints) = (0.0_f64, 0.0_f64, 0usize);
+    let (mut odd_sq, mut pairs, mut last_turn) = (0.0_f64, 0usize, None::<f64>);
     for j in 0..count {
         let d = at(j + 1) - at(j);
         let len = d.length();
@@ -108,10 +117,18 @@ pub fn shape(
         }
         if len > 0.0 {
             if let Some(p) = prev {
-                let angle = p.perp_dot(d).abs().atan2(p.dot(d)).to_degrees();
+                let cross = p.perp_dot(d);
+                let angle = cross.abs().atan2(p.dot(d)).to_degrees();
+                let turn = angle.copysign(cross);
                 sum_sq += angle * angle;
                 max_angle = max_angle.max(angle);
                 joints += 1;
+                if let Some(before) = last_turn {
+                    let half = 0.5 * (turn - before);
+                    odd_sq += half * half;
+                    pairs += 1;
+                }
+                last_turn = Some(turn);
             }
             prev = Some(d);
         }
@@ -125,6 +142,11 @@ pub fn shape(
             (sum_sq / joints as f64).sqrt()
         },
         zigzag_max_deg: max_angle,
+        odd_even_rms_deg: if pairs == 0 {
+            0.0
+        } else {
+            (odd_sq / pairs as f64).sqrt()
+        },
         slack_fraction: slack as f64 / count as f64,
     })
 }
@@ -153,6 +175,42 @@ mod tests {
         assert_eq!(two.zigzag_rms_deg, 90.0);
         assert_eq!(two.slack_fraction, 0.0);
         assert!(shape(DVec2::ZERO, &nodes[..1], 30, 1.0).is_none());
+        // Turns +90 then 0: half their difference, 45 deg, over the one pair.
+        assert!((s.odd_even_rms_deg - 45.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_odd_even_part_tells_a_zigzag_from_a_smooth_bend() {
+        // A zigzag turning +-20 deg at every joint: its odd-even part is its zigzag.
+        let a = 20f64.to_radians();
+        let mut zig = vec![];
+        let mut p = DVec2::ZERO;
+        for j in 0..12 {
+            let dir = if j % 2 == 0 { a / 2.0 } else { -a / 2.0 };
+            p += DVec2::from_angle(dir);
+            zig.push(p);
+        }
+        let s = shape(DVec2::ZERO, &zig, 30, 0.5).unwrap();
+        assert!(
+            (s.zigzag_rms_deg - 20.0).abs() < 1e-9,
+            "{}",
+            s.zigzag_rms_deg
+        );
+        assert!(
+            (s.odd_even_rms_deg - 20.0).abs() < 1e-9,
+            "{}",
+            s.odd_even_rms_deg
+        );
+        // An arc turning 20 deg at every joint: as much zigzag, no odd-even part.
+        let mut arc = vec![];
+        let mut p = DVec2::ZERO;
+        for j in 0..12 {
+            p += DVec2::from_angle(j as f64 * a);
+            arc.push(p);
+        }
+        let s = shape(DVec2::ZERO, &arc, 30, 0.5).unwrap();
+        assert!((s.zigzag_rms_deg - 20.0).abs() < 1e-9);
+        assert!(s.odd_even_rms_deg < 1e-9, "{}", s.odd_even_rms_deg);
     }
 
     #[test]

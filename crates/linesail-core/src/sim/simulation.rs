@@ -593,6 +593,40 @@ impl Simulation {
         }
     }
 
+    /// Adds the zigzag control to the forces in `self.acc`: at each deployed line node i
+    /// (2..=min(k, n_L) - 1: both neighbours are deployed line nodes), d = v_i - (v_(i-1) +
+    /// v_(i+1)) / 2 normal to the centred tangent x_(i+1) - x_(i-1); -c d on node i and
+    /// c d / 2 on each neighbour, with c = zeta sqrt(T lambda) at the mean tension T of the
+    /// node's two segments, so the odd-even mode is damped at zeta of its critical rate and
+    /// momentum is kept (docs/model/zigzag.md). Where both segments are slack it adds none.
+    // An option's path, kept out of the step's inlined copies (the web module is held to a
+    // size: docs/guide/web.md).
+    #[inline(never)]
+    fn add_zigzag_damping(&mut self, k: usize) {
+        let zeta = self.model.zigzag_damping;
+        let lambda = self.model.line.lambda_slug_ft;
+        let last = k.min(self.model.n_lines);
+        let pos = &self.state.pos;
+        let vel = &self.state.vel;
+        for i in 2..last {
+            let tension = 0.5 * (self.tension[i - 1].max(0.0) + self.tension[i].max(0.0));
+            if tension <= 0.0 {
+                continue;
+            }
+            let tangent = pos[i + 1] - pos[i - 1];
+            let len = tangent.length();
+            if len <= 0.0 {
+                continue;
+            }
+            let n = tangent.perp() / len;
+            let d = n.dot(vel[i] - 0.5 * (vel[i - 1] + vel[i + 1]));
+            let f = zeta * (tension * lambda).sqrt() * d * n;
+            self.acc[i] -= f;
+            self.acc[i - 1] += 0.5 * f;
+            self.acc[i + 1] += 0.5 * f;
+        }
+    }
+
     /// Accelerations of nodes 0..=k into `self.acc`; returns the bag's.
     /// With `interior`, nodes 1..k-1 are left to the interior pass.
     #[inline(always)]
@@ -637,6 +671,9 @@ impl Simulation {
             }
             if self.model.hourglass_damping > 0.0 {
                 self.add_hourglass(k);
+            }
+            if self.model.zigzag_damping > 0.0 {
+                self.add_zigzag_damping(k);
             }
         }
         let model = &self.model;
@@ -1051,6 +1088,7 @@ fn fused_forces(model: &Model) -> bool {
         && model.node_load != NodeLoad::Segment
         && model.bending_ei_lb_ft2 <= 0.0
         && model.hourglass_damping <= 0.0
+        && model.zigzag_damping <= 0.0
 }
 
 /// Whether steps run the AVX2 copy of [`Simulation::advance`]: where the CPU has AVX2,
@@ -1092,8 +1130,13 @@ mod tests {
     fn straight_chain(velocity: impl Fn(usize) -> DVec2) -> Simulation {
         let mut c = crate::case::builtin("f111").unwrap();
         c.lines.hourglass_damping = 0.5;
-        let mut sim = Simulation::new(&c).unwrap();
-        let k = 6;
+        chain_of(&c, 6, velocity)
+    }
+
+    /// Case `c` with nodes 1..=k out on a straight line along -x, every segment stretched
+    /// 1 %, with the given velocities, and the segment scratch filled in.
+    fn chain_of(c: &crate::case::Case, k: usize, velocity: impl Fn(usize) -> DVec2) -> Simulation {
+        let mut sim = Simulation::new(c).unwrap();
         let s0 = sim.model.line_segment_ft();
         for j in 0..=k {
             sim.state.pos[j] = DVec2::new(-(j as f64) * 1.01 * s0, 0.0);
@@ -1322,5 +1365,201 @@ mod tests {
         }
         let net: DVec2 = smooth.acc[..=6].iter().copied().sum();
         assert!(net.length() < 1e-9 * c);
+    }
+
+    fn zigzag_chain(k: usize, velocity: impl Fn(usize) -> DVec2) -> Simulation {
+        let mut c = crate::case::builtin("f111").unwrap();
+        c.lines.zigzag_damping = 0.5;
+        chain_of(&c, k, velocity)
+    }
+
+    /// c = zeta sqrt(T lambda) of the zigzag control on the 1 % stretched chain.
+    fn zigzag_c(sim: &Simulation) -> f64 {
+        let lambda = sim.model.line.lambda_slug_ft;
+        0.5 * (sim.tension[2] * lambda).sqrt()
+    }
+
+    #[test]
+    fn the_zigzag_control_on_one_moving_node_is_the_fourth_difference() {
+        // Node 3 alone moving normal to the line at u: d = -u/2, u, -u/2 at nodes 2, 3, 4,
+        // so the forces are -(c/4) (1, -4, 6, -4, 1) u on nodes 1..=5, and nothing beyond.
+        let u = 7.0;
+        let mut sim = zigzag_chain(6, |j| DVec2::new(0.0, if j == 3 { u } else { 0.0 }));
+        sim.add_zigzag_damping(6);
+        let c = zigzag_c(&sim);
+        let want = [0.0, -0.25, 1.0, -1.5, 1.0, -0.25, 0.0];
+        for (j, w) in want.iter().enumerate() {
+            let f = sim.acc[j];
+            assert!(f.x.abs() < 1e-12 * c * u, "node {j}: {f}");
+            assert!(
+                (f.y - w * c * u).abs() < 1e-12 * c * u,
+                "node {j}: {f} against {}",
+                w * c * u
+            );
+        }
+    }
+
+    #[test]
+    fn the_zigzag_control_ignores_translation_rotation_and_stretching_and_keeps_momentum() {
+        let omega = 3.0;
+        let centre = DVec2::new(4.0, -2.0);
+        type Motion = Box<dyn Fn(DVec2) -> DVec2>;
+        let motions: [(&str, Motion); 3] = [
+            ("translation", Box::new(|_| DVec2::new(-900.0, 35.0))),
+            (
+                "rigid rotation",
+                Box::new(move |p: DVec2| omega * (p - centre).perp()),
+            ),
+            (
+                "uniform stretching",
+                Box::new(|p: DVec2| 2.5 * p + DVec2::new(-900.0, 0.0)),
+            ),
+        ];
+        let scale = 1000.0;
+        for (name, v) in motions {
+            let probe = zigzag_chain(8, |_| DVec2::ZERO);
+            let pos = probe.state.pos.clone();
+            let mut sim = zigzag_chain(8, |j| v(pos[j]));
+            sim.add_zigzag_damping(8);
+            let c = zigzag_c(&sim);
+            for j in 0..=8 {
+                assert!(
+                    sim.acc[j].length() < 1e-12 * c * scale,
+                    "{name}, node {j}: {}",
+                    sim.acc[j]
+                );
+            }
+        }
+        // A zigzag is opposed, and the forces sum to nothing.
+        let mut zig = zigzag_chain(8, |j| DVec2::new(0.0, if j % 2 == 0 { 3.0 } else { -3.0 }));
+        zig.add_zigzag_damping(8);
+        let net: DVec2 = zig.acc[..=8].iter().copied().sum();
+        let c = zigzag_c(&zig);
+        assert!(net.length() < 1e-12 * c * 3.0, "net force {net}");
+        for j in 3..=5 {
+            assert!(zig.acc[j].dot(zig.state.vel[j]) < 0.0, "node {j}");
+        }
+    }
+
+    #[test]
+    fn the_zigzag_control_keeps_momentum_over_many_steps() {
+        // Twelve free nodes (the forebody and the last node too), each with one segment's
+        // mass, moving every which way on a crumpled chain: their tensions and the control
+        // are internal, so the momentum stays where it starts to rounding.
+        let k = 12;
+        let mut sim = zigzag_chain(k, |j| {
+            let a = j as f64;
+            DVec2::new(30.0 * (1.7 * a).sin(), 40.0 * (2.3 * a).cos())
+        });
+        let s0 = sim.model.line_segment_ft();
+        for j in 0..=k {
+            sim.state.pos[j].y = 0.2 * s0 * (1.3 * j as f64).sin();
+        }
+        let m = sim.model.line.lambda_slug_ft * s0;
+        let momentum =
+            |sim: &Simulation| -> DVec2 { sim.state.vel[..=k].iter().map(|v| m * *v).sum() };
+        let scale: f64 = sim.state.vel[..=k].iter().map(|v| m * v.length()).sum();
+        let p0 = momentum(&sim);
+        let dt = 0.2 * sim.model.dt_s;
+        let (mut worst, mut acted): (f64, f64) = (0.0, 0.0);
+        for _ in 0..2000 {
+            sim.segments(k, false);
+            sim.acc.iter_mut().for_each(|a| *a = DVec2::ZERO);
+            sim.acc[0] = sim.pull[0];
+            for i in 1..k {
+                sim.acc[i] = sim.pull[i] - sim.pull[i - 1];
+            }
+            sim.acc[k] = -sim.pull[k - 1];
+            let before: Vec<DVec2> = sim.acc[..=k].to_vec();
+            sim.add_zigzag_damping(k);
+            acted += (0..=k)
+                .map(|i| (sim.acc[i] - before[i]).length())
+                .sum::<f64>();
+            for i in 0..=k {
+                let a = sim.acc[i] / m;
+                sim.state.vel[i] += a * dt;
+            }
+            for i in 0..=k {
+                let v = sim.state.vel[i];
+                sim.state.pos[i] += v * dt;
+            }
+            worst = worst.max((momentum(&sim) - p0).length() / scale);
+        }
+        // The control did act: the impulses it gave add up to a good part of the momenta.
+        assert!(
+            acted * dt > 0.1 * scale,
+            "the control's impulses summed to {:e}",
+            acted * dt
+        );
+        assert!(worst <= 1e-12, "momentum drifted by {worst:e}");
+    }
+
+    #[test]
+    fn the_odd_even_mode_of_a_taut_chain_decays_at_the_predicted_rate() {
+        // Nodes 1..=k-1 free, the forebody and node k held, every segment at 1 % strain: the
+        // highest transverse mode phi_i = sin(kappa i), kappa = (k-1) pi / k, is the string's.
+        // The control's force is -(c/4) D^4 v, so that mode's amplitude decays at
+        // 2 c S^4 / m, S = sin(kappa / 2) (docs/model/zigzag.md); its own tension law
+        // gives it the frequency 2 sqrt(T / (m s)) S.
+        // All 30 line nodes out: the control acts on line nodes only.
+        let k = 30;
+        let mut sim = zigzag_chain(k, |_| DVec2::ZERO);
+        let kappa = (k - 1) as f64 * std::f64::consts::PI / k as f64;
+        let phi: Vec<f64> = (0..=k).map(|i| (kappa * i as f64).sin()).collect();
+        let s0 = sim.model.line_segment_ft();
+        let amplitude = 1e-5 * s0;
+        for (p, f) in sim.state.pos[1..k].iter_mut().zip(&phi[1..k]) {
+            p.y = amplitude * f;
+        }
+        // Each line node carries one segment's material.
+        let m = sim.model.line.lambda_slug_ft * s0;
+        sim.segments(k, false);
+        let c = zigzag_c(&sim);
+        let big_s = (kappa / 2.0).sin();
+        let tension = sim.tension[2];
+        let omega = 2.0 * (tension / (m * 1.01 * s0)).sqrt() * big_s;
+        let rate = 2.0 * c * big_s.powi(4) / m;
+        let dt = 0.002 / omega;
+        let project = |sim: &Simulation| {
+            let (mut q, mut qd) = (0.0, 0.0);
+            let norm: f64 = phi[1..k].iter().map(|p| p * p).sum();
+            for ((p, v), f) in sim.state.pos[1..k]
+                .iter()
+                .zip(&sim.state.vel[1..k])
+                .zip(&phi[1..k])
+            {
+                q += p.y * f;
+                qd += v.y * f;
+            }
+            (q / norm, qd / norm)
+        };
+        let omega_d = (omega * omega - rate * rate).sqrt();
+        let envelope = |(q, qd): (f64, f64)| (q * q + ((qd + rate * q) / omega_d).powi(2)).sqrt();
+        let start = envelope(project(&sim));
+        // One period: the mode falls by about e^-3.6, while what the ends pass to the slower
+        // modes stays far below it.
+        let steps = (std::f64::consts::TAU / omega_d / dt) as usize;
+        for _ in 0..steps {
+            sim.segments(k, false);
+            sim.acc.iter_mut().for_each(|a| *a = DVec2::ZERO);
+            for i in 1..k {
+                sim.acc[i] = sim.pull[i] - sim.pull[i - 1];
+            }
+            sim.add_zigzag_damping(k);
+            for i in 1..k {
+                let a = sim.acc[i] / m;
+                sim.state.vel[i] += a * dt;
+            }
+            for i in 1..k {
+                let v = sim.state.vel[i];
+                sim.state.pos[i] += v * dt;
+            }
+        }
+        let end = envelope(project(&sim));
+        let measured = (start / end).ln() / (steps as f64 * dt);
+        assert!(
+            (measured / rate - 1.0).abs() < 0.05,
+            "measured decay {measured:.3} /s against {rate:.3} /s"
+        );
     }
 }
