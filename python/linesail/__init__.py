@@ -142,8 +142,8 @@ class Case:
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Case) and self.to_ron() == other.to_ron()
 
-    def __hash__(self) -> int:
-        return hash(self.to_ron())
+    # `set` changes a case in place, so a case is not hashable.
+    __hash__ = None  # type: ignore[assignment]
 
     def __repr__(self) -> str:
         changed = ", ".join(f"{p}={v}" for p, v in self._data.sets)
@@ -164,11 +164,11 @@ def _as_case(c: Union[Case, str]) -> Case:
     if isinstance(c, Case):
         return c
     if isinstance(c, str):
-        return load(c) if os.path.isfile(c) else case(c)
+        return Case(_native.CaseData.find(c))
     raise TypeError(f"expected a linesail.Case or a case name, got {type(c).__name__}")
 
 
-def _progress_bar(total: int, desc: str, show: Optional[bool]) -> Any:
+def _progress_bar(total: int, desc: str, unit: str, show: Optional[bool]) -> Any:
     """A tqdm bar when tqdm is installed and ``show`` is not False; else None."""
     if show is False:
         return None
@@ -176,12 +176,12 @@ def _progress_bar(total: int, desc: str, show: Optional[bool]) -> Any:
         from tqdm.auto import tqdm
     except ImportError:
         return None
-    return tqdm(total=total, desc=desc, unit="run" if desc != "refining" else "node-step")
+    return tqdm(total=total, desc=desc, unit=unit)
 
 
-def _wait(job: "_native.Job", desc: str, progress: Optional[bool]) -> Any:
+def _wait(job: "_native.Job", desc: str, progress: Optional[bool], unit: str = "run") -> Any:
     """Waits for a job in short GIL-free slices; Ctrl-C cancels it and is raised."""
-    bar = _progress_bar(job.total, desc, progress)
+    bar = _progress_bar(job.total, desc, unit, progress)
     shown = 0
     try:
         while not job.wait(_SLICE_S):
@@ -462,5 +462,5 @@ def converge(
     job = _native.start_converge(
         _as_case(case)._data, int(levels), refine, [(p, _text(v)) for p, v in pairs]
     )
-    return json.loads(_wait(job, "refining", progress))
+    return json.loads(_wait(job, "refining", progress, unit="node-step"))
 

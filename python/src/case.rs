@@ -88,9 +88,13 @@ impl CaseData {
         self.sets.clone()
     }
 
-    /// The value at a numeric field path (`None` if it is not a number or has no value).
-    fn real_at(&self, path: &str) -> Option<f64> {
-        case::real_at(&self.case, path)
+    /// The case named `name` as the command line finds it: the RON file at that path if
+    /// there is one, else the built-in case of that name.
+    #[staticmethod]
+    fn find(name: &str) -> PyResult<Self> {
+        let c = linesail_study::files::load_case(name, &[])
+            .map_err(|e| CaseError::new_err(message(&e)))?;
+        Ok(Self::new(c))
     }
 }
 

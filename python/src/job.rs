@@ -135,7 +135,10 @@ impl Job {
                         "internal error: the worker vanished".into(),
                     ))),
                 },
-                None => None,
+                // The outcome came in an earlier wait (and may have been taken).
+                None => Some(Err(Failed::Run(
+                    "the job's result was already taken".into(),
+                ))),
             }
         });
         match got {

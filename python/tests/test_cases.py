@@ -41,6 +41,9 @@ def test_set_changes_the_case_and_with_returns_a_changed_copy(cli):
     # A bool goes in as the command line spells it.
     assert base.with_(**{"forebody.fixed": True}).get("forebody.fixed") is True
     assert copy.deepcopy(changed) == changed
+    # `set` changes a case in place, so it has no hash.
+    with pytest.raises(TypeError):
+        hash(changed)
 
 
 def test_a_bad_path_raises_case_error_with_the_command_lines_message(cli):

@@ -31,6 +31,10 @@ def test_run_takes_a_name_or_a_file(cli, tmp_path):
     path.write_text(linesail.case("ground").set("ties.strength_lb", 120).to_ron())
     assert linesail.run(str(path)).summary == cli.json("run", str(path), "--json")
     assert linesail.run("ground").summary == cli.json("run", "ground", "--json")
+    # A name that is neither is refused as the command line refuses it.
+    with pytest.raises(linesail.CaseError) as e:
+        linesail.run("no_such_case")
+    assert str(e.value) == cli.error("run", "no_such_case")
 
 
 def _csv(cli, tmp_path, name):
@@ -73,8 +77,9 @@ def test_events_are_the_summarys_in_order():
     assert ev == run.summary["events"]
     times = [e["t_s"] for e in ev]
     assert times == sorted(times)
-    kinds = [e["kind"] for e in ev]
-    assert any("line_stretch" in str(k).lower() or "linestretch" in str(k).lower() for k in kinds), kinds
+    stretch = [e for e in ev if e["kind"] == "line_stretch"]
+    assert len(stretch) == 1 and stretch[0]["t_s"] == run.summary["line_stretch_s"], stretch
+    assert {e["kind"] for e in ev} >= {"deploy", "line_stretch", "canopy_stretch"}
 
 
 def test_positions_are_the_nearest_sample_of_the_history():
@@ -93,8 +98,8 @@ def test_positions_are_the_nearest_sample_of_the_history():
     assert tuple(ch.bag) == (h["bag_x_ft"][i], h["bag_y_ft"][i])
     assert ch.tensions_lb[0] == h["riser_tension_lb"][i]
     assert len(ch.tensions_lb) == ch.deployed + 1
-    # A node not yet out is not in the chain.
-    assert math.isnan(h[f"n{ch.deployed + 1}_x_ft"][i]) if f"n{ch.deployed + 1}_x_ft" in h else True
+    # The next node is not out yet: its column is blank (NaN) in that sample.
+    assert math.isnan(h[f"n{ch.deployed + 1}_x_ft"][i])
 
 
 def test_a_time_outside_the_run_raises_case_error():

@@ -10,6 +10,7 @@ the Python package (pip install ./python); a few minutes on two cores.
 
     python docs/validation/convergence/zigzag.py          # run, then write the page
     python docs/validation/convergence/zigzag.py --page   # the page from zigzag.json
+    python docs/validation/convergence/zigzag.py --half-step   # redo the half-step runs only
 """
 
 from __future__ import annotations
@@ -108,7 +109,20 @@ def main() -> None:
                 band[k] = (xs[-1] - xs[0]) / abs(xs[len(xs) // 2])
         probe[name] = band
     doc = {"factors": FACTORS, "strengths": STRENGTHS, "runs": runs, "probe_band_16x": probe}
+    doc["half_step_8x"] = half_step()
     (HERE / "zigzag.json").write_text(json.dumps(doc, indent=1) + "\n")
+
+
+def half_step() -> dict:
+    """`f111` at 8x nodes and every strength, with half the step (solver.courant halved):
+    whether the figures with the control on hold in time as well as in nodes."""
+
+    def one_half(z):
+        c = case_at("f111_aoa20", 8, z)
+        return str(z), figures(linesail.run(c.with_(**{"solver.courant": 0.5 * c.get("solver.courant")})).summary)
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        return dict(pool.map(one_half, STRENGTHS))
 
 
 TITLES = {
@@ -150,6 +164,15 @@ def page(doc) -> str:
             r = runs["f111_aoa20"][z][str(f)]
             cells.append(f"{fmt(r['zigzag_rms_deg'], 1)} / {fmt(r['odd_even_rms_deg'], 1)}")
         out.append(f"| {z} | " + " | ".join(cells) + " |")
+    out.append("")
+    half = doc["half_step_8x"]
+    out.append("`f111` at 8x nodes, line stretch, s, at the step and at half the step:\n")
+    out.append("| `lines.zigzag_damping` | dt | dt/2 | change |")
+    out.append("|---|---|---|---|")
+    for z in zs:
+        a = runs["f111_aoa20"][z]["8"]["line_stretch_s"]
+        b = half[z]["line_stretch_s"]
+        out.append(f"| {z} | {fmt(a)} | {fmt(b)} | {100 * change(a, b):+.2f} % |")
     out.append("")
     for name in ["f111_aoa20", "f111_aoa10"]:
         out.append(f"Line stretch, s, {TITLES[name]}, by node factor: with the control on it does not come back to the answer without it as the nodes are refined:\n")
@@ -226,6 +249,11 @@ def write_page(doc) -> None:
 
 
 if __name__ == "__main__":
-    if "--page" not in sys.argv:
+    if "--page" in sys.argv or "--half-step" in sys.argv:
+        doc = json.loads((HERE / "zigzag.json").read_text())
+        if "--half-step" in sys.argv:
+            doc["half_step_8x"] = half_step()
+    else:
         main()
-    write_page(json.loads((HERE / "zigzag.json").read_text()))
+        doc = json.loads((HERE / "zigzag.json").read_text())
+    write_page(doc)
