@@ -19,7 +19,7 @@ fn main() {
     let dir = tempfile::tempdir().unwrap();
     let control = ViewControl {
         view_box: Some(fit_run(&out)),
-        fit: None,
+        ..ViewControl::default()
     };
     let end = out.timeline.samples.last().unwrap().t_s;
     let times: Vec<f64> = (0..300).map(|i| end * i as f64 / 299.0).collect();

@@ -133,11 +133,7 @@ fn picture(out: &Outcome, times: &[f64], size: [u32; 2]) -> PyResult<Vec<u8>> {
             "{e}; on a machine without a GPU, install Mesa's software Vulkan driver (Debian: mesa-vulkan-drivers)"
         ))
     })?;
-    let control = ViewControl {
-        view_box: None,
-        fit: None,
-    };
-    let img = render_scene(&mut gpu, &scene, control, size)
+    let img = render_scene(&mut gpu, &scene, ViewControl::default(), size)
         .map_err(|e| RenderError::new_err(e.to_string()))?;
     Ok(encode_png(&img))
 }

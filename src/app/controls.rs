@@ -22,8 +22,9 @@ pub struct RunShown<'a> {
     pub live: &'a LiveRun,
     /// Wall time from the last change to the frame that first drew its whole deployment.
     pub shown_after: Option<web_time::Duration>,
-    /// The pinned baseline's summary, if one is pinned.
-    pub baseline: Option<&'a Summary>,
+    /// The other run's column name and summary: the pinned baseline's, or the Compare
+    /// run's.
+    pub baseline: Option<(&'a str, &'a Summary)>,
 }
 
 impl ControlsPanel {

@@ -17,6 +17,8 @@ use crate::{
 pub enum FileAction {
     /// Load a RON case file.
     OpenCase,
+    /// Load a RON case file to compare the live case with.
+    CompareCase,
     /// Load a measured-data CSV file (film points, histories, event times).
     OpenData,
     /// Write the current case as RON.
@@ -34,6 +36,7 @@ impl FileAction {
     pub fn title(self) -> &'static str {
         match self {
             FileAction::OpenCase => "Open case",
+            FileAction::CompareCase => "Compare with a case file",
             FileAction::OpenData => "Open data",
             FileAction::SaveCase => "Save case as",
             FileAction::ExportPng => "Export PNG",
@@ -46,6 +49,7 @@ impl FileAction {
     pub fn default_path(self) -> &'static str {
         match self {
             FileAction::OpenCase => "cases/f111.ron",
+            FileAction::CompareCase => "cases/f111_paper.ron",
             FileAction::OpenData => "tests/data/ground_test.csv",
             FileAction::SaveCase => "linesail_case.ron",
             FileAction::ExportPng => "linesail_view.png",
@@ -58,13 +62,18 @@ impl FileAction {
 impl FileAction {
     /// Whether it reads a file (else it writes one).
     pub fn opens(self) -> bool {
-        matches!(self, FileAction::OpenCase | FileAction::OpenData)
+        matches!(
+            self,
+            FileAction::OpenCase | FileAction::CompareCase | FileAction::OpenData
+        )
     }
 
     /// The file kind's name and extension, for the dialogs' filters.
     pub fn filter(self) -> (&'static str, &'static str) {
         match self {
-            FileAction::OpenCase | FileAction::SaveCase => ("linesail case (RON)", "ron"),
+            FileAction::OpenCase | FileAction::CompareCase | FileAction::SaveCase => {
+                ("linesail case (RON)", "ron")
+            }
             FileAction::OpenData => ("measured data (CSV)", "csv"),
             FileAction::ExportCsv => ("time history (CSV)", "csv"),
             FileAction::ExportPng => ("PNG picture", "png"),
@@ -89,6 +98,8 @@ impl FileAction {
 pub enum Done {
     /// A case was opened: the case and its source.
     Opened(Box<Case>, String),
+    /// A case to compare with was opened: the case and its source.
+    Compared(Box<Case>, String),
     /// A measured-data file was opened.
     Data(Box<crate::measured::Measured>),
     /// Something was written: a message for the status line.
@@ -139,14 +150,18 @@ pub fn perform(
     let p = std::path::Path::new(path);
     let write = |bytes: &[u8]| crate::files::write_atomic(p, bytes).map_err(|e| format!("{e:#}"));
     match action {
-        FileAction::OpenCase => {
+        FileAction::OpenCase | FileAction::CompareCase => {
             let text =
                 std::fs::read_to_string(p).map_err(|e| format!("cannot read {path}: {e}"))?;
             let c = from_ron(&text, path).map_err(|e| match e {
                 crate::CaseError::Invalid { .. } => format!("{path}: {e}"),
                 other => other.to_string(),
             })?;
-            Ok(Done::Opened(Box::new(c), path.to_string()))
+            Ok(if action == FileAction::CompareCase {
+                Done::Compared(Box::new(c), path.to_string())
+            } else {
+                Done::Opened(Box::new(c), path.to_string())
+            })
         }
         FileAction::OpenData => {
             let text =
@@ -216,6 +231,7 @@ fn export_animation(
             let control = ViewControl {
                 view_box: Some(view.view_box.unwrap_or_else(|| fit_run(&out))),
                 fit: None,
+                ..view
             };
             let anim = Animation {
                 outcome: &out,

@@ -51,6 +51,9 @@ pub struct FilesPanel {
     /// A screenshot asked for, to export the view as PNG: it lands here.
     #[cfg(target_arch = "wasm32")]
     screenshot: Option<Screenshot>,
+    /// What the browser's picker was opened for (a case to open, or to compare with).
+    #[cfg(target_arch = "wasm32")]
+    picking: Option<FileAction>,
 }
 
 impl Default for FilesPanel {
@@ -64,6 +67,8 @@ impl Default for FilesPanel {
             export: None,
             #[cfg(target_arch = "wasm32")]
             screenshot: None,
+            #[cfg(target_arch = "wasm32")]
+            picking: None,
         }
     }
 }
@@ -111,7 +116,10 @@ impl FilesPanel {
     #[cfg(target_arch = "wasm32")]
     pub fn begin(&mut self, action: FileAction, shown: &Shown, ctx: &egui::Context) -> Vec<Action> {
         let result = match action {
-            FileAction::OpenCase => web::pick_file(ctx.clone(), ".ron,text/plain"),
+            FileAction::OpenCase | FileAction::CompareCase => {
+                self.picking = Some(action);
+                web::pick_file(ctx.clone(), ".ron,text/plain")
+            }
             FileAction::OpenData => web::pick_file(ctx.clone(), ".csv,text/csv,text/plain"),
             FileAction::SaveCase => web::download(
                 "linesail_case.ron",
@@ -170,6 +178,10 @@ impl FilesPanel {
             Ok(Done::Opened(c, source)) => {
                 vec![note(format!("opened {source}")), Action::Open(c, source)]
             }
+            Ok(Done::Compared(c, source)) => vec![
+                note(format!("comparing with {source}")),
+                Action::Compare(Some(super::compare::With::Case(c))),
+            ],
             Ok(Done::Data(m)) => vec![Action::ShowData(m)],
             Ok(Done::Wrote(msg)) => vec![note(msg)],
             Ok(Done::Exporting(job)) => {
@@ -200,7 +212,12 @@ impl FilesPanel {
         #[cfg(target_arch = "wasm32")]
         {
             if let Some(got) = web::take_opened() {
+                let compare = self.picking.take() == Some(FileAction::CompareCase);
                 match got {
+                    Ok((name, text)) if compare => out.push(match case::from_ron(&text, &name) {
+                        Ok(c) => Action::Compare(Some(super::compare::With::Case(Box::new(c)))),
+                        Err(e) => error(e.to_string()),
+                    }),
                     Ok((name, text)) => out.extend(open_text(&name, &text)),
                     Err(e) => out.push(error(e)),
                 }

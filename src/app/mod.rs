@@ -3,13 +3,17 @@
 //! [`runner::Stepper`] so that the window never waits for a run. This file holds the app's
 //! state and its frame. The panels own their state and draw it (`controls`: the left panel,
 //! `data_panel`, `map_panel`, the file actions' `files`), returning what they change as an
-//! [`Action`]; the toolbar is in `toolbar`.
+//! [`Action`]; the toolbar is in `toolbar`, the view's framing row in `view_bar`.
 
+pub mod activity;
+pub mod compare;
 pub mod controls;
 pub mod data_panel;
 pub mod dialogs;
 pub mod editor;
 mod files;
+pub mod help;
+pub mod inspector;
 pub mod live;
 pub mod map_panel;
 #[cfg(not(target_arch = "wasm32"))]
@@ -23,6 +27,7 @@ pub mod summary;
 pub mod time_control;
 pub mod timeline_bar;
 mod toolbar;
+pub mod view_bar;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
@@ -82,6 +87,10 @@ pub enum Action {
     ShowData(Box<crate::measured::Measured>),
     /// Put this file first among the recent ones.
     Remember(String),
+    /// Open or close the keyboard-shortcut overlay.
+    ToggleShortcuts,
+    /// Compare the live case with this one (`None`: stop comparing).
+    Compare(Option<compare::With>),
 }
 
 /// What a file action reads of the app (a macro, not a method, so that the file panel's
@@ -132,6 +141,15 @@ pub struct LinesailApp {
     view_rect: Option<egui::Rect>,
     /// The graphics backend and adapter, for the toolbar.
     adapter: String,
+    /// The body a click in the view pinned: its history joins the plots.
+    pinned: Option<inspector::Pick>,
+    /// The keyboard-shortcut overlay.
+    help: help::Shortcuts,
+    /// The Compare menu and the second run.
+    compare: compare::ComparePanel,
+    /// The live case's model, for reading the bodies the pointer is over (built once per
+    /// run).
+    model: Option<(u64, crate::model::Model)>,
 }
 
 impl LinesailApp {
@@ -194,6 +212,23 @@ impl LinesailApp {
                 error: true,
             });
         }
+        // A link may carry a second case to compare with.
+        match platform::linked_compare() {
+            Some(Ok(c)) => {
+                let ctx = cc.egui_ctx.clone();
+                app.apply(
+                    Action::Compare(Some(compare::With::Case(Box::new(c)))),
+                    &ctx,
+                );
+            }
+            Some(Err(e)) => {
+                app.status = Some(Status {
+                    text: format!("{e}; not comparing"),
+                    error: true,
+                });
+            }
+            None => {}
+        }
         app
     }
 
@@ -226,6 +261,10 @@ impl LinesailApp {
             shown_after: None,
             view_rect: None,
             adapter: String::new(),
+            pinned: None,
+            model: None,
+            help: help::Shortcuts::default(),
+            compare: compare::ComparePanel::default(),
         };
         app.time.t_s = 0.0;
         app.rerun();
@@ -268,9 +307,74 @@ impl LinesailApp {
         &self.map
     }
 
-    /// The view's pan and zoom.
+    /// The view's pan, zoom, follow mode and inset.
     pub fn view(&self) -> &ViewControl {
         &self.view
+    }
+
+    /// The body pinned in the view, whose history the plots show.
+    pub fn pinned(&self) -> Option<inspector::Pick> {
+        self.pinned
+    }
+
+    /// Builds the live run's model if this run has none yet.
+    fn ensure_model(&mut self) {
+        let g = self.live.generation;
+        if self.model.as_ref().is_none_or(|(mg, _)| *mg != g) {
+            self.model = crate::model::Model::new(&self.live.case)
+                .ok()
+                .map(|m| (g, m));
+        }
+    }
+
+    /// Shows what the pointer is over in the view as a tooltip, and pins it on a click
+    /// (a click on nothing unpins).
+    fn inspect(&mut self, response: &egui::Response, scene: &Scene) {
+        let Some(inst) = scene.instants.last() else {
+            return;
+        };
+        let map = view::paint::mapping(response.rect, scene, &self.view);
+        let picked = response
+            .hover_pos()
+            .and_then(|p| inspector::pick(inst, &map, p));
+        if response.clicked() && !response.double_clicked() {
+            self.pinned = picked;
+        }
+        let Some(pick) = picked else {
+            return;
+        };
+        self.ensure_model();
+        let tl = &self.live.timeline;
+        let (Some((_, model)), Some(sample)) = (&self.model, tl.nearest(self.time.t_s)) else {
+            return;
+        };
+        let lines = inspector::describe(model, tl, sample, pick);
+        response.clone().on_hover_ui_at_pointer(|ui| {
+            for l in lines {
+                ui.label(l);
+            }
+            ui.weak("click to pin its history to the plots");
+        });
+    }
+
+    /// The Compare run, while comparing.
+    pub fn compare(&self) -> Option<&compare::CompareRun> {
+        self.compare.run.as_ref()
+    }
+
+    /// The Compare run's scene at the time shown (its last sample, past its end).
+    pub fn compare_scene(&self) -> Option<Scene> {
+        let r = self.compare.run.as_ref()?;
+        let tl = &r.live.timeline;
+        let end = tl.samples.last()?.t_s;
+        Scene::from_timeline(&r.live.case, tl, &[self.time.t_s.min(end)])
+            .ok()
+            .map(|s| s.with_film(self.data.data()))
+    }
+
+    /// Whether the keyboard-shortcut overlay is open.
+    pub fn shortcuts_open(&self) -> bool {
+        self.help.open
     }
 
     /// Whether the pinned baseline exists.
@@ -334,6 +438,20 @@ impl LinesailApp {
             Action::Reset => {
                 let c = self.original.clone();
                 self.set_case(c);
+            }
+            Action::ToggleShortcuts => self.help.open = !self.help.open,
+            Action::Compare(None) => self.compare.run = None,
+            Action::Compare(Some(with)) => {
+                let c = ctx.clone();
+                if let Err(e) = self
+                    .compare
+                    .start(with, &self.case, || platform::stepper(c))
+                {
+                    self.status = Some(Status {
+                        text: format!("cannot compare: {e}"),
+                        error: true,
+                    });
+                }
             }
             Action::Begin(a) => {
                 let scene = self.scene();
@@ -412,6 +530,9 @@ impl LinesailApp {
         self.first_drawn = false;
         self.shown_after = None;
         self.stepper.start(self.generation, self.case.clone());
+        if let Some(st) = self.compare.live_changed(&self.case) {
+            self.status = Some(st);
+        }
         self.ask_map();
         self.settings.last_case_ron = Some(case::to_ron(&self.case));
         self.settings.last_case_source = Some(self.source.clone());
@@ -497,6 +618,7 @@ impl eframe::App for LinesailApp {
         self.poll();
         self.apply_all(files::dropped(ui), &ui.ctx().clone());
         self.keys(ui);
+        self.help.keys(ui.ctx());
         let now = Instant::now();
         if let Some(prev) = self.last_frame {
             self.time.tick((now - prev).as_secs_f64(), &self.live.times);
@@ -509,8 +631,13 @@ impl eframe::App for LinesailApp {
                 source: &self.source,
                 case: &self.case,
                 has_baseline: self.baseline.is_some(),
+                compare_case: self.compare.run.as_ref().map(|r| &r.live.case),
                 adapter: &self.adapter,
                 status: self.status.as_ref(),
+                activity: activity::activity(
+                    &self.live,
+                    self.settings.show_map.then(|| self.map.progress()),
+                ),
             };
             for a in toolbar::show(ui, view, &mut self.settings) {
                 self.apply(a, &ctx);
@@ -524,7 +651,7 @@ impl eframe::App for LinesailApp {
                     let run = controls::RunShown {
                         live: &self.live,
                         shown_after: self.shown_after,
-                        baseline: self.baseline.as_ref().map(|o| &o.summary),
+                        baseline: other_summary(&self.compare, self.baseline.as_ref()),
                     };
                     let (data, t_s) = (&mut self.data, self.time.t_s);
                     let (generation, outcome) = (self.live.generation, self.live.outcome.as_ref());
@@ -549,17 +676,36 @@ impl eframe::App for LinesailApp {
                 .resizable(true)
                 .default_size(420.0)
                 .show(ui, |ui| {
-                    let base = self.baseline.as_ref().map(|b| &b.timeline);
+                    self.ensure_model();
+                    let pinned = match (self.pinned, &self.model) {
+                        (Some(p), Some((_, m))) => {
+                            Some(inspector::history(m, &self.live.timeline, p))
+                        }
+                        _ => None,
+                    };
+                    let label = self.compare.run.as_ref().map(|r| r.with.label());
+                    let other = match (&self.compare.run, &label) {
+                        (Some(r), Some(label)) => Some(plots::Other {
+                            label,
+                            timeline: &r.live.timeline,
+                            colour: plots::COMPARE_COLOUR,
+                        }),
+                        _ => self.baseline.as_ref().map(|b| plots::Other {
+                            label: "baseline",
+                            timeline: &b.timeline,
+                            colour: plots::BASELINE_COLOUR,
+                        }),
+                    };
                     let case = self.live.outcome.as_ref().map_or(&self.case, |o| &o.case);
-                    if let Some(t) = plots::show(
-                        ui,
-                        &self.live.timeline,
-                        base,
-                        self.time.t_s,
+                    let shown = plots::Histories {
+                        timeline: &self.live.timeline,
+                        other,
+                        t_s: self.time.t_s,
                         case,
-                        self.data.data(),
-                        &mut self.settings.riser_filtered,
-                    ) {
+                        data: self.data.data(),
+                        pinned: pinned.as_ref(),
+                    };
+                    if let Some(t) = plots::show(ui, shown, &mut self.settings.riser_filtered) {
                         self.command(TimeCommand::SetTime(t));
                     }
                 });
@@ -582,7 +728,55 @@ impl eframe::App for LinesailApp {
                     let times: Vec<f64> = scene.instants.iter().map(|i| i.t_s).collect();
                     Scene::at_times(b, &times).ok()
                 });
-                let r = view::show(ui, &scene, base.as_ref(), &mut self.view, 1);
+                let chosen = ui
+                    .horizontal_wrapped(|ui| {
+                        let chosen = self.compare.menu(ui);
+                        ui.separator();
+                        view_bar::show(ui, &scene, &mut self.view);
+                        chosen
+                    })
+                    .inner;
+                match chosen {
+                    Some(compare::Choice::With(w)) => self.apply(Action::Compare(Some(w)), &ctx),
+                    Some(compare::Choice::Stop) => self.apply(Action::Compare(None), &ctx),
+                    Some(compare::Choice::File) => {
+                        self.apply(Action::Begin(dialogs::FileAction::CompareCase), &ctx)
+                    }
+                    None => {}
+                }
+                // Comparing, the view splits: the live case above, the other below, at the
+                // same time and in the same box.
+                let second = self.compare_scene();
+                let full = ui.available_rect_before_wrap();
+                let top = match &second {
+                    Some(_) => full.split_top_bottom_at_fraction(0.5).0,
+                    None => full,
+                };
+                let base = if second.is_some() { None } else { base };
+                let second_rect = second
+                    .as_ref()
+                    .map(|_| full.split_top_bottom_at_fraction(0.5).1);
+                let r = ui
+                    .scope_builder(egui::UiBuilder::new().max_rect(top), |ui| {
+                        view::show(ui, &scene, base.as_ref(), &mut self.view, 1)
+                    })
+                    .inner;
+                if let (Some(other), Some(bottom)) = (&second, second_rect) {
+                    let r = ui
+                        .scope_builder(egui::UiBuilder::new().max_rect(bottom), |ui| {
+                            view::show(ui, other, None, &mut self.view, 2)
+                        })
+                        .inner;
+                    // Told once both runs are in and the live one is drawn at its time.
+                    let shown = self.first_drawn && !other.instants[0].line_nodes.is_empty();
+                    if let Some(run) = &mut self.compare.run {
+                        if shown && !run.drawn && run.live.outcome.is_some() {
+                            run.drawn = true;
+                            platform::compare_drawn(r.rect, other, &self.view);
+                        }
+                    }
+                }
+                self.inspect(&r, &scene);
                 self.view_rect = Some(r.rect);
                 if !self.first_drawn && self.live.outcome.is_some() {
                     self.first_drawn = true;
@@ -593,16 +787,40 @@ impl eframe::App for LinesailApp {
                 ui.centered_and_justified(|ui| ui.label("running..."));
             }
         });
+        self.help.show(&ctx);
         let arrived = self.files.show(&ctx, self.view_rect);
         self.apply_all(arrived, &ctx);
         self.settings.time = self.time.clone();
-        if self.time.playing || self.live.busy() || (self.settings.show_map && self.map.pending()) {
+        let comparing = match &mut self.compare.run {
+            Some(r) => {
+                r.poll();
+                r.live.busy()
+            }
+            None => false,
+        };
+        if self.time.playing
+            || self.live.busy()
+            || comparing
+            || (self.settings.show_map && self.map.pending())
+        {
             ctx.request_repaint();
         }
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         eframe::set_value(storage, eframe::APP_KEY, &self.settings);
+    }
+}
+
+/// The other run's column name and summary in the summary: the Compare run's while
+/// comparing, else the pinned baseline's.
+fn other_summary<'a>(
+    compare: &'a compare::ComparePanel,
+    baseline: Option<&'a Outcome>,
+) -> Option<(&'static str, &'a crate::sim::Summary)> {
+    match &compare.run {
+        Some(r) => r.live.outcome.as_ref().map(|o| ("compare", &o.summary)),
+        None => baseline.map(|o| ("baseline", &o.summary)),
     }
 }
 

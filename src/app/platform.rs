@@ -40,18 +40,42 @@ pub fn linked(case: Case, source: String) -> (Case, String, Option<String>) {
     (case, source, None)
 }
 
+/// The case the page's link carries to compare with (`&compare=...`): on the web only.
+pub fn linked_compare() -> Option<Result<Case, String>> {
+    #[cfg(target_arch = "wasm32")]
+    return super::web::linked_compare();
+    #[cfg(not(target_arch = "wasm32"))]
+    None
+}
+
+/// Where a view drawn in `rect` puts the first instant's nodes, points.
+#[cfg(target_arch = "wasm32")]
+fn node_pixels(rect: egui::Rect, scene: &Scene, control: &ViewControl) -> Vec<egui::Pos2> {
+    let map = crate::view::paint::mapping(rect, scene, control);
+    let first = &scene.instants[0];
+    first
+        .line_nodes
+        .iter()
+        .chain(&first.canopy_nodes)
+        .map(|&p| map.to_screen(p))
+        .collect()
+}
+
+/// Reports the compared case's view drawn whole (in `rect`) to the web page: where its
+/// nodes landed. Nothing natively.
+pub fn compare_drawn(rect: egui::Rect, scene: &Scene, control: &ViewControl) {
+    #[cfg(target_arch = "wasm32")]
+    super::web::report_compare_drawn(&node_pixels(rect, scene, control));
+    #[cfg(not(target_arch = "wasm32"))]
+    let _ = (rect, scene, control);
+}
+
 /// Reports the first whole deployment drawn (run `generation`, in `rect`) to the web page,
 /// for its check and its first-draw time: where each chain node landed. Nothing natively.
 pub fn first_drawn(generation: u64, rect: egui::Rect, scene: &Scene, control: &ViewControl) {
     #[cfg(target_arch = "wasm32")]
     if generation == 1 {
-        let map = crate::view::paint::mapping(rect, scene, control);
-        let nodes: Vec<egui::Pos2> = scene.instants[0]
-            .line_nodes
-            .iter()
-            .chain(&scene.instants[0].canopy_nodes)
-            .map(|&p| map.to_screen(p))
-            .collect();
+        let nodes = node_pixels(rect, scene, control);
         super::web::report_first_draw(super::web::since_page_load_ms(), rect, &nodes);
     }
     #[cfg(not(target_arch = "wasm32"))]

@@ -45,35 +45,48 @@ type Series = (&'static str, fn(&Sample) -> Option<f64>);
 const PLOTS: [(&str, &str, &[Series]); 5] = [
     (
         "separation",
-        "separation distance, ft",
+        "distance, ft",
         &[("separation, ft", |s| Some(s.separation_ft))],
     ),
     (
         "speed",
-        "separation speed, ft/s",
+        "speed, ft/s",
         &[("separation speed, ft/s", |s| Some(s.separation_speed_ft_s))],
     ),
     (
         "riser",
-        "riser tension, lb",
+        "riser, lb",
         &[("riser tension, lb", |s| Some(s.riser_tension_lb()))],
     ),
     (
         "riser filtered",
-        "riser tension, lb",
+        "riser, lb",
         &[("riser tension, filtered, lb", |s| {
             s.riser_tension_filtered_lb
         })],
     ),
     (
         "sail",
-        "bow (fraction of s_L) and overshoot, ft",
+        "bow, overshoot",
         &[
             ("bow, s_L", |s| s.bow),
             ("overshoot, ft", |s| s.overshoot_ft),
         ],
     ),
 ];
+
+/// Every plot's name and y-axis label, the chain plot's and the pinned body's last: a label
+/// must fit along its plot's height (the app's tests check it at two window sizes).
+pub fn y_labels() -> Vec<(&'static str, &'static str)> {
+    let mut v: Vec<_> = PLOTS.iter().map(|p| (p.0, p.1)).collect();
+    v.push((CHAIN, CHAIN_LABEL));
+    v.push((PINNED, PINNED));
+    v
+}
+
+/// The chain plot's name and y-axis label.
+const CHAIN: &str = "chain";
+const CHAIN_LABEL: &str = "tension, lb";
 
 /// The id of the plot named `name` ("separation", "speed", "riser", "sail"): where egui_plot
 /// keeps its memory, its bounds and its screen frame among them.
@@ -91,17 +104,88 @@ fn points(tl: &Timeline, get: fn(&Sample) -> Option<f64>) -> Vec<[f64; 2]> {
 /// The label of the riser plot's raw/filtered choice.
 pub const FILTERED_LABEL: &str = "filtered";
 
+/// The least height of a plot, points, its time axis (about 34) included: a y label of 15
+/// characters (about 95 points) fits along the rest.
+pub const MIN_PLOT_PT: f32 = 135.0;
+
+/// A time plot: on the shared time axis and cursor of `group`, fitting `span` (s) in time,
+/// `height` points tall with its legend at the top left; scrolling is the page's.
+fn time_plot<'a>(
+    id: &'a str,
+    y_label: &'a str,
+    height: f32,
+    group: egui::Id,
+    span: (f64, f64),
+) -> Plot<'a> {
+    Plot::new(id)
+        .id(plot_id(id))
+        .height(height)
+        .legend(Legend::default().position(egui_plot::Corner::LeftTop))
+        .link_cursor(group, [true, false])
+        .link_axis(group, [true, false])
+        .x_axis_label("t, s")
+        .y_axis_label(y_label)
+        .include_x(span.0)
+        .include_x(span.1)
+        .allow_scroll(false)
+}
+
+/// The time under a click in a time plot, s.
+fn clicked_time(r: &egui_plot::PlotResponse<Option<egui_plot::PlotPoint>>) -> Option<f64> {
+    r.response
+        .clicked()
+        .then_some(r.inner)
+        .flatten()
+        .map(|c| c.x)
+}
+
+/// The id of the plot of the body pinned in the view.
+pub const PINNED: &str = "pinned";
+
+/// The other run a plot draws under the live one.
+pub struct Other<'a> {
+    /// Its name in the legends ("baseline", or the compared case's).
+    pub label: &'a str,
+    /// Its history.
+    pub timeline: &'a Timeline,
+    /// Its colour.
+    pub colour: Color32,
+}
+
+/// The pinned baseline's colour in the plots.
+pub const BASELINE_COLOUR: Color32 = Color32::from_gray(150);
+/// The compared run's colour in the plots.
+pub const COMPARE_COLOUR: Color32 = Color32::from_rgb(230, 120, 20);
+
+/// What the plots draw.
+pub struct Histories<'a> {
+    /// The live run so far.
+    pub timeline: &'a Timeline,
+    /// The other run, drawn under the live one: a pinned baseline (grey) or the Compare
+    /// run (orange), with its name.
+    pub other: Option<Other<'a>>,
+    /// The time shown, s (the cursor).
+    pub t_s: f64,
+    /// The live case (its telemetry filter, its strengths).
+    pub case: &'a Case,
+    /// Measured data drawn over the model.
+    pub data: Option<&'a Measured>,
+    /// The history of the body pinned in the view: its name with unit, and its points.
+    pub pinned: Option<&'a (String, Vec<[f64; 2]>)>,
+}
+
 /// Draws the plots; returns a time the user clicked, s. `filtered` picks the riser plot's
-/// reading (the filtered one exists when `case` has a telemetry filter).
-pub fn show(
-    ui: &mut Ui,
-    timeline: &Timeline,
-    baseline: Option<&Timeline>,
-    t_s: f64,
-    case: &Case,
-    data: Option<&Measured>,
-    filtered: &mut bool,
-) -> Option<f64> {
+/// reading (the filtered one exists when the case has a telemetry filter). Every time plot,
+/// the pinned body's among them, shares one time axis and cursor.
+pub fn show(ui: &mut Ui, h: Histories<'_>, filtered: &mut bool) -> Option<f64> {
+    let Histories {
+        timeline,
+        other,
+        t_s,
+        case,
+        data,
+        pinned,
+    } = h;
     let mut clicked = None;
     let has_filter = case.loads.filter_hz.is_some();
     ui.horizontal(|ui| {
@@ -124,20 +208,20 @@ pub fn show(
             _ => true,
         })
         .collect();
-    // The time histories share the height with the chain plot below them.
-    let height = ((ui.available_height() - 30.0) / (plots.len() + 1) as f32 - 6.0).max(60.0);
+    // The time histories share the height with the chain plot below them, each at least
+    // MIN_PLOT_PT tall (its label fits along it); below that the column scrolls.
+    let rows = plots.len() + 1 + usize::from(pinned.is_some());
+    let height = ((ui.available_height() - 30.0) / rows as f32 - 6.0).max(MIN_PLOT_PT);
     let group = egui::Id::unique("linesail plots");
-    for &&(id, title, series) in &plots {
-        let r = Plot::new(id)
-            .id(plot_id(id))
-            .height(height)
-            .legend(Legend::default().position(egui_plot::Corner::LeftTop))
-            .link_cursor(group, [true, false])
-            .link_axis(group, [true, false])
-            .x_axis_label("t, s")
-            .y_axis_label(title)
-            .allow_scroll(false)
-            .show(ui, |p| {
+    // Every time plot fits the whole run in time, whatever its own data covers (the bow
+    // starts with the second line node), so that their linked axes start alike.
+    let span = (
+        timeline.samples.first().map_or(0.0, |s| s.t_s),
+        timeline.samples.last().map_or(0.0, |s| s.t_s),
+    );
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        for &&(id, title, series) in &plots {
+            let r = time_plot(id, title, height, group, span).show(ui, |p| {
                 for (mid, tol) in bands(data) {
                     p.span(
                         Span::new("", (mid - tol)..=(mid + tol))
@@ -167,13 +251,13 @@ pub fn show(
                     p.vline(VLine::new(name, e.t_s).color(color));
                 }
                 for (k, (name, get)) in series.iter().enumerate() {
-                    if let Some(b) = baseline {
+                    if let Some(o) = &other {
                         p.line(
                             Line::new(
-                                format!("baseline {name}"),
-                                PlotPoints::from(points(b, *get)),
+                                format!("{} {name}", o.label),
+                                PlotPoints::from(points(o.timeline, *get)),
                             )
-                            .color(Color32::from_gray(150)),
+                            .color(o.colour),
                         );
                     }
                     let color = [
@@ -189,13 +273,22 @@ pub fn show(
                 p.vline(VLine::new("", t_s).color(Color32::from_gray(160)));
                 p.pointer_coordinate()
             });
-        if r.response.clicked() {
-            if let Some(c) = r.inner {
-                clicked = Some(c.x);
-            }
+            clicked = clicked.or(clicked_time(&r));
         }
-    }
-    chain_plot(ui, timeline, t_s, case, height);
+        if let Some((name, points)) = pinned {
+            let r = time_plot(PINNED, PINNED, height, group, span).show(ui, |p| {
+                p.line(
+                    Line::new(name.as_str(), PlotPoints::from(points.clone()))
+                        .color(Color32::from_rgb(150, 40, 160))
+                        .width(1.5),
+                );
+                p.vline(VLine::new("", t_s).color(Color32::from_gray(160)));
+                p.pointer_coordinate()
+            });
+            clicked = clicked.or(clicked_time(&r));
+        }
+        chain_plot(ui, timeline, t_s, case, height);
+    });
     clicked
 }
 
@@ -242,12 +335,12 @@ fn chain_plot(ui: &mut Ui, timeline: &Timeline, t_s: f64, case: &Case, height: f
     let reached = now.len();
     let envelope: Vec<[f64; 2]> = (0..reached).map(|j| [at(j), envelope[j]]).collect();
     let strength: Vec<[f64; 2]> = (0..m).map(|j| [at(j), strength(j)]).collect();
-    Plot::new("chain")
-        .id(plot_id("chain"))
+    Plot::new(CHAIN)
+        .id(plot_id(CHAIN))
         .height(height)
         .legend(Legend::default().position(egui_plot::Corner::LeftTop))
         .x_axis_label("along the chain from the forebody, ft")
-        .y_axis_label("segment tension, lb")
+        .y_axis_label(CHAIN_LABEL)
         .allow_scroll(false)
         .show(ui, |p| {
             p.line(

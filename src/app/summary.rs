@@ -128,14 +128,14 @@ pub struct Checks<'a> {
 
 /// Draws the summary of `current`, its resolution checks (the change at 2x nodes and at
 /// half the step), the rounding probe `probe` (the case's reruns with the step moved by at
-/// most 1e-12 of itself: `None` while they run), and `baseline` with the difference, if
-/// pinned.
+/// most 1e-12 of itself: `None` while they run), and `baseline` (its column's name and
+/// its summary: a pinned run, or the Compare run) with the difference.
 pub fn show(
     ui: &mut Ui,
     current: Option<&Summary>,
     checks: Checks,
     probe: Option<&Result<Vec<Summary>, String>>,
-    baseline: Option<&Summary>,
+    baseline: Option<(&str, &Summary)>,
 ) {
     let Some(s) = current else {
         ui.label("running...");
@@ -198,15 +198,17 @@ pub fn show(
                 .striped(true)
                 .num_columns(if baseline.is_some() { 7 } else { 5 })
                 .show(ui, |ui| {
+                    // The other run's columns beside the value, where a narrow panel
+                    // still shows them; the checks after.
                     ui.strong("figure");
                     ui.strong("value");
+                    if let Some((name, _)) = baseline {
+                        ui.strong(name);
+                        ui.strong("change");
+                    }
                     ui.strong("2x nodes");
                     ui.strong("dt/2");
                     ui.strong("rounding");
-                    if baseline.is_some() {
-                        ui.strong("baseline");
-                        ui.strong("change");
-                    }
                     ui.end_row();
                     let filtered: &[Row] = if s.loads.filtered.is_some() {
                         &FILTERED_ROWS
@@ -221,6 +223,11 @@ pub fn show(
                     for &(label, unit, get) in ROWS.iter().chain(bridle).chain(filtered) {
                         ui.label(format!("{label}, {unit}"));
                         ui.monospace(fmt(get(s), unit));
+                        if let Some((_, b)) = baseline {
+                            ui.monospace(fmt(get(b), unit));
+                            let d = get(s).zip(get(b)).map(|(a, b)| a - b);
+                            ui.monospace(d.map_or("-".into(), |d| format!("{d:+.4}")));
+                        }
                         for check in [refined, halved] {
                             match check {
                                 Some(r) => flagged_text(ui, check_text(get(s), get(r))),
@@ -239,15 +246,14 @@ pub fn show(
                                 ui.label("");
                             }
                         }
-                        if let Some(b) = baseline {
-                            ui.monospace(fmt(get(b), unit));
-                            let d = get(s).zip(get(b)).map(|(a, b)| a - b);
-                            ui.monospace(d.map_or("-".into(), |d| format!("{d:+.4}")));
-                        }
                         ui.end_row();
                     }
                     ui.label("line sail");
                     ui.monospace(if s.line_sail { "yes" } else { "no" });
+                    if let Some((_, b)) = baseline {
+                        ui.monospace(if b.line_sail { "yes" } else { "no" });
+                        ui.label("");
+                    }
                     for check in [refined, halved] {
                         match check {
                             Some(r) if r.line_sail != s.line_sail => {
@@ -272,10 +278,6 @@ pub fn show(
                         None => {
                             ui.label("");
                         }
-                    }
-                    if let Some(b) = baseline {
-                        ui.monospace(if b.line_sail { "yes" } else { "no" });
-                        ui.label("");
                     }
                     ui.end_row();
                 });

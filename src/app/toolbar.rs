@@ -1,5 +1,6 @@
 //! The toolbar: the case picker, the file buttons, the recent files, reset, overlay,
-//! baseline, plots and map switches, and the status line under it. It holds no state of its
+//! baseline, plots and map switches, the shortcut overlay's button, and under them what
+//! the app is doing and the status line. It holds no state of its
 //! own: it draws what [`ToolbarView`] shows, flips the view switches it is lent, and returns
 //! what it asks of the app as [`Action`]s.
 
@@ -17,10 +18,14 @@ pub struct ToolbarView<'a> {
     pub case: &'a Case,
     /// Whether a run is pinned as the baseline.
     pub has_baseline: bool,
+    /// The case compared with the live one, if any (the web's link carries it too).
+    pub compare_case: Option<&'a Case>,
     /// The graphics backend and adapter.
     pub adapter: &'a str,
     /// The status line.
     pub status: Option<&'a Status>,
+    /// What the app is doing, and how far along where known ([`super::activity`]).
+    pub activity: super::activity::Activity,
 }
 
 /// Draws the toolbar; `settings` holds the switches it flips (overlay, plots, map) and the
@@ -64,7 +69,7 @@ pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<
             .on_hover_text("A link that opens this case: the case is in the address")
             .clicked()
         {
-            asked.push(Action::Status(match super::web::link_to(view.case) {
+            asked.push(Action::Status(match super::web::link_to(view.case, view.compare_case) {
                 Ok(url) => {
                     ui.ctx().copy_text(url.clone());
                     Status {
@@ -81,9 +86,9 @@ pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<
                 },
             }));
         }
-        // Only the web's link reads the case.
+        // Only the web's link reads the cases.
         #[cfg(not(target_arch = "wasm32"))]
-        let _ = view.case;
+        let _ = (view.case, view.compare_case);
         if ui
             .button("Reset")
             .on_hover_text("Back to the case as loaded")
@@ -107,12 +112,33 @@ pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<
         if has_baseline && ui.button("Clear baseline").clicked() {
             asked.push(Action::ClearBaseline);
         }
-        ui.checkbox(&mut settings.show_plots, "Plots");
+        ui.checkbox(&mut settings.show_plots, "Plots")
+            .on_hover_text("The time histories and the tension along the chain, on the right");
         ui.checkbox(&mut settings.show_map, "Map")
             .on_hover_text("A coarse line-sail map of this case over angle of attack and pilot factor, computed after each run; click a cell to load it");
         ui.separator();
         ui.weak(view.adapter)
             .on_hover_text("The graphics backend drawing this window");
+        if ui
+            .button("?")
+            .on_hover_text("Keys and gestures (? or F1)")
+            .clicked()
+        {
+            asked.push(Action::ToggleShortcuts);
+        }
+    });
+    ui.horizontal(|ui| {
+        let a = &view.activity;
+        match a.progress {
+            Some(f) => {
+                ui.add(egui::ProgressBar::new(f).desired_width(90.0));
+            }
+            None if a.busy => {
+                ui.spinner();
+            }
+            None => {}
+        }
+        ui.weak(&a.text);
     });
     if let Some(s) = view.status {
         let color = if s.error {

@@ -82,22 +82,39 @@ pub fn report_first_draw(ms: f64, view: egui::Rect, nodes: &[egui::Pos2]) {
 /// address carries none. The page's body records the outcome for its check:
 /// `data-link-case` is the case's name, `data-link-error` why it could not be read.
 pub fn linked_case() -> Option<Result<crate::Case, String>> {
+    linked(
+        crate::case::link::FRAGMENT_KEY,
+        "data-link-case",
+        "data-link-error",
+    )
+}
+
+/// The second case the address carries to compare with (`&compare=...`), recorded in
+/// `data-compare-case` or `data-compare-error`.
+pub fn linked_compare() -> Option<Result<crate::Case, String>> {
+    linked(
+        crate::case::link::COMPARE_KEY,
+        "data-compare-case",
+        "data-compare-error",
+    )
+}
+
+fn linked(key: &str, name_attr: &str, error_attr: &str) -> Option<Result<crate::Case, String>> {
     let hash = web_sys::window()?.location().hash().ok()?;
-    let payload = hash
-        .strip_prefix('#')?
-        .strip_prefix(crate::case::link::FRAGMENT_KEY)?;
+    let payload = crate::case::link::part(&hash, key)?;
     let got = crate::case::link::decode(payload);
     if let Some(body) = document().ok().and_then(|d| d.body()) {
         let _ = match &got {
-            Ok(c) => body.set_attribute("data-link-case", &c.name),
-            Err(e) => body.set_attribute("data-link-error", e),
+            Ok(c) => body.set_attribute(name_attr, &c.name),
+            Err(e) => body.set_attribute(error_attr, e),
         };
     }
     Some(got)
 }
 
-/// Puts `case` in the page's address (without a new history entry) and returns the link.
-pub fn link_to(case: &crate::Case) -> Result<String, String> {
+/// Puts `case` (and the case compared with it, if any) in the page's address (without a
+/// new history entry) and returns the link.
+pub fn link_to(case: &crate::Case, compare: Option<&crate::Case>) -> Result<String, String> {
     let w = web_sys::window().ok_or("no window")?;
     let loc = w.location();
     let base = format!(
@@ -106,16 +123,24 @@ pub fn link_to(case: &crate::Case) -> Result<String, String> {
         loc.pathname().map_err(js)?,
         loc.search().map_err(js)?
     );
-    let url = format!(
-        "{base}#{}{}",
-        crate::case::link::FRAGMENT_KEY,
-        crate::case::link::encode(case)
-    );
+    let url = format!("{base}#{}", crate::case::link::fragment(case, compare));
     w.history()
         .map_err(js)?
         .replace_state_with_url(&JsValue::NULL, "", Some(&url))
         .map_err(js)?;
     Ok(url)
+}
+
+/// Tells the page that the compared case's view is drawn: `data-compare-pixels` holds
+/// where its nodes should be (CSS px, "x,y x,y ..."), for the page's check.
+pub fn report_compare_drawn(nodes: &[egui::Pos2]) {
+    if let Some(body) = document().ok().and_then(|d| d.body()) {
+        let pixels: Vec<String> = nodes
+            .iter()
+            .map(|p| format!("{:.1},{:.1}", p.x, p.y))
+            .collect();
+        let _ = body.set_attribute("data-compare-pixels", &pixels.join(" "));
+    }
 }
 
 /// Names the page after the case shown (a case opened from a file says so in the title).

@@ -118,6 +118,9 @@ pub enum Command {
         /// The web app's address.
         #[arg(long, default_value = "http://127.0.0.1:8080/", value_name = "URL")]
         url: String,
+        /// A second case (built-in name or .ron file) the link opens Compare with.
+        #[arg(long, value_name = "CASE")]
+        compare: Option<String>,
     },
 }
 
@@ -206,14 +209,15 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
         Command::Map(args) => map::map(&args),
         Command::MonteCarlo(args) => montecarlo::montecarlo(&args),
         Command::Merge(args) => merge(&args),
-        Command::Link { case, url } => {
+        Command::Link { case, url, compare } => {
             let c = load::load_case(&case.case, &case.set).map_err(Failure::input)?;
+            let other = compare
+                .as_deref()
+                .map(|name| load::load_case(name, &[]))
+                .transpose()
+                .map_err(Failure::input)?;
             let base = url.split('#').next().unwrap_or(&url);
-            println!(
-                "{base}#{}{}",
-                case::link::FRAGMENT_KEY,
-                case::link::encode(&c)
-            );
+            println!("{base}#{}", case::link::fragment(&c, other.as_ref()));
             Ok(())
         }
         #[cfg(feature = "gui")]

@@ -6,8 +6,9 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use linesail::measured::Measured;
 use linesail::render::{self, encode_png, Headless};
+use linesail::view::paint::ChainColour;
 use linesail::view::scene::{every_times, fit_run};
-use linesail::view::{Scene, ViewBox, ViewControl};
+use linesail::view::{Follow, Framing, Scene, ViewBox, ViewControl};
 use std::path::{Path, PathBuf};
 
 /// Most instants one picture overlays.
@@ -34,11 +35,12 @@ pub struct RenderArgs {
         conflicts_with_all = ["frames", "animation"]
     )]
     out: Option<PathBuf>,
-    /// Write the whole run as DIR/frame_00000.png, ... (one view box for all).
+    /// Write the whole run as DIR/frame_00000.png, ... (one view box for all, unless
+    /// --frame chain or bag follows it).
     #[arg(long, value_name = "DIR", conflicts_with = "animation")]
     frames: Option<PathBuf>,
-    /// Write the whole run as one animated GIF: the instants of --frames, one view box,
-    /// the frames quantised and compressed on every core.
+    /// Write the whole run as one animated GIF: the instants and framing of --frames, the
+    /// frames quantised and compressed on every core.
     #[arg(long, value_name = "FILE.gif")]
     animation: Option<PathBuf>,
     /// Frames per second of simulated time for --frames and --animation (1000: one per
@@ -55,6 +57,19 @@ pub struct RenderArgs {
     /// Show this part of the forebody frame instead of fitting the content: XMIN,YMIN,XMAX,YMAX in ft.
     #[arg(long, value_name = "XMIN,YMIN,XMAX,YMAX", value_parser = ViewBox::parse, allow_hyphen_values = true)]
     view_box: Option<ViewBox>,
+    /// Frame the picture by the app's rules: `run` (the whole run: the default of --frames
+    /// and --animation), `chain` (the chain and bag at the instants drawn, followed frame by
+    /// frame in a sequence) or `bag` (the bag region, a square 0.4 of the stretched chain
+    /// on a side, likewise followed). Without it a picture fits what it draws.
+    #[arg(long, value_name = "run|chain|bag", value_parser = Framing::parse, conflicts_with = "view_box")]
+    frame: Option<Framing>,
+    /// Draw the bag inset, the bag region magnified K times (2 to 16) in the lower left.
+    #[arg(long, value_name = "K")]
+    inset: Option<f64>,
+    /// Colour the chain's segments by `tension` or `strain`, from 0 to the largest up to
+    /// the last instant drawn, with a colour bar (default `instant`: each instant's colour).
+    #[arg(long, value_name = "instant|tension|strain", value_parser = ChainColour::parse, default_value = "instant")]
+    colour: ChainColour,
     /// Draw the film points of this measured-data CSV file over the model (each picture
     /// shows the film frame nearest to its last instant).
     #[arg(long, value_name = "FILE.csv")]
@@ -111,10 +126,19 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
             a.fps
         )));
     }
+    if let Some(k) = a.inset {
+        if !(2.0..=16.0).contains(&k) {
+            return Err(Failure::input(anyhow!(
+                "--inset {k}: the magnification must be from 2 to 16"
+            )));
+        }
+    }
     let out = linesail::run(&case).map_err(classify)?;
     let control = ViewControl {
         view_box: a.view_box,
-        fit: None,
+        inset: a.inset,
+        colour: a.colour,
+        ..ViewControl::default()
     };
 
     if let Some(path) = &a.out {
@@ -134,6 +158,13 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
         let scene = Scene::at_times(&out, &times)
             .map_err(Failure::input)?
             .with_film(data);
+        let control = match a.frame {
+            Some(f) => ViewControl {
+                view_box: Some(scene.framed(f, || fit_run(&out))),
+                ..control
+            },
+            None => control,
+        };
         let mut gpu = gpu()?;
         let img = render::render_scene(&mut gpu, &scene, control, a.size)
             .map_err(|e| Failure::Run(e.into()))?;
@@ -145,16 +176,36 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
     }
 
     if let Some(path) = &a.animation {
-        return animation(&out, data, path, a.fps, a.playback, a.size, control);
+        return animation(
+            &out,
+            data,
+            path,
+            a.fps,
+            a.playback,
+            a.size,
+            followed(control, a.frame),
+        );
     }
     let dir = a
         .frames
         .as_deref()
         .expect("clap requires --out, --frames or --animation");
-    frames(&out, data, dir, a.fps, a.size, control)
+    frames(&out, data, dir, a.fps, a.size, followed(control, a.frame))
 }
 
-/// The instants of a sequence and its one view box, checked against the frame limit.
+/// A sequence's framing: the chain or the bag followed frame by frame, or (`run`, the
+/// default) one view box for the whole run.
+fn followed(control: ViewControl, frame: Option<Framing>) -> ViewControl {
+    let follow = match frame {
+        Some(Framing::Chain) => Follow::Chain,
+        Some(Framing::Bag) => Follow::Bag,
+        Some(Framing::Run) | None => Follow::Off,
+    };
+    ViewControl { follow, ..control }
+}
+
+/// The instants of a sequence, checked against the frame limit, and its view: followed,
+/// or one box for the whole run.
 fn sequence(
     out: &linesail::Outcome,
     fps: f64,
@@ -168,10 +219,13 @@ fn sequence(
             end * fps
         )));
     }
-    // One view box for the whole sequence, so that the picture does not jump.
-    let control = ViewControl {
-        view_box: Some(control.view_box.unwrap_or_else(|| fit_run(out))),
-        fit: None,
+    let control = match control.follow {
+        Follow::Off => ViewControl {
+            // One view box for the whole sequence, so that the picture does not jump.
+            view_box: Some(control.view_box.unwrap_or_else(|| fit_run(out))),
+            ..control
+        },
+        _ => control,
     };
     Ok((every_times(out, 1.0 / fps), control))
 }

@@ -4,6 +4,7 @@
 
 use super::axes;
 use super::frame::{Mapping, ViewBox};
+use super::framing::Follow;
 use super::gpu::{
     BackgroundCallback, DeploymentCallback, Instances, MarkerInstance, MarkerKind, SegmentInstance,
 };
@@ -29,13 +30,80 @@ pub const VIEW_LABEL: &str = "Deployment view";
 /// What the user has done to the view.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ViewControl {
-    /// An explicit view box (after a pan or zoom, or given on the command line); `None`
-    /// fits.
+    /// An explicit view box (after a pan, a zoom or a double-click, or given on the command
+    /// line); `None` fits.
     pub view_box: Option<ViewBox>,
     /// What "fit" shows: this box, or (`None`) the scene's own content. The app fits the
     /// whole run so that the picture holds still while the time moves.
     pub fit: Option<ViewBox>,
+    /// What the view keeps in view at each instant (default: nothing, the box stays).
+    pub follow: Follow,
+    /// The bag inset's magnification over the view (`None`: no inset; the app offers 2 to
+    /// 16, default 4).
+    pub inset: Option<f64>,
+    /// What colours the chain's segments (default: each instant's colour).
+    pub colour: ChainColour,
 }
+
+/// What colours the chain's segments.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum ChainColour {
+    /// Each instant's colour.
+    #[default]
+    Instant,
+    /// Segment tension on viridis from 0 to the largest so far (up to the time shown),
+    /// with a colour bar.
+    Tension,
+    /// Segment strain likewise (the segment paying out of the bag, whose rest length the
+    /// sample does not keep, grey).
+    Strain,
+}
+
+impl ChainColour {
+    /// Every colouring, in the order menus list them.
+    pub const ALL: [ChainColour; 3] = [
+        ChainColour::Instant,
+        ChainColour::Tension,
+        ChainColour::Strain,
+    ];
+
+    /// Its name in the app and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            ChainColour::Instant => "instant",
+            ChainColour::Tension => "tension",
+            ChainColour::Strain => "strain",
+        }
+    }
+
+    /// The colouring named `s`.
+    pub fn parse(s: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|c| c.name() == s)
+            .ok_or_else(|| format!("`{s}` is not a colouring: instant, tension or strain"))
+    }
+
+    /// The value of segment `i` of `inst` that it colours by, over its top (`None`:
+    /// the instant's colour; NaN: no value).
+    fn fraction(self, scene: &Scene, inst: &super::scene::Instant, i: usize) -> Option<f64> {
+        let (value, top) = match self {
+            ChainColour::Instant => return None,
+            ChainColour::Tension => (inst.tensions_lb.get(i).copied(), scene.peak_tension_lb),
+            ChainColour::Strain => (
+                inst.strain(i, scene.n_lines, scene.segment_s0_ft),
+                scene.peak_strain,
+            ),
+        };
+        Some(match value {
+            Some(v) if top > 0.0 => v.max(0.0) / top,
+            _ => f64::NAN,
+        })
+    }
+}
+
+/// The bag inset's size as a fraction of the plot area's width and height.
+pub const INSET_FRACTION: f32 = 0.3;
 
 /// Colour of instant `i` of `n`: one dark colour alone, else a ramp from blue to orange.
 pub fn instant_color(i: usize, n: usize) -> [f32; 4] {
@@ -65,8 +133,15 @@ fn faded(c: [f32; 4], alpha: f32) -> [f32; 4] {
 }
 
 /// The GPU instances of a scene under a mapping. `alpha` fades the whole scene (a pinned
-/// baseline is drawn at reduced alpha under the live run).
-pub fn instances(scene: &Scene, mapping: &Mapping, alpha: f32, out: &mut Instances) {
+/// baseline is drawn at reduced alpha under the live run); `colour` colours the chain's
+/// segments.
+pub fn instances(
+    scene: &Scene,
+    mapping: &Mapping,
+    alpha: f32,
+    colour: ChainColour,
+    out: &mut Instances,
+) {
     let rel = |p: DVec2| {
         let d = p - mapping.center;
         [d.x as f32, d.y as f32]
@@ -104,8 +179,16 @@ pub fn instances(scene: &Scene, mapping: &Mapping, alpha: f32, out: &mut Instanc
         out.segments
             .push(seg(DVec2::ZERO, inst.bag, 1.0, 6.0, faded(c, 0.45)));
         let chain: Vec<DVec2> = inst.chain().collect();
-        for w in chain.windows(2) {
-            out.segments.push(seg(w[0], w[1], 1.0, 0.0, faded(c, 0.8)));
+        for (k, w) in chain.windows(2).enumerate() {
+            match colour.fraction(scene, inst, k) {
+                None => out.segments.push(seg(w[0], w[1], 1.0, 0.0, faded(c, 0.8))),
+                Some(f) => {
+                    let v = crate::charts::colormap::viridis(f);
+                    let rgb = v.to_array().map(|x| f32::from(x) / 255.0);
+                    let col = faded([rgb[0], rgb[1], rgb[2], 1.0], alpha);
+                    out.segments.push(seg(w[0], w[1], 3.0, 0.0, col));
+                }
+            }
         }
         if let Some(b) = &inst.bag_body {
             // A body bag: a capsule of its diameter, darker the more is packed, its mouth
@@ -168,12 +251,17 @@ pub fn plot_rect(rect: Rect) -> Rect {
 /// The mapping a view uses in `rect` for `scene`.
 pub fn mapping(rect: Rect, scene: &Scene, control: &ViewControl) -> Mapping {
     let fit = || control.fit.unwrap_or_else(|| scene.fit());
-    Mapping::new(control.view_box.unwrap_or_else(fit), plot_rect(rect))
+    let shown = scene
+        .followed(control.follow, control.view_box)
+        .or(control.view_box)
+        .unwrap_or_else(fit);
+    Mapping::new(shown, plot_rect(rect))
 }
 
 /// Draws the deployment view of `scene` in all of `ui`'s available space, with `baseline`
-/// (if any) faded beneath it. Drag pans, scroll zooms, double-click fits. `key` tells this
-/// view's GPU buffers apart from another view's in the same frame.
+/// (if any) faded beneath it. Drag pans, scroll zooms, double-click fits the chain at the
+/// time shown (docs/guide/app.md, "Framing"). `key` tells this view's GPU buffers apart
+/// from another view's in the same frame.
 pub fn show(
     ui: &mut Ui,
     scene: &Scene,
@@ -186,25 +274,32 @@ pub fn show(
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, VIEW_LABEL));
     let mut map = mapping(rect, scene, control);
 
-    // Interaction: all of it ends up as an explicit view box.
+    // Interaction: all of it ends up as an explicit view box. Panning stops a follow, and
+    // so does zooming a followed chain (whose box is the chain's); a followed bag keeps
+    // the zoomed size.
     if response.double_clicked() {
-        control.view_box = None;
+        control.follow = Follow::Off;
+        control.view_box = Some(scene.chain_box());
         map = mapping(rect, scene, control);
     } else {
         let mut changed = false;
         if response.dragged() {
             let d = response.drag_delta();
             map.center -= DVec2::new(f64::from(d.x), -f64::from(d.y)) / map.scale;
+            control.follow = Follow::Off;
             changed = true;
         }
         if let Some(hover) = response.hover_pos() {
             let scroll = ui.input(|i| i.smooth_scroll_delta.y);
             if scroll != 0.0 {
                 map = map.zoomed((f64::from(scroll) / 200.0).exp(), map.to_frame(hover));
+                if control.follow == Follow::Chain {
+                    control.follow = Follow::Off;
+                }
                 changed = true;
             }
         }
-        if changed {
+        if changed || control.follow != Follow::Off {
             control.view_box = Some(map.visible());
         }
     }
@@ -216,9 +311,9 @@ pub fn show(
 
     let mut inst = Instances::default();
     if let Some(b) = baseline {
-        instances(b, &map, 0.25, &mut inst);
+        instances(b, &map, 0.25, ChainColour::Instant, &mut inst);
     }
-    instances(scene, &map, 1.0, &mut inst);
+    instances(scene, &map, 1.0, control.colour, &mut inst);
     painter.with_clip_rect(plot).add(
         DeploymentCallback {
             key,
@@ -227,6 +322,11 @@ pub fn show(
         }
         .shape(plot),
     );
+
+    if let (Some(k), Some(bag)) = (control.inset, scene.last_bag()) {
+        draw_inset(&painter, scene, &map, k, bag, key, control.colour);
+    }
+    draw_colour_bar(&painter, plot, scene, control.colour);
 
     let text = Color32::from_gray(20);
     let small = FontId::proportional(11.0);
@@ -253,6 +353,122 @@ pub fn show(
     draw_milestones(&painter, plot, scene, text);
     response
 }
+
+/// The inset's screen rectangle in the plot area: its lower-left corner.
+pub fn inset_rect(plot: Rect) -> Rect {
+    let size = vec2(plot.width(), plot.height()) * INSET_FRACTION;
+    Rect::from_min_size(pos2(plot.left() + 8.0, plot.bottom() - 8.0 - size.y), size)
+}
+
+/// The bag region magnified `k` times in the inset, and its outline on the view.
+fn draw_inset(
+    painter: &egui::Painter,
+    scene: &Scene,
+    map: &Mapping,
+    k: f64,
+    bag: DVec2,
+    key: u64,
+    colour: ChainColour,
+) {
+    let r = inset_rect(map.rect);
+    let inset = Mapping {
+        rect: r,
+        center: bag,
+        scale: map.scale * k,
+    };
+    let ink = Color32::from_gray(60);
+    let seen = inset.visible();
+    painter.with_clip_rect(map.rect).rect_stroke(
+        Rect::from_two_pos(map.to_screen(seen.min), map.to_screen(seen.max)),
+        0.0,
+        Stroke::new(1.0, ink),
+        StrokeKind::Middle,
+    );
+    painter.rect_filled(r, 0.0, Color32::WHITE);
+    let mut inst = Instances::default();
+    instances(scene, &inset, 1.0, colour, &mut inst);
+    painter.with_clip_rect(r).add(
+        DeploymentCallback {
+            key: key ^ INSET_KEY,
+            mapping: inset,
+            instances: Arc::new(inst),
+        }
+        .shape(r),
+    );
+    painter.rect_stroke(r, 0.0, Stroke::new(1.0, ink), StrokeKind::Middle);
+    let label = painter.layout_no_wrap(
+        format!("bag x{k:.0}, {:.1} ft across", seen.size().x),
+        FontId::proportional(11.0),
+        ink,
+    );
+    let at = r.left_top() + vec2(0.0, -label.size().y - 3.0);
+    painter.rect_filled(
+        Rect::from_min_size(at, label.size() + vec2(6.0, 2.0)),
+        2.0,
+        Color32::from_white_alpha(230),
+    );
+    painter.galley(at + vec2(3.0, 1.0), label, ink);
+}
+
+/// The colour bar of a tension or strain colouring: viridis from 0 to the largest so far,
+/// above the plot's bottom edge, centred.
+fn draw_colour_bar(painter: &egui::Painter, plot: Rect, scene: &Scene, colour: ChainColour) {
+    let (title, top) = match colour {
+        ChainColour::Instant => return,
+        ChainColour::Tension => (
+            "segment tension, lb",
+            format!("{:.0}", scene.peak_tension_lb),
+        ),
+        ChainColour::Strain => (
+            "segment strain, %",
+            format!("{:.2}", 100.0 * scene.peak_strain),
+        ),
+    };
+    let ink = Color32::from_gray(40);
+    let size = vec2(180.0, 10.0);
+    let bar = Rect::from_min_size(
+        pos2(plot.center().x - 0.5 * size.x, plot.bottom() - 30.0),
+        size,
+    );
+    let back = bar.expand2(vec2(40.0, 18.0)).translate(vec2(0.0, 2.0));
+    painter.rect_filled(back, 3.0, Color32::from_white_alpha(230));
+    const STEPS: usize = 36;
+    for i in 0..STEPS {
+        let x0 = bar.left() + bar.width() * i as f32 / STEPS as f32;
+        let x1 = bar.left() + bar.width() * (i + 1) as f32 / STEPS as f32;
+        painter.rect_filled(
+            Rect::from_min_max(pos2(x0, bar.top()), pos2(x1 + 0.5, bar.bottom())),
+            0.0,
+            crate::charts::colormap::viridis((i as f64 + 0.5) / STEPS as f64),
+        );
+    }
+    painter.rect_stroke(bar, 0.0, Stroke::new(1.0, ink), StrokeKind::Middle);
+    let font = FontId::proportional(11.0);
+    painter.text(
+        bar.left_center() - vec2(4.0, 0.0),
+        Align2::RIGHT_CENTER,
+        "0",
+        font.clone(),
+        ink,
+    );
+    painter.text(
+        bar.right_center() + vec2(4.0, 0.0),
+        Align2::LEFT_CENTER,
+        top,
+        font.clone(),
+        ink,
+    );
+    painter.text(
+        bar.center_top() - vec2(0.0, 2.0),
+        Align2::CENTER_BOTTOM,
+        title,
+        font,
+        ink,
+    );
+}
+
+/// Told apart from its view's key, the inset's GPU buffers.
+const INSET_KEY: u64 = 1 << 40;
 
 fn draw_axes(painter: &egui::Painter, map: &Mapping) {
     let plot = map.rect;

@@ -42,9 +42,26 @@ pub struct Instant {
     pub bag_body: Option<BagShape>,
     /// Fraction of the chain's material still in the bag (0 at canopy stretch).
     pub packed_fraction: f64,
+    /// Tensions of segments 0..=k, lb (segment i runs from chain point i to i+1 of
+    /// [`Instant::chain`]).
+    pub tensions_lb: Vec<f64>,
 }
 
 impl Instant {
+    /// Strain of segment `i`, its length over its rest length less one (`None` for the
+    /// segment paying out of the bag, and past the chain's end). `n_lines` and `s0_ft` are
+    /// the scene's.
+    pub fn strain(&self, i: usize, n_lines: usize, s0_ft: [f64; 2]) -> Option<f64> {
+        let k = self.line_nodes.len() + self.canopy_nodes.len();
+        if i >= k {
+            return None;
+        }
+        let mut pts = self.chain().skip(i);
+        let (a, b) = (pts.next()?, pts.next()?);
+        let s0 = s0_ft[usize::from(i >= n_lines)];
+        Some((b - a).length() / s0 - 1.0)
+    }
+
     /// The chain from the forebody through every deployed node to the bag, ft.
     pub fn chain(&self) -> impl Iterator<Item = DVec2> + '_ {
         std::iter::once(DVec2::ZERO)
@@ -74,6 +91,17 @@ pub struct Scene {
     pub forebody_length_ft: f64,
     /// Forebody diameter, ft.
     pub forebody_diameter_ft: f64,
+    /// The stretched chain, lines and canopy, ft (it sizes the bag region).
+    pub chain_length_ft: f64,
+    /// Line segments n_L (segments 0..n_L-1 are line, the rest canopy).
+    pub n_lines: usize,
+    /// Rest length of a line and of a canopy segment, ft.
+    pub segment_s0_ft: [f64; 2],
+    /// The largest segment tension of the run up to the last instant shown, lb (the tension
+    /// colouring's top: the chain's running envelope, as in the app's chain plot).
+    pub peak_tension_lb: f64,
+    /// The largest segment strain up to the last instant shown (the strain colouring's top).
+    pub peak_strain: f64,
     /// The instants, in time order.
     pub instants: Vec<Instant>,
     /// Line stretch and canopy stretch.
@@ -102,6 +130,18 @@ pub struct OutsideRun {
     pub t_s: f64,
     /// The run's last sample, s.
     pub end_s: f64,
+}
+
+/// The largest strain of a sample's segments between deployed nodes (as
+/// [`Instant::strain`]).
+fn peak_strain(s: &Sample, n_lines: usize, s0_ft: [f64; 2]) -> f64 {
+    let mut prev = s.forebody_pos;
+    let mut peak: f64 = 0.0;
+    for (i, &p) in s.nodes.iter().enumerate() {
+        peak = peak.max((p - prev).length() / s0_ft[usize::from(i >= n_lines)] - 1.0);
+        prev = p;
+    }
+    peak
 }
 
 fn instant(s: &Sample, n_lines: usize, chain_mass: f64, bag_mass: f64) -> Instant {
@@ -133,6 +173,7 @@ fn instant(s: &Sample, n_lines: usize, chain_mass: f64, bag_mass: f64) -> Instan
         } else {
             0.0
         },
+        tensions_lb: s.tensions_lb.clone(),
     }
 }
 
@@ -163,6 +204,10 @@ impl Scene {
         });
         let first = &timeline.samples[0];
         let chain_mass = first.bag_mass_slug - bag_mass;
+        let segment_s0_ft = [
+            case.lines.length_ft / f64::from(case.lines.nodes.max(1)),
+            case.canopy.length_ft / f64::from(case.canopy.nodes.max(1)),
+        ];
         let mut instants = Vec::with_capacity(times.len());
         for &t in times {
             if !(t.is_finite() && (-1e-12..=end_s + 1e-12).contains(&t)) {
@@ -171,6 +216,14 @@ impl Scene {
             let s = timeline.nearest(t).expect("a run has samples");
             instants.push(instant(s, n_lines, chain_mass, bag_mass));
         }
+        // The samples up to the last instant shown: the colourings' running peak.
+        let last = instants.iter().map(|i| i.t_s).fold(0.0, f64::max);
+        let so_far = || {
+            timeline
+                .samples
+                .iter()
+                .take_while(move |s| s.t_s <= last + 1e-12)
+        };
         let when = |kind: EventKind| {
             timeline
                 .events
@@ -183,6 +236,15 @@ impl Scene {
             aoa_deg: case.flight.aoa_deg,
             forebody_length_ft: case.forebody.length_ft,
             forebody_diameter_ft: case.forebody.diameter_ft,
+            chain_length_ft: case.lines.length_ft + case.canopy.length_ft,
+            n_lines,
+            segment_s0_ft,
+            peak_tension_lb: so_far()
+                .flat_map(|s| s.tensions_lb.iter().copied())
+                .fold(0.0, f64::max),
+            peak_strain: so_far()
+                .map(|s| peak_strain(s, n_lines, segment_s0_ft))
+                .fold(0.0, f64::max),
             instants,
             milestones: vec![
                 Milestone {
@@ -247,7 +309,8 @@ impl Scene {
 
     /// The view box that fits everything drawn, with a margin.
     pub fn fit(&self) -> ViewBox {
-        ViewBox::fit(self.points(), 0.06).expect("the forebody is always drawn")
+        ViewBox::fit(self.points(), super::framing::FIT_MARGIN)
+            .expect("the forebody is always drawn")
     }
 }
 

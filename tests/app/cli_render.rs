@@ -134,6 +134,18 @@ fn bad_render_requests_are_refused_cleanly() {
         ],
         "XMIN,YMIN,XMAX,YMAX",
     );
+    refused(
+        &[
+            "render", "f111", "--time", "0.1", "--out", out_s, "--frame", "nose",
+        ],
+        "run, chain or bag",
+    );
+    refused(
+        &[
+            "render", "f111", "--time", "0.1", "--out", out_s, "--inset", "40",
+        ],
+        "from 2 to 16",
+    );
     assert_eq!(
         std::fs::read_dir(dir.path()).unwrap().count(),
         0,
@@ -316,4 +328,115 @@ fn bad_animation_arguments_are_refused() {
         "cannot be used with",
     );
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+}
+
+/// The box (x0, y0, x1, y1, px) of the pixels of `img` in the single instant's marker
+/// colour, and the plot area inside the picture's margins.
+fn chain_pixels(img: &image::RgbaImage) -> ([u32; 4], eframe::egui::Rect) {
+    let full = eframe::egui::Rect::from_min_size(
+        Default::default(),
+        [img.width() as f32, img.height() as f32].into(),
+    );
+    let plot = linesail::view::paint::plot_rect(full);
+    let c = linesail::view::paint::instant_color(0, 1);
+    let want: Vec<i32> = (0..3).map(|k| (c[k] * 255.0).round() as i32).collect();
+    let mut b = [u32::MAX, u32::MAX, 0, 0];
+    for (x, y, p) in img.enumerate_pixels() {
+        let inside = plot.contains(eframe::egui::pos2(x as f32 + 0.5, y as f32 + 0.5));
+        if inside && (0..3).all(|k| (i32::from(p[k]) - want[k]).abs() <= 40) {
+            b = [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)];
+        }
+    }
+    assert!(b[2] > b[0], "no chain pixels");
+    (b, plot)
+}
+
+/// The gaps from the chain's pixels to the plot area's edges, as fractions of the plot's
+/// width (left, right) and height (top, bottom).
+fn gaps(b: [u32; 4], plot: eframe::egui::Rect) -> [f32; 4] {
+    [
+        (b[0] as f32 - plot.left()) / plot.width(),
+        (plot.right() - b[2] as f32) / plot.width(),
+        (b[1] as f32 - plot.top()) / plot.height(),
+        (plot.bottom() - b[3] as f32) / plot.height(),
+    ]
+}
+
+#[test]
+fn render_frame_chain_puts_the_chain_within_the_margin_of_the_picture() {
+    // Early in the F-111's deployment the chain is short: framed by the chain it reaches
+    // within the fit's margin (6 % of the larger side, and a marker) of two opposite edges
+    // of the plot and inside all four; framed by the whole run it does not.
+    let dir = tempfile::tempdir().unwrap();
+    let draw = |frame: &str| {
+        let path = dir.path().join(format!("{frame}.png"));
+        let o = linesail(&[
+            "render",
+            "f111",
+            "--time",
+            "0.08",
+            "--frame",
+            frame,
+            "--size",
+            "960x540",
+            "--out",
+            path.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        chain_pixels(&image::open(&path).unwrap().to_rgba8())
+    };
+    let (chain, plot) = draw("chain");
+    let g = gaps(chain, plot);
+    assert!(g.iter().all(|&x| x >= 0.0), "inside the plot: {g:?}");
+    let tight = |g: [f32; 4]| (g[0] <= 0.07 && g[1] <= 0.07) || (g[2] <= 0.07 && g[3] <= 0.07);
+    assert!(tight(g), "--frame chain: gaps {g:?}");
+    let (run, plot) = draw("run");
+    let g = gaps(run, plot);
+    assert!(!tight(g), "--frame run frames the chain alone: gaps {g:?}");
+}
+
+#[test]
+fn render_frame_bag_centres_the_bag_region_and_follows_it_in_a_sequence() {
+    use linesail::view::{Scene, ViewControl};
+    // A picture framed by the bag shows the bag region, 0.4 of the stretched chain on a
+    // side, about the bag; a frame sequence follows the bag, so that each frame is its
+    // instant framed by its own bag region.
+    let dir = tempfile::tempdir().unwrap();
+    let frames = dir.path().join("frames");
+    let o = linesail(&[
+        "render",
+        "ground",
+        "--frames",
+        frames.to_str().unwrap(),
+        "--fps",
+        "50",
+        "--size",
+        "320x180",
+        "--frame",
+        "bag",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = linesail::run(&linesail::case::builtin("ground").unwrap()).unwrap();
+    let times = linesail::view::scene::every_times(&out, 1.0 / 50.0);
+    let mut gpu = linesail::render::Headless::new().unwrap();
+    for (i, &t) in times.iter().enumerate() {
+        let scene = Scene::at_times(&out, &[t]).unwrap();
+        let region = scene.bag_box();
+        assert!((region.size().x - 0.4 * 30.0).abs() < 1e-9);
+        assert!((region.center() - scene.instants[0].bag).length() < 1e-9);
+        let want = linesail::render::render_scene(
+            &mut gpu,
+            &scene,
+            ViewControl {
+                view_box: Some(region),
+                ..ViewControl::default()
+            },
+            [320, 180],
+        )
+        .unwrap();
+        let frame = image::open(frames.join(format!("frame_{i:05}.png")))
+            .unwrap()
+            .to_rgba8();
+        assert!(frame == want, "frame {i} at {t} s is not its bag region");
+    }
 }

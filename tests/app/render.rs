@@ -171,7 +171,7 @@ fn an_explicit_view_box_moves_the_picture() {
         &scene,
         ViewControl {
             view_box: Some(linesail::view::ViewBox::parse("-45,-8,-35,2").unwrap()),
-            fit: None,
+            ..ViewControl::default()
         },
         SIZE,
     )
@@ -297,7 +297,7 @@ fn a_frame_sequence_keeps_one_view_box_for_the_whole_run() {
     assert_eq!(times.len(), 10);
     let run_box = ViewControl {
         view_box: Some(linesail::view::scene::fit_run(&out)),
-        fit: None,
+        ..ViewControl::default()
     };
     let mut jumps = 0;
     for (i, &t) in times.iter().enumerate() {
@@ -361,4 +361,99 @@ fn a_body_bag_is_drawn_along_its_axis_with_its_mouth_and_its_bridle() {
     let off = inst.bag + pose.length_ft * axis.perp();
     assert!(!inked(at(off)), "off the bag: {:?}", at(off));
     golden("f111_body_t0120", &img);
+}
+
+#[test]
+fn the_bag_inset_draws_the_bag_region_magnified_where_its_mapping_puts_it() {
+    use linesail::view::frame::Mapping;
+    use linesail::view::paint::inset_rect;
+    // The inset is the view again, centred on the bag at k times the view's scale, in the
+    // plot's lower left: the nodes inside its region land on the pixels its mapping puts
+    // them at, and without the inset those pixels are not drawn.
+    let scene = Scene::at_times(f111(), &[0.30]).unwrap();
+    let control = ViewControl {
+        inset: Some(2.0),
+        ..ViewControl::default()
+    };
+    let img = render_scene(&mut gpu(), &scene, control, SIZE).unwrap();
+    let map = mapping(full_rect(), &scene, &control);
+    let inst = &scene.instants[0];
+    let inset = Mapping {
+        rect: inset_rect(map.rect),
+        center: inst.bag,
+        scale: 2.0 * map.scale,
+    };
+    // Nodes at least 8 px inside the inset's edges (its label is in the top left).
+    let inner = inset.rect.shrink(8.0);
+    let inside = |p: &&glam::DVec2| {
+        let s = inset.to_screen(**p);
+        inner.contains(s) && s.y > inset.rect.top() + 18.0
+    };
+    let line: Vec<_> = inst.line_nodes.iter().filter(inside).copied().collect();
+    let canopy: Vec<_> = inst.canopy_nodes.iter().filter(inside).copied().collect();
+    assert!(line.len() + canopy.len() >= 2, "{line:?} {canopy:?}");
+    let color = instant_color(0, 1);
+    let on = points_on_their_pixels(&img, &inset, &line, color, 1)
+        + points_on_their_pixels(&img, &inset, &canopy, color, 5);
+    assert_eq!(
+        on,
+        line.len() + canopy.len(),
+        "inset markers on their pixels"
+    );
+    let plain = picture(&scene);
+    let off = points_on_their_pixels(&plain, &inset, &line, color, 1)
+        + points_on_their_pixels(&plain, &inset, &canopy, color, 5);
+    assert!(off * 2 < on, "{off} of {on} drawn without the inset");
+}
+
+#[test]
+fn colouring_by_tension_draws_each_segment_in_its_fraction_of_the_running_peak() {
+    use linesail::view::paint::ChainColour;
+    // Each segment between two deployed nodes is drawn in viridis at its tension over the
+    // largest so far; at its midpoint (clear of the markers) the pixel is that colour. Drawn
+    // in the instant's colour, the same pixels are not.
+    let scene = Scene::at_times(f111(), &[0.30]).unwrap();
+    let control = ViewControl {
+        colour: ChainColour::Tension,
+        ..ViewControl::default()
+    };
+    let img = render_scene(&mut gpu(), &scene, control, SIZE).unwrap();
+    let plain = picture(&scene);
+    let map = mapping(full_rect(), &scene, &control);
+    let inst = &scene.instants[0];
+    let pts: Vec<glam::DVec2> = inst.chain().collect();
+    let k = inst.line_nodes.len() + inst.canopy_nodes.len();
+    let (mut on, mut on_plain, mut tried) = (0, 0, 0);
+    for i in 1..k {
+        let mid = 0.5 * (pts[i] + pts[i + 1]);
+        // Far enough from the nodes' markers (7 pt), and long enough to draw.
+        if (map.to_screen(pts[i]) - map.to_screen(pts[i + 1])).length() < 20.0 {
+            continue;
+        }
+        tried += 1;
+        let f = inst.tensions_lb[i] / scene.peak_tension_lb;
+        let c = linesail::charts::colormap::viridis(f).to_array();
+        let want = [c[0], c[1], c[2], 255].map(|x| f32::from(x) / 255.0);
+        let one = [mid];
+        on += points_on_their_pixels(&img, &map, &one, want, 1);
+        on_plain += points_on_their_pixels(&plain, &map, &one, want, 1);
+    }
+    assert!(tried >= 10, "{tried} segments long enough");
+    assert!(
+        on * 10 >= tried * 9,
+        "{on} of {tried} segments in their colour"
+    );
+    assert!(
+        on_plain * 2 < tried,
+        "{on_plain} of {tried} in that colour uncoloured"
+    );
+    // The running peak is the largest tension up to the instant.
+    let want = f111()
+        .timeline
+        .samples
+        .iter()
+        .take_while(|s| s.t_s <= 0.30 + 1e-9)
+        .flat_map(|s| s.tensions_lb.iter().copied())
+        .fold(0.0, f64::max);
+    assert_eq!(scene.peak_tension_lb, want);
 }

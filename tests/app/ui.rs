@@ -85,16 +85,25 @@ fn choose_bag_model(h: &mut Harness<'static, LinesailApp>, model: &str) {
 }
 
 fn settle(h: &mut Harness<'static, LinesailApp>) {
+    settle_until(h, |app| !app.live().busy(), "the run");
+}
+
+/// Steps frames until `done` holds of the app (at most a minute), then one more.
+fn settle_until(
+    h: &mut Harness<'static, LinesailApp>,
+    done: impl Fn(&LinesailApp) -> bool,
+    what: &str,
+) {
     let start = Instant::now();
     loop {
         h.step();
-        if !h.state().live().busy() {
+        if done(h.state()) {
             h.step();
             return;
         }
         assert!(
             start.elapsed() < Duration::from_secs(60),
-            "the run never finished"
+            "{what} never finished"
         );
         std::thread::sleep(Duration::from_millis(5));
     }
@@ -266,6 +275,11 @@ fn file_dialog(h: &mut Harness<'static, LinesailApp>, button: &str, path: &str) 
         h.query_all_by_label_contains(title).count() >= 2,
         "the browser's window is titled {title}, like the button"
     );
+    fill_file_browser(h, path);
+}
+
+/// Types `path` into the open file browser's file-name field and presses Enter.
+fn fill_file_browser(h: &mut Harness<'static, LinesailApp>, path: &str) {
     // The browser has the folder field at the top and the file-name field at the bottom.
     let field = |h: &Harness<'static, LinesailApp>| {
         h.get_all_by_role(egui::accesskit::Role::TextInput)
@@ -703,7 +717,7 @@ fn the_view_pans_zooms_and_fits() {
         zoomed.size().x < 0.8 * panned.size().x,
         "{zoomed:?} against {panned:?}"
     );
-    // Double-click: back to the fit.
+    // Double-click: the chain and bag at the time shown, filling the view.
     h.event(egui::Event::PointerMoved(centre));
     h.step();
     for _ in 0..2 {
@@ -712,7 +726,138 @@ fn the_view_pans_zooms_and_fits() {
         pointer(&h, centre, false);
         h.step();
     }
+    let scene = h.state().scene().unwrap();
+    assert_eq!(h.state().view().view_box, Some(scene.chain_box()));
+    let fill = chain_fill(&h);
+    assert!(
+        fill[0] >= 0.6 || fill[1] >= 0.6,
+        "the chain fills {fill:?} of the view"
+    );
+    // "Fit run": back to the whole run, in which this chain is small.
+    h.get_by_label("Fit run").click();
+    h.step();
     assert_eq!(h.state().view().view_box, None);
+    let fill = chain_fill(&h);
+    assert!(fill[0] < 0.6 && fill[1] < 0.6, "{fill:?}");
+}
+
+/// The fractions of the view's plot area, across and up, that the chain's bounding box
+/// (attach point, nodes, bag and pilot at the time shown) covers on screen.
+fn chain_fill(h: &Harness<'static, LinesailApp>) -> [f32; 2] {
+    use linesail::view::paint::{mapping, VIEW_LABEL};
+    let rect = h.get_by_label(VIEW_LABEL).rect();
+    let scene = h.state().scene().unwrap();
+    let map = mapping(rect, &scene, h.state().view());
+    let inst = scene.instants.last().unwrap();
+    let pts: Vec<egui::Pos2> = inst
+        .chain()
+        .chain([inst.pilot])
+        .map(|p| map.to_screen(p))
+        .collect();
+    let b = egui::Rect::from_points(&pts);
+    assert!(
+        map.rect.expand(1.0).contains_rect(b),
+        "{b:?} in {:?}",
+        map.rect
+    );
+    [b.width() / map.rect.width(), b.height() / map.rect.height()]
+}
+
+#[test]
+fn follow_keeps_the_bag_in_view_through_play() {
+    use linesail::app::view_bar::FOLLOW_LABEL;
+    use linesail::view::{Follow, Scene};
+    let mut h = harness_stepping(0.05);
+    h.get_by_label("Start").click();
+    h.step();
+    h.get_by_label(FOLLOW_LABEL).click();
+    h.step();
+    h.step();
+    h.get_by_label("bag").click();
+    h.step();
+    h.step();
+    assert_eq!(h.state().view().follow, Follow::Bag);
+    let first = h.state().view().view_box.expect("following sets the box");
+    h.get_by_label("Play").click();
+    h.step();
+    let out = h.state().live().outcome.clone().unwrap();
+    let end = 0.9 * out.timeline.samples.last().unwrap().t_s;
+    let start = Instant::now();
+    let mut frames = 0;
+    while h.state().time().t_s < end {
+        assert!(start.elapsed() < Duration::from_secs(60), "play stalled");
+        h.step();
+        frames += 1;
+        let t = h.state().time().t_s;
+        let bag = Scene::at_times(&out, &[t]).unwrap().instants[0].bag;
+        let shown = h.state().view().view_box.unwrap();
+        assert!(
+            (shown.min.cmple(bag) & bag.cmple(shown.max)).all(),
+            "at {t} s the bag {bag} is outside the view {shown:?}"
+        );
+        assert!(
+            (shown.size() - first.size()).length() < 1e-6,
+            "the size holds"
+        );
+    }
+    // The bag travelled out of the box the view began with: without the follow it would
+    // have left the view.
+    let bag = Scene::at_times(&out, &[h.state().time().t_s])
+        .unwrap()
+        .instants[0]
+        .bag;
+    assert!(!(first.min.cmple(bag) & bag.cmple(first.max)).all());
+    assert!(frames >= 3, "{frames} frames");
+    // A drag stops it.
+    let centre = h
+        .get_by_label(linesail::view::paint::VIEW_LABEL)
+        .rect()
+        .center();
+    h.get_by_label("Pause").click();
+    h.step();
+    h.event(egui::Event::PointerMoved(centre));
+    pointer(&h, centre, true);
+    h.step();
+    h.event(egui::Event::PointerMoved(centre + egui::vec2(40.0, 0.0)));
+    h.step();
+    pointer(&h, centre + egui::vec2(40.0, 0.0), false);
+    h.step();
+    assert_eq!(h.state().view().follow, Follow::Off);
+}
+
+#[test]
+fn the_colour_list_colours_the_chain_by_tension_or_strain() {
+    use linesail::app::view_bar::COLOUR_LABEL;
+    use linesail::view::paint::ChainColour;
+    let mut h = harness();
+    for (name, want) in [
+        ("tension", ChainColour::Tension),
+        ("strain", ChainColour::Strain),
+        ("instant", ChainColour::Instant),
+    ] {
+        h.get_by_label(COLOUR_LABEL).click();
+        h.step();
+        h.step();
+        h.get_by_label(name).click();
+        h.step();
+        assert_eq!(h.state().view().colour, want);
+    }
+}
+
+#[test]
+fn the_bag_inset_is_switched_on_with_its_magnification() {
+    let mut h = harness();
+    assert_eq!(h.state().view().inset, None);
+    h.get_by_label("bag inset").click();
+    h.step();
+    assert_eq!(h.state().view().inset, Some(4.0));
+    h.get_by_role_and_label(egui::accesskit::Role::SpinButton, "magnification")
+        .set_value_accesskit(8.0);
+    h.step();
+    assert_eq!(h.state().view().inset, Some(8.0));
+    h.get_by_label("bag inset").click();
+    h.step();
+    assert_eq!(h.state().view().inset, None);
 }
 
 #[test]
@@ -956,7 +1101,9 @@ fn the_node_load_picker_reruns_with_the_paper_s_scheme_and_the_check_flags_it() 
 
 #[test]
 fn the_loads_show_in_the_summary_the_riser_plot_and_along_the_chain() {
-    let mut h = harness();
+    // A tall window, so that the editor's loads fields fit under the summary.
+    let mut h = harness_sized(0.25, egui::vec2(1500.0, 1300.0));
+    settle(&mut h);
     let s = h.state().live().outcome.as_ref().unwrap().summary.clone();
     // The snatch loads and the smallest margin, raw, in the summary.
     let ls = s.loads.raw.line_stretch_snatch.unwrap().lb;
@@ -1366,7 +1513,8 @@ fn picture(h: &mut Harness<'static, LinesailApp>, name: &str) {
     rgb.save(&path).unwrap();
 }
 
-/// Redraws the docs' pictures of the app (assets/app.png, app_map.png, app_data.png) from
+/// Redraws the docs' pictures of the app (assets/app.png, app_map.png, app_data.png,
+/// app_inspect.png, app_compare.png) from
 /// the real app, as the other tests drive it; not a check, so run by hand after a change
 /// that moves the figures (`cargo test --test app -- --ignored app_pictures`, beside
 /// scripts/pictures.sh), then look at them.
@@ -1389,6 +1537,40 @@ fn app_pictures() {
     h.step();
     settle(&mut h);
     picture(&mut h, "app_data.png");
+    // The F-111 at line stretch framed by its chain, the bag inset on, segment 20 pinned
+    // and the pointer over node 24.
+    h.get_by_label("Close data").click();
+    h.step();
+    pick_case(&mut h, "f111");
+    settle(&mut h);
+    h.get_by_label("Line stretch").click();
+    h.step();
+    h.get_by_label("Fit chain").click();
+    h.step();
+    h.get_by_label("bag inset").click();
+    h.step();
+    let inst = h.state().scene().unwrap().instants[0].clone();
+    let at = on_screen(&h, 0.5 * (inst.line_nodes[19] + inst.line_nodes[20]));
+    click(&mut h, at);
+    h.hover_at(on_screen(&h, inst.line_nodes[23]));
+    for _ in 0..4 {
+        h.step();
+    }
+    picture(&mut h, "app_inspect.png");
+    // Compare: the resolved F-111 above, the paper's below, at line stretch.
+    h.get_by_label("bag inset").click();
+    h.step();
+    h.get_by_label(linesail::app::compare::MENU).click();
+    h.step();
+    h.step();
+    h.get_by_label("f111_paper").click();
+    h.step();
+    settle_compare(&mut h);
+    h.get_by_label("Fit run").click();
+    h.step();
+    h.hover_at(egui::pos2(5.0, 890.0));
+    h.step();
+    picture(&mut h, "app_compare.png");
 }
 
 #[test]
@@ -1439,4 +1621,379 @@ fn the_field_editor_makes_the_bag_a_body_and_sets_its_bridle() {
     h.step();
     assert_eq!(h.state().case().pilot.weight_lb, 5.0);
     assert!(h.query_by_label_contains("a body of its own").is_some());
+}
+
+#[test]
+fn a_box_zoom_on_one_plot_moves_every_plot_s_time_axis() {
+    use linesail::app::plots::plot_id;
+    let mut h = harness_stepping(0.05);
+    let bounds = |h: &Harness<'static, LinesailApp>, name: &str| {
+        let m = egui_plot::PlotMemory::load(&h.ctx, plot_id(name)).expect("the plot was drawn");
+        let t = m.transform();
+        (*t.frame(), t.bounds().min()[0], t.bounds().max()[0])
+    };
+    let (frame, t0, t1) = bounds(&h, "separation");
+    // Before any zoom every time plot shows the same span, the bow's too (its data starts
+    // with the second line node).
+    for name in ["speed", "riser", "sail"] {
+        let (_, a, b) = bounds(&h, name);
+        assert!(
+            (a - t0).abs() < 1e-9 && (b - t1).abs() < 1e-9,
+            "{name} shows {a} to {b} s, separation {t0} to {t1} s"
+        );
+    }
+    // Drag with the secondary button from 30 % to 50 % across the separation plot (and
+    // from 30 % to 80 % down it: a box of no height zooms nothing).
+    let at = |f: f32| {
+        let down = 0.3 + 2.5 * (f - 0.3);
+        egui::pos2(
+            frame.left() + f * frame.width(),
+            frame.top() + down * frame.height(),
+        )
+    };
+    let want = |f: f32| t0 + f64::from(f) * (t1 - t0);
+    let press = |h: &Harness<'static, LinesailApp>, pos: egui::Pos2, pressed: bool| {
+        h.event(egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Secondary,
+            pressed,
+            modifiers: Modifiers::NONE,
+        });
+    };
+    h.event(egui::Event::PointerMoved(at(0.3)));
+    h.step();
+    press(&h, at(0.3), true);
+    h.step();
+    for k in 1..=10 {
+        h.event(egui::Event::PointerMoved(at(0.3 + 0.02 * k as f32)));
+        h.step();
+    }
+    press(&h, at(0.5), false);
+    h.step();
+    h.step();
+    // The box starts where egui first sees the drag, at the first move (32 %).
+    for name in ["separation", "speed", "riser", "sail"] {
+        let (_, a, b) = bounds(&h, name);
+        let tol = 0.01 * (t1 - t0);
+        assert!(
+            (a - want(0.32)).abs() < tol && (b - want(0.5)).abs() < tol,
+            "{name} shows {a:.4} to {b:.4} s, not {:.4} to {:.4} s",
+            want(0.32),
+            want(0.5)
+        );
+    }
+}
+
+/// The screen position in the view of a point (ft) of the scene shown.
+fn on_screen(h: &Harness<'static, LinesailApp>, p: glam::DVec2) -> egui::Pos2 {
+    use linesail::view::paint::{mapping, VIEW_LABEL};
+    let rect = h.get_by_label(VIEW_LABEL).rect();
+    let scene = h.state().scene().unwrap();
+    mapping(rect, &scene, h.state().view()).to_screen(p)
+}
+
+#[test]
+fn hovering_a_node_shows_the_library_s_numbers_and_a_click_pins_a_segment() {
+    use linesail::app::inspector::Pick;
+    use linesail::model::Model;
+    use linesail::sim::inspect;
+    let mut h = harness();
+    h.get_by_label("Line stretch").click();
+    h.step();
+    h.get_by_label("Fit chain").click();
+    h.step();
+    let t = h.state().time().t_s;
+    // The library's own run of the case, and its readings at the time shown.
+    let out = linesail::run(&h.state().live().outcome.as_ref().unwrap().case).unwrap();
+    let model = Model::new(&out.case).unwrap();
+    let sample = out.timeline.nearest(t).unwrap();
+    let j = 10;
+    let want = inspect::node(&model, &out.timeline, sample, j).unwrap();
+    let scene = h.state().scene().unwrap();
+    let node = scene.instants[0].line_nodes[j - 1];
+    h.hover_at(on_screen(&h, node));
+    for _ in 0..4 {
+        h.step();
+    }
+    assert!(h
+        .query_by_label_contains(&format!("node {j} (line)"))
+        .is_some());
+    for text in [
+        format!("crossflow Mach {:.3}", want.crossflow_mach),
+        format!("speed {:.1} ft/s relative to the forebody", want.speed_ft_s),
+        format!("out of the bag at {:.4} s", want.deployed_s.unwrap()),
+    ] {
+        assert!(h.query_by_label(&text).is_some(), "no `{text}` shown");
+    }
+    // A click on the middle of segment 12 pins it: the plots gain its tension history,
+    // the library's, sample for sample.
+    let i = 12;
+    let inst = &scene.instants[0];
+    let mid = 0.5 * (inst.line_nodes[i - 1] + inst.line_nodes[i]);
+    let at = on_screen(&h, mid);
+    click(&mut h, at);
+    for _ in 0..3 {
+        h.step();
+    }
+    assert_eq!(h.state().pinned(), Some(Pick::Segment(i)));
+    assert!(
+        egui_plot::PlotMemory::load(&h.ctx, linesail::app::plots::plot_id("pinned")).is_some(),
+        "the pinned plot is drawn"
+    );
+    let (name, points) = linesail::app::inspector::history(&model, &out.timeline, Pick::Segment(i));
+    assert_eq!(name, format!("segment {i} tension, lb"));
+    let want: Vec<[f64; 2]> = out
+        .timeline
+        .samples
+        .iter()
+        .filter_map(|s| s.tensions_lb.get(i).map(|&v| [s.t_s, v]))
+        .collect();
+    assert_eq!(points, want);
+    assert!(points.iter().any(|p| p[1] > 0.0));
+}
+
+#[test]
+fn every_plot_s_axis_label_fits_along_its_plot_at_the_default_size_and_at_1280x720() {
+    use linesail::app::inspector::Pick;
+    use linesail::app::plots::{plot_id, y_labels};
+    // egui_plot writes a y label along its axis, centred, in the Body font: longer than
+    // the plot is tall, it runs into the plots above and below.
+    for size in [egui::vec2(1500.0, 900.0), egui::vec2(1280.0, 720.0)] {
+        let mut h = harness_sized(0.25, size);
+        settle(&mut h);
+        // Pin a segment at line stretch, so that the pinned plot is drawn too.
+        h.get_by_label("Line stretch").click();
+        h.step();
+        h.get_by_label("Fit chain").click();
+        h.step();
+        // The longest line segment on screen, between nodes i and i+1.
+        let inst = h.state().scene().unwrap().instants[0].clone();
+        let n = &inst.line_nodes;
+        let long = |k: usize| (on_screen(&h, n[k]) - on_screen(&h, n[k - 1])).length();
+        let i = (1..n.len())
+            .max_by(|&a, &b| long(a).total_cmp(&long(b)))
+            .unwrap();
+        let at = on_screen(&h, 0.5 * (n[i - 1] + n[i]));
+        click(&mut h, at);
+        h.step();
+        h.step();
+        assert_eq!(h.state().pinned(), Some(Pick::Segment(i)));
+        let font = h.ctx.global_style().text_styles[&egui::TextStyle::Body].clone();
+        for (name, label) in y_labels() {
+            if name == "riser filtered" {
+                continue; // drawn in the riser plot's place when chosen
+            }
+            let memory = egui_plot::PlotMemory::load(&h.ctx, plot_id(name))
+                .unwrap_or_else(|| panic!("the {name} plot was drawn at {size:?}"));
+            let tall = memory.transform().frame().height();
+            let long = h.ctx.fonts_mut(|f| {
+                f.layout_no_wrap(label.to_string(), font.clone(), egui::Color32::WHITE)
+                    .size()
+                    .x
+            });
+            assert!(
+                long <= tall,
+                "at {size:?} the {name} plot's label `{label}` is {long:.0} points long, the plot {tall:.0} tall"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_shortcut_overlay_opens_on_its_key_and_its_button_and_lists_the_gestures() {
+    use linesail::app::help::{SHORTCUTS, TITLE};
+    let mut h = harness();
+    assert!(!h.state().shortcuts_open());
+    h.key_press(Key::Questionmark);
+    h.step();
+    h.step();
+    assert!(h.state().shortcuts_open());
+    assert!(h.query_by_label(TITLE).is_some(), "the window is drawn");
+    for (key, what) in SHORTCUTS {
+        assert!(h.query_by_label(key).is_some(), "{key} listed");
+        assert!(h.query_by_label(what).is_some(), "{what} listed");
+    }
+    h.key_press(Key::Escape);
+    h.step();
+    h.step();
+    assert!(!h.state().shortcuts_open());
+    h.get_by_label("?").click();
+    h.step();
+    assert!(h.state().shortcuts_open());
+}
+
+#[test]
+fn the_status_line_says_what_the_app_is_doing() {
+    let mut h = harness();
+    assert!(h
+        .query_by_label("idle: the run and its checks are in")
+        .is_some());
+    // The map's cells come in after the run and its checks, counted on the line.
+    h.get_by_label("Map").click();
+    h.step();
+    h.step();
+    let (done, all) = h.state().map_panel().progress();
+    assert!(done < all);
+    assert!(
+        h.query_by_label_contains(&format!(" of {all} cells"))
+            .is_some(),
+        "the map's progress is on the status line"
+    );
+}
+
+#[test]
+fn every_slider_s_tooltip_names_its_case_field_and_unit() {
+    use linesail::case::SLIDERS;
+    let mut h = harness();
+    for sl in SLIDERS {
+        let at = h
+            .get_by_role_and_label(egui::accesskit::Role::Slider, sl.label)
+            .rect()
+            .center();
+        h.hover_at(at);
+        for _ in 0..4 {
+            h.step();
+        }
+        let want = if sl.unit.is_empty() {
+            sl.path.to_string()
+        } else {
+            format!("{} ({})", sl.path, sl.unit)
+        };
+        assert!(h.query_by_label(&want).is_some(), "no tooltip `{want}`");
+    }
+}
+
+/// Steps frames until the Compare run and its checks are in.
+fn settle_compare(h: &mut Harness<'static, LinesailApp>) {
+    settle_until(
+        h,
+        |app| app.compare().is_some_and(|r| !r.live.busy()),
+        "the compare run",
+    );
+}
+
+#[test]
+fn compare_runs_a_second_case_beside_the_live_one_and_its_summary_is_the_library_s() {
+    use linesail::app::compare::{With, MENU};
+    use linesail::view::paint::VIEW_LABEL;
+    let mut h = harness();
+    h.get_by_label(MENU).click();
+    h.step();
+    h.step();
+    h.get_by_label("f111_paper").click();
+    h.step();
+    settle_compare(&mut h);
+    let r = h.state().compare().unwrap();
+    assert_eq!(r.with, With::Builtin("f111_paper".into()));
+    let want = linesail::run(&linesail::case::builtin("f111_paper").unwrap()).unwrap();
+    assert_eq!(r.live.outcome.as_ref().unwrap().summary, want.summary);
+    let live = linesail::run(h.state().case()).unwrap();
+    assert_eq!(
+        h.state().live().outcome.as_ref().unwrap().summary,
+        live.summary,
+        "the live run is its own"
+    );
+    // Two views, one above the other, and the summary's compare column with the difference.
+    assert_eq!(h.query_all_by_label(VIEW_LABEL).count(), 2);
+    assert!(h.query_by_label("compare").is_some());
+    let ls = |s: &linesail::Summary| s.line_stretch_s.unwrap();
+    let diff = format!("{:+.4}", ls(&live.summary) - ls(&want.summary));
+    assert!(
+        h.query_by_label(&diff).is_some(),
+        "the line stretch's difference {diff} is shown"
+    );
+    // The compare scene is at the live time.
+    h.get_by_label("Line stretch").click();
+    h.step();
+    let t = h.state().time().t_s;
+    let scene = h.state().compare_scene().unwrap();
+    assert_eq!(scene.instants[0].t_s, want.timeline.nearest(t).unwrap().t_s);
+    // Stop comparing: one view again.
+    h.get_by_label_contains(MENU).click();
+    h.step();
+    h.step();
+    h.get_by_label("Stop comparing").click();
+    h.step();
+    h.step();
+    assert!(h.state().compare().is_none());
+    assert_eq!(h.query_all_by_label(VIEW_LABEL).count(), 1);
+}
+
+#[test]
+fn compare_with_one_field_changed_follows_the_live_case() {
+    use linesail::app::compare::{With, CHANGED_LABEL, MENU};
+    let mut h = harness();
+    h.get_by_label(MENU).click();
+    h.step();
+    h.step();
+    h.get_by_label(CHANGED_LABEL).click();
+    h.step();
+    h.get_by_role_and_label(egui::accesskit::Role::TextInput, CHANGED_LABEL)
+        .type_text("aero.node_load=paper");
+    h.step();
+    h.get_by_label("Run").click();
+    h.step();
+    settle_compare(&mut h);
+    let changed = |case: &linesail::Case| {
+        linesail::case::with_overrides(case, [("aero.node_load", "paper")]).unwrap()
+    };
+    let r = h.state().compare().unwrap();
+    assert_eq!(r.with, With::Changed("aero.node_load=paper".into()));
+    let want = linesail::run(&changed(h.state().case())).unwrap();
+    assert_eq!(r.live.outcome.as_ref().unwrap().summary, want.summary);
+    // A slider moves the live case, and the second case with it.
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "angle of attack")
+        .set_value_accesskit(10.0);
+    h.step();
+    settle(&mut h);
+    settle_compare(&mut h);
+    let r = h.state().compare().unwrap();
+    assert_eq!(r.live.case.flight.aoa_deg, 10.0);
+    let want = linesail::run(&changed(h.state().case())).unwrap();
+    assert_eq!(r.live.outcome.as_ref().unwrap().summary, want.summary);
+    // A field that does not exist is refused with its reason, and nothing is compared.
+    h.get_by_label_contains(MENU).click();
+    h.step();
+    h.step();
+    h.get_by_label("Stop comparing").click();
+    h.step();
+    h.step();
+    h.get_by_label(MENU).click();
+    h.step();
+    h.step();
+    let field = h.get_by_role_and_label(egui::accesskit::Role::TextInput, CHANGED_LABEL);
+    field.click();
+    h.step();
+    h.get_by_role_and_label(egui::accesskit::Role::TextInput, CHANGED_LABEL)
+        .type_text("X");
+    h.step();
+    h.get_by_label("Run").click();
+    h.step();
+    h.step();
+    assert!(h.state().compare().is_none());
+    assert!(h.query_by_label_contains("cannot compare").is_some());
+}
+
+#[test]
+fn compare_takes_a_case_file_through_the_file_browser() {
+    use linesail::app::compare::{FILE_LABEL, MENU};
+    let mut h = harness();
+    h.get_by_label(MENU).click();
+    h.step();
+    h.step();
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/f111_paper.ron");
+    h.get_by_label(FILE_LABEL).click();
+    for _ in 0..3 {
+        h.step();
+    }
+    assert!(h
+        .query_by_label_contains("Compare with a case file")
+        .is_some());
+    fill_file_browser(&mut h, path.to_str().unwrap());
+    settle_compare(&mut h);
+    let r = h.state().compare().expect("comparing");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let want = linesail::run(&linesail::case::from_ron(&text, "f111_paper.ron").unwrap()).unwrap();
+    assert_eq!(r.live.outcome.as_ref().unwrap().summary, want.summary);
+    assert_eq!(r.with.label(), want.case.name);
 }

@@ -15,6 +15,7 @@ mod cases;
 mod deployment;
 mod formulas;
 mod headless;
+mod inspect;
 mod invariants;
 mod loads;
 mod options;

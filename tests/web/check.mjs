@@ -3,7 +3,8 @@
 // that the deployment view is drawn: the chain's dark markers inside the view's rectangle,
 // one on every pixel where the app says a node is; then that saving the case and exporting
 // the CSV and PNG download their files (the PNG: the view, with the same markers), that
-// Open... takes a case through the browser's file picker, that nothing on the page logged
+// Open... takes a case through the browser's file picker, that a link opens its case and
+// one carrying a second case opens Compare with both drawn, that nothing on the page logged
 // an error, and that the first draw and the module's size keep their budgets.
 //
 //   node tests/web/check.mjs URL SCREENSHOT.png
@@ -193,6 +194,28 @@ try {
   const copiedRon = zlib.inflateRawSync(Buffer.from(copied.replace('#case=', ''), 'base64url')).toString();
   require(copiedRon.includes('name:"Linked F-111 at 12 deg"') && copiedRon.includes('aoa_deg:12.0'),
     `Copy link wrote ${copiedRon.slice(0, 120)}`);
+  // A link carrying a second case opens Compare: the second case's view is drawn under
+  // the first, its nodes on the pixels the app reports for it.
+  const compared = 'Case(name: "Compared F-111 at 5 deg", flight: (aoa_deg: 5.0))';
+  const comparedPayload = zlib.deflateRawSync(Buffer.from(compared), { level: 9 }).toString('base64url');
+  const both = await opened(`${url}#case=${payload}&compare=${comparedPayload}`);
+  await page.waitForFunction(() => document.body.dataset.comparePixels !== undefined, null, { timeout: 120000 });
+  const cmp = await page.evaluate(() => ({
+    name: document.body.dataset.compareCase,
+    pixels: document.body.dataset.comparePixels,
+    view: document.body.dataset.viewRect,
+  }));
+  report.compare_case = cmp.name;
+  require(both.name === 'Linked F-111 at 12 deg' && cmp.name === 'Compared F-111 at 5 deg',
+    `the compare link opened ${JSON.stringify({ both, name: cmp.name })}`);
+  const cmpPoints = cmp.pixels.split(' ').filter((p) => p).map((p) => p.split(',').map(Number));
+  const [, cmpTop, , cmpHeight] = cmp.view.split(',').map(Number);
+  const cmpShot = PNG.sync.read(await page.screenshot());
+  const cmpOn = onTheirPixels(cmpShot, cmpPoints, 3);
+  report.compare_nodes = `${cmpOn} of ${cmpPoints.length}`;
+  require(cmpPoints.length > 10 && cmpOn === cmpPoints.length,
+    `the compared view's nodes: ${cmpOn} of ${cmpPoints.length} on their pixels`);
+  require(cmpPoints.every(([, y]) => y > cmpTop + cmpHeight), 'the compared view lies under the first');
   // A bad link opens the default case and says why.
   const bad = await opened(`${url}#case=not-a-case!`);
   report.bad_link_error = bad.error;

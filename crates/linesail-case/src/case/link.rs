@@ -1,5 +1,6 @@
 //! A case in a link: the case as compact RON, deflated and written in base64url, for the
-//! web app's URL fragment (`#case=...`), so that a link opens the same case.
+//! web app's URL fragment (`#case=...`), so that a link opens the same case; and with a
+//! second case to compare it with (`#case=...&compare=...`).
 
 use super::{from_ron, Case};
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
@@ -7,6 +8,29 @@ use base64::Engine;
 
 /// What the fragment's payload follows: `#case=PAYLOAD`.
 pub const FRAGMENT_KEY: &str = "case=";
+
+/// What the second case's payload follows: `&compare=PAYLOAD`.
+pub const COMPARE_KEY: &str = "compare=";
+
+/// A link's fragment (without its `#`): `case=` and `case`'s payload, and `&compare=` and
+/// the second case's when there is one.
+pub fn fragment(case: &Case, compare: Option<&Case>) -> String {
+    let mut f = format!("{FRAGMENT_KEY}{}", encode(case));
+    if let Some(c) = compare {
+        f.push('&');
+        f.push_str(COMPARE_KEY);
+        f.push_str(&encode(c));
+    }
+    f
+}
+
+/// The payload of `key` in a fragment (with or without its `#`; parts joined by `&`).
+pub fn part<'a>(fragment: &'a str, key: &str) -> Option<&'a str> {
+    fragment
+        .trim_start_matches('#')
+        .split('&')
+        .find_map(|p| p.strip_prefix(key))
+}
 
 /// Most bytes a link's case may inflate to (a case is a few kilobytes).
 const MAX_INFLATED: usize = 1 << 20;
@@ -48,6 +72,19 @@ mod tests {
             assert_eq!(decode(&format!("#case={link}")).unwrap(), c);
             assert_eq!(encode(&c), link, "the same case gives the same link");
         }
+    }
+
+    #[test]
+    fn a_fragment_carries_a_second_case_to_compare() {
+        let a = super::super::builtin("f111").unwrap();
+        let b = super::super::builtin("f111_paper").unwrap();
+        let f = fragment(&a, Some(&b));
+        assert_eq!(decode(part(&f, FRAGMENT_KEY).unwrap()).unwrap(), a);
+        assert_eq!(decode(part(&f, COMPARE_KEY).unwrap()).unwrap(), b);
+        assert_eq!(part(&format!("#{f}"), COMPARE_KEY), part(&f, COMPARE_KEY));
+        let alone = fragment(&a, None);
+        assert_eq!(alone, format!("case={}", encode(&a)));
+        assert_eq!(part(&alone, COMPARE_KEY), None);
     }
 
     #[test]

@@ -379,6 +379,11 @@ impl Run {
                     bridle_tension_lb: tension,
                 })
             }),
+            node_vels: st.vel[1..=st.deployed].to_vec(),
+            pilot_vel: (!st.bag_released).then_some(match model.bag_body {
+                Some(_) => st.pilot_vel,
+                None => st.bag_vel,
+            }),
         });
     }
 

@@ -73,6 +73,15 @@ pub struct Sample {
     /// `bag.model: body` (until bag and pilot are released): the bag's body.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bag_body: Option<BagPose>,
+    /// Velocities of deployed chain nodes 1..=k, ft/s (still-air frame), for inspecting a
+    /// node ([`super::inspect`]). Not written: the record as written is what the bits guard
+    /// digests (docs/performance/speed.md), and it stays as it was before they were kept.
+    #[serde(skip)]
+    pub node_vels: Vec<DVec2>,
+    /// The pilot parachute's velocity, ft/s (a point bag's is the bag's; `None` once bag
+    /// and pilot are released). Not written, like `node_vels`.
+    #[serde(skip)]
+    pub pilot_vel: Option<DVec2>,
 }
 
 /// Where a body bag and its pilot are (`bag.model: body`).

@@ -399,6 +399,8 @@ mod tests {
             shape: None,
             riser_tension_filtered_lb: None,
             bag_body: None,
+            node_vels: Vec::new(),
+            pilot_vel: None,
         }
     }
 
