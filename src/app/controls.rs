@@ -28,8 +28,7 @@ pub struct RunShown<'a> {
 }
 
 impl ControlsPanel {
-    /// Draws the panel for `case` and `run`; `between` draws what goes between the summary
-    /// and the editor (the measured-data section). `editor_open` is the editor's default
+    /// Draws the panel for `case` and `run`. `editor_open` is the editor's default
     /// state. An edit of the case comes back as [`Action::SetCase`], an edit the case
     /// refuses as [`Action::Status`].
     pub fn show(
@@ -38,7 +37,6 @@ impl ControlsPanel {
         case: &Case,
         run: RunShown<'_>,
         editor_open: bool,
-        between: impl FnOnce(&mut Ui),
     ) -> Option<Action> {
         let mut action = None;
         ui.heading("Case");
@@ -114,7 +112,6 @@ impl ControlsPanel {
             live.probe.as_ref(),
             run.baseline,
         );
-        between(ui);
         ui.separator();
         egui::CollapsingHeader::new("All case fields")
             .default_open(editor_open)

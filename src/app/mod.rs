@@ -14,6 +14,7 @@ pub mod editor;
 mod files;
 pub mod help;
 pub mod inspector;
+pub mod layout;
 pub mod live;
 pub mod map_panel;
 #[cfg(not(target_arch = "wasm32"))]
@@ -91,6 +92,10 @@ pub enum Action {
     ToggleShortcuts,
     /// Compare the live case with this one (`None`: stop comparing).
     Compare(Option<compare::With>),
+    /// Open or close a pane.
+    OpenPane(layout::Pane, bool),
+    /// Back to the default layout.
+    ResetLayout,
 }
 
 /// What a file action reads of the app (a macro, not a method, so that the file panel's
@@ -150,6 +155,8 @@ pub struct LinesailApp {
     /// The live case's model, for reading the bodies the pointer is over (built once per
     /// run).
     model: Option<(u64, crate::model::Model)>,
+    /// The panes' tiles.
+    layout: egui_tiles::Tree<layout::Pane>,
 }
 
 impl LinesailApp {
@@ -265,7 +272,12 @@ impl LinesailApp {
             model: None,
             help: help::Shortcuts::default(),
             compare: compare::ComparePanel::default(),
+            layout: layout::default_tree(),
         };
+        // A stored layout that holds every pane comes back; another is the default.
+        if let Some(t) = app.settings.layout.take().filter(layout::is_whole) {
+            app.layout = t;
+        }
         app.time.t_s = 0.0;
         app.rerun();
         app
@@ -413,6 +425,7 @@ impl LinesailApp {
     /// Shows `data` over the model from now on (it replaces any shown before).
     pub fn set_data(&mut self, data: crate::measured::Measured) {
         self.status = Some(self.data.set(data));
+        layout::set_open(&mut self.layout, layout::Pane::Data, true);
     }
 
     /// The comparison of the finished run with the data (computed once per run).
@@ -441,6 +454,20 @@ impl LinesailApp {
             }
             Action::ToggleShortcuts => self.help.open = !self.help.open,
             Action::Compare(None) => self.compare.run = None,
+            Action::OpenPane(pane, open) => {
+                match pane {
+                    layout::Pane::Plots => self.settings.show_plots = open,
+                    layout::Pane::Map => self.settings.show_map = open,
+                    _ => {}
+                }
+                layout::set_open(&mut self.layout, pane, open);
+            }
+            Action::ResetLayout => {
+                self.layout = layout::default_tree();
+                self.settings.show_plots = true;
+                self.settings.show_map = false;
+                self.sync_layout();
+            }
             Action::Compare(Some(with)) => {
                 let c = ctx.clone();
                 if let Err(e) = self
@@ -590,6 +617,160 @@ impl LinesailApp {
         }
     }
 
+    /// The controls pane: sliders, summary, measured data, the field editor.
+    fn controls_ui(&mut self, ui: &mut Ui) {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            let run = controls::RunShown {
+                live: &self.live,
+                shown_after: self.shown_after,
+                baseline: other_summary(&self.compare, self.baseline.as_ref()),
+            };
+            let action = self
+                .controls
+                .show(ui, &self.case, run, self.settings.show_editor);
+            if let Some(a) = action {
+                self.apply(a, ui.ctx());
+            }
+        });
+    }
+
+    /// The plots pane.
+    fn plots_ui(&mut self, ui: &mut Ui) {
+        self.ensure_model();
+        let pinned = match (self.pinned, &self.model) {
+            (Some(p), Some((_, m))) => Some(inspector::history(m, &self.live.timeline, p)),
+            _ => None,
+        };
+        let label = self.compare.run.as_ref().map(|r| r.with.label());
+        let other = match (&self.compare.run, &label) {
+            (Some(r), Some(label)) => Some(plots::Other {
+                label,
+                timeline: &r.live.timeline,
+                colour: plots::COMPARE_COLOUR,
+            }),
+            _ => self.baseline.as_ref().map(|b| plots::Other {
+                label: "baseline",
+                timeline: &b.timeline,
+                colour: plots::BASELINE_COLOUR,
+            }),
+        };
+        let case = self.live.outcome.as_ref().map_or(&self.case, |o| &o.case);
+        let shown = plots::Histories {
+            timeline: &self.live.timeline,
+            other,
+            t_s: self.time.t_s,
+            case,
+            data: self.data.data(),
+            pinned: pinned.as_ref(),
+        };
+        if let Some(t) = plots::show(ui, shown, &mut self.settings.riser_filtered) {
+            self.command(TimeCommand::SetTime(t));
+        }
+    }
+
+    /// The measured-data pane.
+    fn data_ui(&mut self, ui: &mut Ui) {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            let (generation, outcome) = (self.live.generation, self.live.outcome.as_ref());
+            if self.data.data().is_none() {
+                ui.weak("no measured data: Open data... in the toolbar, or drop a .csv here");
+            }
+            self.data.show(ui, self.time.t_s, generation, outcome);
+        });
+    }
+
+    /// The Map pane.
+    fn map_ui(&mut self, ui: &mut Ui) {
+        if let Some(c) = self.map.show(ui, &self.case) {
+            self.set_case(c);
+        }
+    }
+
+    /// The view pane: its row (Compare and the framing) and the view, split while
+    /// comparing.
+    fn view_ui(&mut self, ui: &mut Ui, ctx: &egui::Context) {
+        if let Some(scene) = self.scene() {
+            let base = self.baseline.as_ref().and_then(|b| {
+                let times: Vec<f64> = scene.instants.iter().map(|i| i.t_s).collect();
+                Scene::at_times(b, &times).ok()
+            });
+            let chosen = ui
+                .horizontal_wrapped(|ui| {
+                    let chosen = self.compare.menu(ui);
+                    ui.separator();
+                    view_bar::show(ui, &scene, &mut self.view);
+                    chosen
+                })
+                .inner;
+            match chosen {
+                Some(compare::Choice::With(w)) => self.apply(Action::Compare(Some(w)), ctx),
+                Some(compare::Choice::Stop) => self.apply(Action::Compare(None), ctx),
+                Some(compare::Choice::File) => {
+                    self.apply(Action::Begin(dialogs::FileAction::CompareCase), ctx)
+                }
+                None => {}
+            }
+            // Comparing, the view splits: the live case above, the other below, at the
+            // same time and in the same box.
+            let second = self.compare_scene();
+            let full = ui.available_rect_before_wrap();
+            let top = match &second {
+                Some(_) => full.split_top_bottom_at_fraction(0.5).0,
+                None => full,
+            };
+            let base = if second.is_some() { None } else { base };
+            let second_rect = second
+                .as_ref()
+                .map(|_| full.split_top_bottom_at_fraction(0.5).1);
+            let r = ui
+                .scope_builder(egui::UiBuilder::new().max_rect(top), |ui| {
+                    view::show(ui, &scene, base.as_ref(), &mut self.view, 1)
+                })
+                .inner;
+            if let (Some(other), Some(bottom)) = (&second, second_rect) {
+                let r = ui
+                    .scope_builder(egui::UiBuilder::new().max_rect(bottom), |ui| {
+                        view::show(ui, other, None, &mut self.view, 2)
+                    })
+                    .inner;
+                // Told once both runs are in and the live one is drawn at its time.
+                let shown = self.first_drawn && !other.instants[0].line_nodes.is_empty();
+                if let Some(run) = &mut self.compare.run {
+                    if shown && !run.drawn && run.live.outcome.is_some() {
+                        run.drawn = true;
+                        platform::compare_drawn(r.rect, other, &self.view);
+                    }
+                }
+            }
+            self.inspect(&r, &scene);
+            self.view_rect = Some(r.rect);
+            if !self.first_drawn && self.live.outcome.is_some() {
+                self.first_drawn = true;
+                self.shown_after = Some(self.run_started.elapsed());
+                platform::first_drawn(self.generation, r.rect, &scene, &self.view);
+            }
+        } else {
+            ui.centered_and_justified(|ui| ui.label("running..."));
+        }
+    }
+
+    /// Shows the Plots and Map panes as the settings (the toolbar's switches) say.
+    fn sync_layout(&mut self) {
+        for (pane, open) in [
+            (layout::Pane::Plots, self.settings.show_plots),
+            (layout::Pane::Map, self.settings.show_map),
+        ] {
+            if layout::is_open(&self.layout, pane) != open {
+                layout::set_open(&mut self.layout, pane, open);
+            }
+        }
+    }
+
+    /// The layout of the panes.
+    pub fn layout(&self) -> &egui_tiles::Tree<layout::Pane> {
+        &self.layout
+    }
+
     fn keys(&mut self, ui: &Ui) {
         if ui.ctx().egui_wants_keyboard_input() {
             return;
@@ -632,6 +813,7 @@ impl eframe::App for LinesailApp {
                 case: &self.case,
                 has_baseline: self.baseline.is_some(),
                 compare_case: self.compare.run.as_ref().map(|r| &r.live.case),
+                layout: &self.layout,
                 adapter: &self.adapter,
                 status: self.status.as_ref(),
                 activity: activity::activity(
@@ -643,150 +825,29 @@ impl eframe::App for LinesailApp {
                 self.apply(a, &ctx);
             }
         });
-        egui::Panel::left("controls")
-            .resizable(true)
-            .default_size(390.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    let run = controls::RunShown {
-                        live: &self.live,
-                        shown_after: self.shown_after,
-                        baseline: other_summary(&self.compare, self.baseline.as_ref()),
-                    };
-                    let (data, t_s) = (&mut self.data, self.time.t_s);
-                    let (generation, outcome) = (self.live.generation, self.live.outcome.as_ref());
-                    let action =
-                        self.controls
-                            .show(ui, &self.case, run, self.settings.show_editor, |ui| {
-                                data.show(ui, t_s, generation, outcome)
-                            });
-                    if let Some(a) = action {
-                        self.apply(a, ui.ctx());
-                    }
-                });
-            });
         egui::Panel::bottom("timeline").show(ui, |ui| {
             let end = self.live.times.last().copied().unwrap_or(0.0);
             for c in timeline_bar::show(ui, &self.time, &self.live.timeline, end) {
                 self.command(c);
             }
         });
-        if self.settings.show_plots {
-            egui::Panel::right("plots")
-                .resizable(true)
-                .default_size(420.0)
-                .show(ui, |ui| {
-                    self.ensure_model();
-                    let pinned = match (self.pinned, &self.model) {
-                        (Some(p), Some((_, m))) => {
-                            Some(inspector::history(m, &self.live.timeline, p))
-                        }
-                        _ => None,
-                    };
-                    let label = self.compare.run.as_ref().map(|r| r.with.label());
-                    let other = match (&self.compare.run, &label) {
-                        (Some(r), Some(label)) => Some(plots::Other {
-                            label,
-                            timeline: &r.live.timeline,
-                            colour: plots::COMPARE_COLOUR,
-                        }),
-                        _ => self.baseline.as_ref().map(|b| plots::Other {
-                            label: "baseline",
-                            timeline: &b.timeline,
-                            colour: plots::BASELINE_COLOUR,
-                        }),
-                    };
-                    let case = self.live.outcome.as_ref().map_or(&self.case, |o| &o.case);
-                    let shown = plots::Histories {
-                        timeline: &self.live.timeline,
-                        other,
-                        t_s: self.time.t_s,
-                        case,
-                        data: self.data.data(),
-                        pinned: pinned.as_ref(),
-                    };
-                    if let Some(t) = plots::show(ui, shown, &mut self.settings.riser_filtered) {
-                        self.command(TimeCommand::SetTime(t));
-                    }
-                });
-        }
-        if self.settings.show_map {
-            egui::Panel::right("map")
-                .resizable(true)
-                .min_size(340.0)
-                .default_size(400.0)
-                .show(ui, |ui| {
-                    if let Some(c) = self.map.show(ui, &self.case) {
-                        self.set_case(c);
-                    }
-                });
-        }
         self.view.fit = self.fit_box();
-        egui::CentralPanel::default().show(ui, |ui| {
-            if let Some(scene) = self.scene() {
-                let base = self.baseline.as_ref().and_then(|b| {
-                    let times: Vec<f64> = scene.instants.iter().map(|i| i.t_s).collect();
-                    Scene::at_times(b, &times).ok()
-                });
-                let chosen = ui
-                    .horizontal_wrapped(|ui| {
-                        let chosen = self.compare.menu(ui);
-                        ui.separator();
-                        view_bar::show(ui, &scene, &mut self.view);
-                        chosen
-                    })
-                    .inner;
-                match chosen {
-                    Some(compare::Choice::With(w)) => self.apply(Action::Compare(Some(w)), &ctx),
-                    Some(compare::Choice::Stop) => self.apply(Action::Compare(None), &ctx),
-                    Some(compare::Choice::File) => {
-                        self.apply(Action::Begin(dialogs::FileAction::CompareCase), &ctx)
-                    }
-                    None => {}
-                }
-                // Comparing, the view splits: the live case above, the other below, at the
-                // same time and in the same box.
-                let second = self.compare_scene();
-                let full = ui.available_rect_before_wrap();
-                let top = match &second {
-                    Some(_) => full.split_top_bottom_at_fraction(0.5).0,
-                    None => full,
+        self.sync_layout();
+        // The tiles draw the panes through the app; the tree is lent out meanwhile.
+        let mut tree = std::mem::replace(
+            &mut self.layout,
+            egui_tiles::Tree::empty(egui::Id::unique("lent")),
+        );
+        egui::CentralPanel::default()
+            .frame(egui::Frame::central_panel(ui.style()).inner_margin(2.0))
+            .show(ui, |ui| {
+                let mut panes = Panes {
+                    app: self,
+                    ctx: &ctx,
                 };
-                let base = if second.is_some() { None } else { base };
-                let second_rect = second
-                    .as_ref()
-                    .map(|_| full.split_top_bottom_at_fraction(0.5).1);
-                let r = ui
-                    .scope_builder(egui::UiBuilder::new().max_rect(top), |ui| {
-                        view::show(ui, &scene, base.as_ref(), &mut self.view, 1)
-                    })
-                    .inner;
-                if let (Some(other), Some(bottom)) = (&second, second_rect) {
-                    let r = ui
-                        .scope_builder(egui::UiBuilder::new().max_rect(bottom), |ui| {
-                            view::show(ui, other, None, &mut self.view, 2)
-                        })
-                        .inner;
-                    // Told once both runs are in and the live one is drawn at its time.
-                    let shown = self.first_drawn && !other.instants[0].line_nodes.is_empty();
-                    if let Some(run) = &mut self.compare.run {
-                        if shown && !run.drawn && run.live.outcome.is_some() {
-                            run.drawn = true;
-                            platform::compare_drawn(r.rect, other, &self.view);
-                        }
-                    }
-                }
-                self.inspect(&r, &scene);
-                self.view_rect = Some(r.rect);
-                if !self.first_drawn && self.live.outcome.is_some() {
-                    self.first_drawn = true;
-                    self.shown_after = Some(self.run_started.elapsed());
-                    platform::first_drawn(self.generation, r.rect, &scene, &self.view);
-                }
-            } else {
-                ui.centered_and_justified(|ui| ui.label("running..."));
-            }
-        });
+                tree.ui(&mut panes, ui);
+            });
+        self.layout = tree;
         self.help.show(&ctx);
         let arrived = self.files.show(&ctx, self.view_rect);
         self.apply_all(arrived, &ctx);
@@ -808,7 +869,78 @@ impl eframe::App for LinesailApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        self.settings.layout = Some(self.layout.clone());
         eframe::set_value(storage, eframe::APP_KEY, &self.settings);
+        self.settings.layout = None;
+    }
+}
+
+/// The tiles' view of the app: each pane drawn by its method.
+struct Panes<'a> {
+    app: &'a mut LinesailApp,
+    ctx: &'a egui::Context,
+}
+
+impl egui_tiles::Behavior<layout::Pane> for Panes<'_> {
+    fn pane_ui(
+        &mut self,
+        ui: &mut Ui,
+        _tile: egui_tiles::TileId,
+        pane: &mut layout::Pane,
+    ) -> egui_tiles::UiResponse {
+        match pane {
+            layout::Pane::Controls => self.app.controls_ui(ui),
+            layout::Pane::View => self.app.view_ui(ui, self.ctx),
+            layout::Pane::Plots => self.app.plots_ui(ui),
+            layout::Pane::Map => self.app.map_ui(ui),
+            layout::Pane::Data => self.app.data_ui(ui),
+        }
+        egui_tiles::UiResponse::None
+    }
+
+    fn tab_title_for_pane(&mut self, pane: &layout::Pane) -> egui::WidgetText {
+        pane.title().into()
+    }
+
+    fn is_tab_closable(
+        &self,
+        _tiles: &egui_tiles::Tiles<layout::Pane>,
+        _tile: egui_tiles::TileId,
+    ) -> bool {
+        true
+    }
+
+    /// A closed pane is hidden, not removed: the View menu opens it again where it was.
+    fn on_tab_close(
+        &mut self,
+        tiles: &mut egui_tiles::Tiles<layout::Pane>,
+        tile: egui_tiles::TileId,
+    ) -> bool {
+        if let Some(egui_tiles::Tile::Pane(pane)) = tiles.get(tile) {
+            match pane {
+                layout::Pane::Plots => self.app.settings.show_plots = false,
+                layout::Pane::Map => self.app.settings.show_map = false,
+                _ => {}
+            }
+        }
+        tiles.set_visible(tile, false);
+        if let Some(parent) = tiles.parent_of(tile) {
+            if let Some(egui_tiles::Tile::Container(egui_tiles::Container::Tabs(t))) =
+                tiles.get(parent)
+            {
+                if t.children.len() == 1 {
+                    tiles.set_visible(parent, false);
+                }
+            }
+        }
+        false
+    }
+
+    fn simplification_options(&self) -> egui_tiles::SimplificationOptions {
+        egui_tiles::SimplificationOptions {
+            all_panes_must_have_tabs: true,
+            ..Default::default()
+        }
     }
 }
 

@@ -130,6 +130,40 @@ fn time_plot<'a>(
         .allow_scroll(false)
 }
 
+/// Height of one legend row, points (egui_plot's Body text and its spacing), and the
+/// legend's frame around its rows.
+const LEGEND_ROW_PT: f32 = 19.0;
+const LEGEND_PAD_PT: f32 = 14.0;
+/// The height of a plot's time axis under its frame, points.
+const TIME_AXIS_PT: f32 = 34.0;
+
+/// `plot` with room above the largest of `values` for its legend of `entries` rows in the
+/// top left, so that the legend never covers the data: the top of the y range is raised
+/// by the legend's share of the frame's height.
+fn with_legend_room<'a>(
+    plot: Plot<'a>,
+    values: impl Iterator<Item = f64>,
+    entries: usize,
+    height: f32,
+) -> Plot<'a> {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    // A flat curve (the bow of a straight deployment) keeps egui_plot's own range.
+    if !(lo.is_finite() && hi.is_finite()) || entries == 0 || hi - lo <= 1e-9 * hi.abs().max(1.0) {
+        return plot;
+    }
+    let frame = f64::from((height - TIME_AXIS_PT).max(1.0));
+    let legend = f64::from(entries as f32 * LEGEND_ROW_PT + LEGEND_PAD_PT);
+    let f = (legend / frame).min(0.8);
+    // egui_plot adds a margin of 5 % of the range on each side; the legend must clear it.
+    let range = hi - lo;
+    let top = hi + range * (f / (1.0 - f)) * 1.15 + 0.05 * range;
+    plot.include_y(top)
+}
+
 /// The time under a click in a time plot, s.
 fn clicked_time(r: &egui_plot::PlotResponse<Option<egui_plot::PlotPoint>>) -> Option<f64> {
     r.response
@@ -221,14 +255,28 @@ pub fn show(ui: &mut Ui, h: Histories<'_>, filtered: &mut bool) -> Option<f64> {
     );
     egui::ScrollArea::vertical().show(ui, |ui| {
         for &&(id, title, series) in &plots {
-            let r = time_plot(id, title, height, group, span).show(ui, |p| {
+            let measured = data.and_then(|d| d.history(channel_of(id)?));
+            // The values drawn, for the legend's headroom above them.
+            let values = series
+                .iter()
+                .flat_map(|(_, get)| {
+                    let mine = points(timeline, *get);
+                    let theirs = other.as_ref().map(|o| points(o.timeline, *get));
+                    mine.into_iter().chain(theirs.into_iter().flatten())
+                })
+                .chain(measured.iter().flat_map(|h| h.points.iter().copied()))
+                .map(|p| p[1]);
+            let entries =
+                series.len() * (1 + usize::from(other.is_some())) + usize::from(measured.is_some());
+            let plot = time_plot(id, title, height, group, span);
+            let r = with_legend_room(plot, values, entries, height).show(ui, |p| {
                 for (mid, tol) in bands(data) {
                     p.span(
                         Span::new("", (mid - tol)..=(mid + tol))
                             .fill(Color32::from_rgba_unmultiplied(120, 160, 220, 40)),
                     );
                 }
-                if let Some(h) = data.and_then(|d| d.history(channel_of(id)?)) {
+                if let Some(h) = measured {
                     // The measured curve: its points joined, each marked.
                     p.line(
                         Line::new("", PlotPoints::from(h.points.clone()))
@@ -276,7 +324,9 @@ pub fn show(ui: &mut Ui, h: Histories<'_>, filtered: &mut bool) -> Option<f64> {
             clicked = clicked.or(clicked_time(&r));
         }
         if let Some((name, points)) = pinned {
-            let r = time_plot(PINNED, PINNED, height, group, span).show(ui, |p| {
+            let plot = time_plot(PINNED, PINNED, height, group, span);
+            let values = points.iter().map(|p| p[1]);
+            let r = with_legend_room(plot, values, 1, height).show(ui, |p| {
                 p.line(
                     Line::new(name.as_str(), PlotPoints::from(points.clone()))
                         .color(Color32::from_rgb(150, 40, 160))
@@ -335,28 +385,33 @@ fn chain_plot(ui: &mut Ui, timeline: &Timeline, t_s: f64, case: &Case, height: f
     let reached = now.len();
     let envelope: Vec<[f64; 2]> = (0..reached).map(|j| [at(j), envelope[j]]).collect();
     let strength: Vec<[f64; 2]> = (0..m).map(|j| [at(j), strength(j)]).collect();
-    Plot::new(CHAIN)
+    let values: Vec<f64> = strength
+        .iter()
+        .chain(&envelope)
+        .chain(&now)
+        .map(|p| p[1])
+        .collect();
+    let plot = Plot::new(CHAIN)
         .id(plot_id(CHAIN))
         .height(height)
         .legend(Legend::default().position(egui_plot::Corner::LeftTop))
         .x_axis_label("along the chain from the forebody, ft")
         .y_axis_label(CHAIN_LABEL)
-        .allow_scroll(false)
-        .show(ui, |p| {
-            p.line(
-                Line::new("strength", PlotPoints::from(strength))
-                    .color(Color32::from_rgb(200, 60, 40)),
-            );
-            p.line(
-                Line::new("largest so far (sampled)", PlotPoints::from(envelope))
-                    .color(Color32::from_rgb(200, 100, 20)),
-            );
-            p.line(
-                Line::new("tension now", PlotPoints::from(now))
-                    .color(Color32::from_rgb(30, 70, 170))
-                    .width(1.5),
-            );
-        });
+        .allow_scroll(false);
+    with_legend_room(plot, values.into_iter(), 3, height).show(ui, |p| {
+        p.line(
+            Line::new("strength", PlotPoints::from(strength)).color(Color32::from_rgb(200, 60, 40)),
+        );
+        p.line(
+            Line::new("largest so far (sampled)", PlotPoints::from(envelope))
+                .color(Color32::from_rgb(200, 100, 20)),
+        );
+        p.line(
+            Line::new("tension now", PlotPoints::from(now))
+                .color(Color32::from_rgb(30, 70, 170))
+                .width(1.5),
+        );
+    });
 }
 
 #[cfg(test)]

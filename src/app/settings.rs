@@ -27,6 +27,8 @@ pub struct Settings {
     pub last_case_source: Option<String>,
     /// Case and data files opened, newest first (at most [`RECENT_FILES`]).
     pub recent_files: Vec<String>,
+    /// The panes' layout (`None`: the default, [`super::layout::default_tree`]).
+    pub layout: Option<egui_tiles::Tree<super::layout::Pane>>,
 }
 
 /// How many recent files the menu keeps.
@@ -54,6 +56,7 @@ impl Default for Settings {
             last_case_ron: None,
             last_case_source: None,
             recent_files: Vec::new(),
+            layout: None,
         }
     }
 }

@@ -20,6 +20,8 @@ pub struct ToolbarView<'a> {
     pub has_baseline: bool,
     /// The case compared with the live one, if any (the web's link carries it too).
     pub compare_case: Option<&'a Case>,
+    /// The panes' layout (the View menu switches them).
+    pub layout: &'a egui_tiles::Tree<super::layout::Pane>,
     /// The graphics backend and adapter.
     pub adapter: &'a str,
     /// The status line.
@@ -125,6 +127,11 @@ pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<
             .clicked()
         {
             asked.push(Action::ToggleShortcuts);
+        }
+        let (switched, reset) = super::layout::view_menu(ui, view.layout);
+        asked.extend(switched.into_iter().map(|(p, o)| Action::OpenPane(p, o)));
+        if reset {
+            asked.push(Action::ResetLayout);
         }
     });
     ui.horizontal(|ui| {

@@ -183,8 +183,12 @@ fn scrubbing_changes_the_frame_shown() {
     h.step();
     // The picture, compared with a snapshot rendered here, with the numbers that are not
     // the view's masked: the summary (from its table's header to the line under it) and
-    // the run-time label, across the left panel (which ends where the timeline begins).
-    let panel_right = h.get_by_label(SCRUB_LABEL).rect().left() - 2.0;
+    // the run-time label, across the controls' tile.
+    let layout = h.state().layout();
+    let controls = linesail::app::layout::tile_of(layout, linesail::app::layout::Pane::Controls)
+        .and_then(|id| layout.tiles.rect(id))
+        .expect("the controls' tile is drawn");
+    let panel_right = controls.right();
     let first = h.get_by_label("figure").rect();
     let last = h
         .get_by_label_contains("snatch loads: the largest riser tension")
@@ -1469,7 +1473,7 @@ fn the_left_panel_alone_returns_each_slider_s_edit() {
                     shown_after: None,
                     baseline: None,
                 };
-                if let Some(a) = s.panel.show(ui, &s.case, run, false, |_| {}) {
+                if let Some(a) = s.panel.show(ui, &s.case, run, false) {
                     s.got = Some(a);
                 }
             },
@@ -1996,4 +2000,211 @@ fn compare_takes_a_case_file_through_the_file_browser() {
     let want = linesail::run(&linesail::case::from_ron(&text, "f111_paper.ron").unwrap()).unwrap();
     assert_eq!(r.live.outcome.as_ref().unwrap().summary, want.summary);
     assert_eq!(r.with.label(), want.case.name);
+}
+
+/// The screen rectangle of `pane`'s tile.
+fn pane_rect(h: &Harness<'static, LinesailApp>, pane: linesail::app::layout::Pane) -> egui::Rect {
+    let layout = h.state().layout();
+    linesail::app::layout::tile_of(layout, pane)
+        .and_then(|id| layout.tiles.rect(id))
+        .unwrap_or_else(|| panic!("{pane:?} is drawn"))
+}
+
+/// A primary-button drag from `from` to `to` in ten moves, a frame each.
+fn drag(h: &mut Harness<'static, LinesailApp>, from: egui::Pos2, to: egui::Pos2) {
+    h.event(egui::Event::PointerMoved(from));
+    h.step();
+    pointer(h, from, true);
+    h.step();
+    for k in 1..=10 {
+        h.event(egui::Event::PointerMoved(
+            from + (to - from) * (k as f32 / 10.0),
+        ));
+        h.step();
+    }
+    pointer(h, to, false);
+    h.step();
+    h.step();
+}
+
+#[test]
+fn the_panes_are_tiles_that_resize_move_close_and_come_back_after_a_restart() {
+    use eframe::App;
+    use linesail::app::layout::{self, Pane};
+    let mut h = harness_stepping(0.05);
+    // The default: the controls on the left, the view largest, the plots on its right.
+    let (c, v, p) = (
+        pane_rect(&h, Pane::Controls),
+        pane_rect(&h, Pane::View),
+        pane_rect(&h, Pane::Plots),
+    );
+    assert!(c.center().x < v.center().x && v.center().x < p.center().x);
+    assert!(v.width() > c.width() && v.width() > p.width());
+    assert!(!layout::is_open(h.state().layout(), Pane::Map));
+    assert!(
+        !layout::is_open(h.state().layout(), Pane::Data),
+        "until data is opened"
+    );
+    // Resize: the gap between the controls and the view dragged 120 points right.
+    let gap = egui::pos2(0.5 * (c.right() + v.left()), v.center().y);
+    drag(&mut h, gap, gap + egui::vec2(120.0, 0.0));
+    let wider = pane_rect(&h, Pane::Controls);
+    assert!(
+        (wider.width() - c.width() - 120.0).abs() < 10.0,
+        "{} wide, from {}",
+        wider.width(),
+        c.width()
+    );
+    // Move: the plots' tab dragged onto the left edge of the controls' tile.
+    let tab = h.get_by_label(Pane::Plots.title()).rect().center();
+    let onto = egui::pos2(wider.left() + 0.1 * wider.width(), wider.center().y);
+    drag(&mut h, tab, onto);
+    let (p, c) = (pane_rect(&h, Pane::Plots), pane_rect(&h, Pane::Controls));
+    assert!(
+        p.center().x < c.center().x,
+        "the plots {p:?} now left of the controls {c:?}"
+    );
+    // Close the view's tab, and open it again from the View menu.
+    h.get_by_label("View").click();
+    h.step();
+    h.step();
+    assert!(
+        h.query_by_label("Reset layout").is_some(),
+        "the View menu is open"
+    );
+    let menu_entry = |h: &Harness<'static, LinesailApp>| {
+        h.get_by_role_and_label(egui::accesskit::Role::CheckBox, Pane::View.title())
+            .rect()
+            .center()
+    };
+    let at = menu_entry(&h);
+    click(&mut h, at);
+    h.step();
+    assert!(!layout::is_open(h.state().layout(), Pane::View));
+    assert!(h
+        .query_by_label(linesail::view::paint::VIEW_LABEL)
+        .is_none());
+    // The menu closed with the click; open it again.
+    h.get_by_label("View").click();
+    h.step();
+    h.step();
+    let at = menu_entry(&h);
+    click(&mut h, at);
+    h.step();
+    h.step();
+    assert!(layout::is_open(h.state().layout(), Pane::View));
+    assert!(h
+        .query_by_label(linesail::view::paint::VIEW_LABEL)
+        .is_some());
+    // A restart finds the same layout.
+    let before = h.state().layout().clone();
+    let shown = [Pane::Controls, Pane::View, Pane::Plots];
+    let rects: Vec<_> = shown.iter().map(|&q| pane_rect(&h, q)).collect();
+    let mut store = Memory::default();
+    h.state_mut().save(&mut store);
+    let mut again = reopened(store);
+    again.step();
+    assert!(again.state().layout() == &before, "the layout persists");
+    let after: Vec<_> = shown.iter().map(|&q| pane_rect(&again, q)).collect();
+    for (a, b) in rects.iter().zip(&after) {
+        assert!(
+            (a.min - b.min).length() < 1.0 && (a.max - b.max).length() < 1.0,
+            "{a:?} {b:?}"
+        );
+    }
+    // Reset layout: the default again.
+    again.get_by_label("View").click();
+    again.step();
+    again.step();
+    again.get_by_label("Reset layout").click();
+    again.step();
+    again.step();
+    let (c2, v2) = (
+        pane_rect(&again, Pane::Controls),
+        pane_rect(&again, Pane::View),
+    );
+    assert!(c2.center().x < v2.center().x);
+    assert!((c2.width() - c.width()).abs() < 140.0 && v2.width() > c2.width());
+}
+
+#[test]
+fn no_plot_s_legend_covers_its_data() {
+    use linesail::app::plots::plot_id;
+    use linesail::sim::Sample;
+    let h = harness();
+    let out = h.state().live().outcome.clone().unwrap();
+    type Get = fn(&Sample) -> Option<f64>;
+    let plots: [(&str, &[(&str, Get)]); 4] = [
+        (
+            "separation",
+            &[("separation, ft", |s| Some(s.separation_ft))],
+        ),
+        (
+            "speed",
+            &[("separation speed, ft/s", |s| Some(s.separation_speed_ft_s))],
+        ),
+        (
+            "riser",
+            &[("riser tension, lb", |s| Some(s.riser_tension_lb()))],
+        ),
+        (
+            "sail",
+            &[
+                ("bow, s_L", |s| s.bow),
+                ("overshoot, ft", |s| s.overshoot_ft),
+            ],
+        ),
+    ];
+    for (name, series) in plots {
+        let memory = egui_plot::PlotMemory::load(&h.ctx, plot_id(name)).unwrap();
+        let t = memory.transform();
+        let frame = *t.frame();
+        // The legend: its entries' rectangles inside this plot's frame.
+        let legend = series
+            .iter()
+            .map(|(label, _)| {
+                h.query_all_by_label(label)
+                    .map(|n| n.rect())
+                    .find(|r| frame.contains(r.center()))
+                    .unwrap_or_else(|| panic!("{name}: no legend entry `{label}`"))
+            })
+            .reduce(|a, b| a.union(b))
+            .unwrap();
+        for (label, get) in series {
+            for s in &out.timeline.samples {
+                let Some(v) = get(s) else { continue };
+                let p = t.position_from_point(&egui_plot::PlotPoint::new(s.t_s, v));
+                assert!(
+                    !(legend.x_range().contains(p.x) && p.y <= legend.bottom()),
+                    "{name}: `{label}` at {} s ({v}) is under the legend {legend:?}",
+                    s.t_s
+                );
+            }
+        }
+    }
+    // The chain plot: the strength along the lines (48 x 4000 lb over the first 50 ft)
+    // runs along its top, where its legend is.
+    let memory = egui_plot::PlotMemory::load(&h.ctx, plot_id("chain")).unwrap();
+    let t = memory.transform();
+    let frame = *t.frame();
+    let legend = ["strength", "largest so far (sampled)", "tension now"]
+        .iter()
+        .map(|label| {
+            h.query_all_by_label(label)
+                .map(|n| n.rect())
+                .find(|r| frame.contains(r.center()))
+                .unwrap_or_else(|| panic!("chain: no legend entry `{label}`"))
+        })
+        .reduce(|a, b| a.union(b))
+        .unwrap();
+    let c = &out.case;
+    let strength = c.lines.rated_strength_lb * f64::from(c.lines.count);
+    for k in 0..=50 {
+        let x = c.lines.length_ft * f64::from(k) / 50.0;
+        let p = t.position_from_point(&egui_plot::PlotPoint::new(x, strength));
+        assert!(
+            !(legend.x_range().contains(p.x) && p.y <= legend.bottom()),
+            "chain: the strength at {x} ft is under the legend {legend:?}"
+        );
+    }
 }
