@@ -1757,12 +1757,16 @@ fn hovering_a_node_shows_the_library_s_numbers_and_a_click_pins_a_segment() {
 }
 
 #[test]
-fn every_plot_s_axis_label_fits_along_its_plot_at_the_default_size_and_at_1280x720() {
+fn every_plot_s_axis_label_fits_along_its_plot_at_1280x720_the_default_and_1920x1080() {
     use linesail::app::inspector::Pick;
     use linesail::app::plots::{plot_id, y_labels};
     // egui_plot writes a y label along its axis, centred, in the Body font: longer than
     // the plot is tall, it runs into the plots above and below.
-    for size in [egui::vec2(1500.0, 900.0), egui::vec2(1280.0, 720.0)] {
+    for size in [
+        egui::vec2(1280.0, 720.0),
+        egui::vec2(1500.0, 900.0),
+        egui::vec2(1920.0, 1080.0),
+    ] {
         let mut h = harness_sized(0.25, size);
         settle(&mut h);
         // Pin a segment at line stretch, so that the pinned plot is drawn too.
