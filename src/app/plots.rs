@@ -41,6 +41,8 @@ pub const MEASURED: [(f64, f64); 2] = [(0.33, 0.02), (0.41, 0.02)];
 // (green: line stretch, red: canopy stretch) and the time shown (grey).
 
 type Series = (&'static str, fn(&Sample) -> Option<f64>);
+/// A curve's (t, value) points.
+type Curve = Vec<[f64; 2]>;
 
 const PLOTS: [(&str, &str, &[Series]); 5] = [
     (
@@ -256,15 +258,19 @@ pub fn show(ui: &mut Ui, h: Histories<'_>, filtered: &mut bool) -> Option<f64> {
     egui::ScrollArea::vertical().show(ui, |ui| {
         for &&(id, title, series) in &plots {
             let measured = data.and_then(|d| d.history(channel_of(id)?));
-            // The values drawn, for the legend's headroom above them.
-            let values = series
+            // Each series' points, the live run's and the other run's, read once: for the
+            // legend's headroom above them and for drawing.
+            let drawn: Vec<(Curve, Option<Curve>)> = series
                 .iter()
-                .flat_map(|(_, get)| {
-                    let mine = points(timeline, *get);
+                .map(|(_, get)| {
                     let theirs = other.as_ref().map(|o| points(o.timeline, *get));
-                    mine.into_iter().chain(theirs.into_iter().flatten())
+                    (points(timeline, *get), theirs)
                 })
-                .chain(measured.iter().flat_map(|h| h.points.iter().copied()))
+                .collect();
+            let values = drawn
+                .iter()
+                .flat_map(|(mine, theirs)| mine.iter().chain(theirs.iter().flatten()))
+                .chain(measured.iter().flat_map(|h| h.points.iter()))
                 .map(|p| p[1]);
             let entries =
                 series.len() * (1 + usize::from(other.is_some())) + usize::from(measured.is_some());
@@ -298,14 +304,11 @@ pub fn show(ui: &mut Ui, h: Histories<'_>, filtered: &mut bool) -> Option<f64> {
                     };
                     p.vline(VLine::new(name, e.t_s).color(color));
                 }
-                for (k, (name, get)) in series.iter().enumerate() {
-                    if let Some(o) = &other {
+                for (k, ((name, _), (mine, theirs))) in series.iter().zip(drawn).enumerate() {
+                    if let (Some(o), Some(theirs)) = (&other, theirs) {
                         p.line(
-                            Line::new(
-                                format!("{} {name}", o.label),
-                                PlotPoints::from(points(o.timeline, *get)),
-                            )
-                            .color(o.colour),
+                            Line::new(format!("{} {name}", o.label), PlotPoints::from(theirs))
+                                .color(o.colour),
                         );
                     }
                     let color = [
@@ -313,7 +316,7 @@ pub fn show(ui: &mut Ui, h: Histories<'_>, filtered: &mut bool) -> Option<f64> {
                         Color32::from_rgb(200, 100, 20),
                     ][k % 2];
                     p.line(
-                        Line::new(*name, PlotPoints::from(points(timeline, *get)))
+                        Line::new(*name, PlotPoints::from(mine))
                             .color(color)
                             .width(1.5),
                     );
