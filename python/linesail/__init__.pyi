@@ -29,6 +29,7 @@ FieldPath = Literal[
     "bag.crossflow",
     "bag.diameter_ft",
     "bag.ejection_speed_ft_s",
+    "bag.exit_velocity",
     "bag.extraction_stroke_ft",
     "bag.lip_friction",
     "bag.model",

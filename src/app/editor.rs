@@ -7,11 +7,12 @@ use serde_json::Value;
 use std::collections::HashMap;
 
 /// Choices of the option fields.
-const OPTIONS: [(&str, &[&str]); 8] = [
+const OPTIONS: [(&str, &[&str]); 9] = [
     ("aero.node_load", &["centred", "segment", "paper"]),
     ("bag.payout", &["discrete", "crossing", "continuous"]),
     ("bag.model", &["point", "body"]),
     ("bag.crossflow", &["none", "cylinder"]),
+    ("bag.exit_velocity", &["centre", "mouth"]),
     ("pilot.after_canopy_stretch", &["attached", "released"]),
     ("aero.crossflow_mach", &["normal", "freestream"]),
     ("aero.skin_friction", &["paper", "prandtl"]),

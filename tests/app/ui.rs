@@ -903,8 +903,9 @@ fn the_summary_shows_the_resolution_check_at_twice_the_nodes() {
     ] {
         let (text, _) = check_shown(&h, get);
         assert!(text.ends_with(" %"), "{text}");
+        // Two figures may move by the same rounded amount: any node with the text.
         assert!(
-            h.query_by_label(&text).is_some(),
+            h.query_all_by_label(&text).next().is_some(),
             "the summary does not show {text}"
         );
     }
@@ -1121,6 +1122,11 @@ fn the_loads_show_in_the_summary_the_riser_plot_and_along_the_chain() {
             "smallest margin {:+.2} at segment {}",
             m.margin, m.segment
         ))
+        .is_some());
+    // On the sailing F-111 it is a lone peak near the riser, and the summary says so.
+    assert!(m.lone_peak, "{m:?}");
+    assert!(h
+        .query_by_label_contains("a lone peak: one segment's, size to the filtered margin")
         .is_some());
     assert!(h.query_by_label("snatch at l.s., filtered, lb").is_none());
     // The tension along the chain: drawn with the strength (48 x 4000 lb on the lines).

@@ -19,7 +19,7 @@ mod runs;
 
 use linesail::case::{self, BUILTIN};
 use linesail::run;
-use runs::{current, digest, OPTIONS};
+use runs::{current, digest, options, NUMERIC};
 
 #[test]
 fn every_case_and_option_gives_the_bits_recorded_before_the_speed_ups() {
@@ -37,7 +37,11 @@ fn every_case_and_option_gives_the_bits_recorded_before_the_speed_ups() {
             .filter(|name| !recorded.contains_key(name.as_str()))
             .map(String::as_str),
     );
-    assert_eq!(recorded.len(), BUILTIN.len() * (OPTIONS.len() + 1));
+    let runs: usize = BUILTIN
+        .iter()
+        .map(|b| options(&case::builtin(b.name).unwrap()).len() + 1)
+        .sum();
+    assert_eq!(recorded.len(), runs);
     assert!(
         differ.is_empty(),
         "{} of {} runs no longer give the recorded bits (or are not recorded): {}",
@@ -45,6 +49,64 @@ fn every_case_and_option_gives_the_bits_recorded_before_the_speed_ups() {
         recorded.len(),
         differ.join(", ")
     );
+}
+
+#[test]
+fn the_guard_runs_every_named_option_of_the_case_and_of_the_options_page() {
+    let f111 = case::builtin("f111").unwrap();
+    let got = options(&f111);
+    let has = |field: &str| got.iter().any(|(f, _)| f == field);
+    // Read from the case: every other name of each option, every switch turned over.
+    for (field, value) in [
+        ("bag.model", "point"),
+        ("bag.payout", "discrete"),
+        ("bag.payout", "crossing"),
+        ("bag.crossflow", "cylinder"),
+        ("pilot.after_canopy_stretch", "released"),
+        ("aero.node_load", "paper"),
+        ("aero.node_load", "segment"),
+        ("aero.crossflow_mach", "freestream"),
+        ("aero.skin_friction", "prandtl"),
+        ("solver.integrator", "euler"),
+        ("solver.integrator", "implicit_tension"),
+        ("canopy.normal_force", "false"),
+        ("canopy.skin_friction", "false"),
+        ("aero.reynolds_factor", "true"),
+        ("forebody.fixed", "true"),
+        ("flight.gravity", "false"),
+    ] {
+        assert!(
+            got.contains(&(field.to_string(), value.to_string())),
+            "{field}={value} is not run"
+        );
+    }
+    // No free text, no value it already has.
+    assert!(!has("name") && !has("notes"));
+    assert!(!got.contains(&("bag.model".into(), "body".into())));
+    // Every field the options page lists is run.
+    let page = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/docs/model/options.md"
+    ))
+    .unwrap();
+    let mut listed = 0;
+    for row in page.lines().filter(|l| l.starts_with("| `")) {
+        let first = row.split('|').nth(1).unwrap();
+        for field in first.split('`').skip(1).step_by(2) {
+            listed += 1;
+            assert!(
+                has(field),
+                "{field}, on the options page, is not run by the guard"
+            );
+        }
+    }
+    assert!(listed >= 20, "{listed} fields read from the options page");
+    // The numeric list names real fields, each away from the case's value.
+    let plain = serde_json::to_value(&f111).unwrap();
+    for (field, value) in NUMERIC {
+        let c = runs::with_option(&f111, field, value);
+        assert_ne!(serde_json::to_value(&c).unwrap(), plain, "{field}={value}");
+    }
 }
 
 #[test]

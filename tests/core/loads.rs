@@ -113,7 +113,14 @@ fn the_envelope_snatch_loads_and_margins_are_what_the_steps_say() {
         let per = if j < 30 { load / 48.0 } else { load };
         let strength = if j < 30 { 4000.0 } else { 144_000.0 };
         let want = strength / per - 1.0;
-        let got = loads.raw.margins[j].unwrap();
+        let Some(got) = loads.raw.margins[j] else {
+            // Never loaded: at most a millionth of its strength, and then no margin.
+            assert!(
+                per <= linesail::sim::UNLOADED_FRACTION * strength,
+                "segment {j}"
+            );
+            continue;
+        };
         assert!(
             (got - want).abs() < 1e-12 * want.abs().max(1.0),
             "segment {j}"
@@ -251,4 +258,143 @@ fn bad_load_settings_are_refused_by_name() {
         &["run", "f111", "--set", "loads.snatch_window_s=-1"],
         "loads.snatch_window_s: must be > 0",
     );
+}
+
+/// The largest ratio of a segment's raw peak to the median of the peaks of the three
+/// segments on each side (fewer at the chain's ends), and that segment.
+fn tallest_peak(envelope: &[f64]) -> (f64, usize) {
+    (0..envelope.len())
+        .map(|j| {
+            let mut near: Vec<f64> = (j.saturating_sub(3)..(j + 4).min(envelope.len()))
+                .filter(|&i| i != j)
+                .map(|i| envelope[i])
+                .collect();
+            near.sort_by(f64::total_cmp);
+            let n = near.len();
+            let median = if n % 2 == 1 {
+                near[n / 2]
+            } else {
+                0.5 * (near[n / 2 - 1] + near[n / 2])
+            };
+            (envelope[j] / median, j)
+        })
+        .fold((0.0, 0), |a, b| if b.0 > a.0 { b } else { a })
+}
+
+#[test]
+fn where_the_lines_do_not_sail_no_segment_peaks_far_above_its_neighbours() {
+    // A load one segment carries alone is a snap of the payout, not a load of the chain
+    // (docs/model/loads.md, "A lone peak"): on every case that does not sail, no segment's
+    // raw peak stands more than 1.5 times above the median of its neighbours'.
+    let f111 = case::builtin("f111").unwrap();
+    let mut cases = vec![with_overrides(&f111, [("flight.aoa_deg", "0")]).unwrap()];
+    cases.extend(case::BUILTIN.iter().map(|b| case::builtin(b.name).unwrap()));
+    let mut checked = 0;
+    for c in cases {
+        let s = run(&c).unwrap().summary;
+        // The paper's own release snaps each node out whole (docs/model/payout.md): its
+        // cases keep that, and are not held here.
+        if s.line_sail || c.bag.payout != case::Payout::Continuous {
+            continue;
+        }
+        checked += 1;
+        let (ratio, j) = tallest_peak(&s.loads.raw.envelope_lb);
+        assert!(
+            ratio <= 1.5,
+            "{} at {} deg: segment {j} peaks at {ratio:.2} times its neighbours' median",
+            c.name,
+            c.flight.aoa_deg
+        );
+        assert!(s.loads.raw.lone_peaks.is_empty(), "{}", c.name);
+        // The smallest margin is then the chain's: positive where the pilot is the
+        // paper's (with four times its drag the canopy-stretch snatch exceeds the canopy's
+        // strength, raw and filtered alike).
+        let m = s.loads.raw.smallest_margin.unwrap();
+        if c.pilot.cds_scale == 1.0 && !c.name.contains("x4") {
+            assert!(m.margin > 0.0, "{}: {m:?}", c.name);
+        }
+    }
+    // f111 at 0 deg, f111_pilot_x4, mach124 and ground.
+    assert_eq!(checked, 4, "cases without sail");
+}
+
+#[test]
+fn the_tallest_peak_finds_a_lone_spike_against_the_median_of_its_neighbours() {
+    let mut e = vec![10.0; 12];
+    e[5] = 16.0; // 1.6 times its neighbours
+    e[9] = 14.0;
+    assert_eq!(tallest_peak(&e), (1.6, 5));
+    // At the chain's end, the neighbours it has.
+    e[11] = 30.0;
+    assert_eq!(tallest_peak(&e), (3.0, 11));
+}
+
+#[test]
+fn a_segment_still_paying_out_carries_no_tension_on_either_bag() {
+    // Under the continuous payout, the segment to the bag carries tension only at full
+    // length (held by a tie, or about to release its node): while its paid-out length is
+    // short of s0 the line behind it runs free, however far the body bag's mouth has moved
+    // back as material left it (docs/model/payout.md).
+    // Ties of 1e5 lb hold each node at full length for a while (MODEL.md section 4): the
+    // segment is taut then, and only then.
+    for bag in ["body", "point"] {
+        for (aoa, ties) in [("0", "150"), ("20", "150"), ("20", "1e5")] {
+            let c = with_overrides(
+                &case::builtin("f111").unwrap(),
+                [
+                    ("bag.model", bag),
+                    ("flight.aoa_deg", aoa),
+                    ("ties.strength_lb", ties),
+                ],
+            )
+            .unwrap();
+            let mut sim = Simulation::new(&c).unwrap();
+            let m = sim.model().m;
+            let (mut short, mut full_and_taut) = (0, 0);
+            while !sim.is_finished() {
+                sim.step().unwrap();
+                let k = sim.state().deployed;
+                if k >= m {
+                    break;
+                }
+                let s0 = sim.model().constants(k).elastic.s0_ft;
+                let t = sim.tensions()[k];
+                if sim.state().paid_ft < s0 {
+                    short += 1;
+                    assert_eq!(t, 0.0, "{bag} bag, {aoa} deg, segment {k} paying out");
+                } else if t > 0.0 {
+                    full_and_taut += 1;
+                }
+            }
+            assert!(short > 1000, "{bag} {aoa}: {short} steps paying out");
+            if ties == "1e5" {
+                assert!(full_and_taut > 100, "{bag}: {full_and_taut} steps held");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_sailing_f111s_smallest_raw_margin_is_marked_a_lone_peak_and_the_filtered_one_is_not() {
+    // Near the riser, segments 5 to 7 of the sailing F-111 each snap for a step or two to
+    // about 2.5 times what their neighbours carry (docs/model/loads.md, "Lone peaks"): the
+    // library says so, with the same median as `tallest_peak` above.
+    let c = with_overrides(
+        &case::builtin("f111").unwrap(),
+        [("loads.filter_hz", "200")],
+    )
+    .unwrap();
+    let s = run(&c).unwrap().summary;
+    let raw = &s.loads.raw;
+    let (ratio, j) = tallest_peak(&raw.envelope_lb);
+    assert!(ratio > 1.5 && raw.lone_peaks.contains(&j), "{ratio} at {j}");
+    let m = raw.smallest_margin.unwrap();
+    assert!(m.lone_peak && (5..=7).contains(&m.segment), "{m:?}");
+    assert!(m
+        .describe(30)
+        .ends_with("a lone peak: one segment's, size to the filtered margin"));
+    let filtered = s.loads.filtered.as_ref().unwrap();
+    assert!(filtered.lone_peaks.is_empty(), "{:?}", filtered.lone_peaks);
+    let f = filtered.smallest_margin.unwrap();
+    assert!(!f.lone_peak && f.margin > 0.4, "{f:?} against {m:?}");
 }

@@ -69,25 +69,40 @@ fn the_default_scheme_converges_on_the_sailing_f111() {
 
 #[test]
 fn the_resolved_f111_case_converges_between_its_finest_levels() {
-    // `linesail converge f111 --levels 5`: 8x against 16x within 2 % in line stretch
-    // (measured 1.7 %). Between 2x and 4x the built-in case moves 5.1 % (docs/validation/convergence.md).
+    // `linesail converge f111 --levels 5` gives 8x against 16x. A sailing run at 8x is one
+    // draw from the spread its rounding gives (the rounding probe moves its line stretch by
+    // 1.5 %, docs/validation/bag.md), so the 16x run is held to the median of nine draws of
+    // the probe at 8x: within 2 % in line stretch, 1 % in canopy stretch, 5 % in overshoot.
+    use linesail::study::montecarlo::run_sample;
     let f111 = builtin("f111");
-    let (x8, x16) = (at_factor(&f111, 8), at_factor(&f111, 16));
-    let (l8, l16) = (x8.line_stretch_s.unwrap(), x16.line_stretch_s.unwrap());
-    assert!(
-        rel(l16, l8) < 0.02,
-        "line stretch 8x {l8:.4} s, 16x {l16:.4} s"
-    );
-    let (c8, c16) = (x8.canopy_stretch_s.unwrap(), x16.canopy_stretch_s.unwrap());
-    assert!(
-        rel(c16, c8) < 0.01,
-        "canopy stretch 8x {c8:.4} s, 16x {c16:.4} s"
-    );
-    let (o8, o16) = (x8.max_overshoot_ft.unwrap(), x16.max_overshoot_ft.unwrap());
-    assert!(
-        rel(o16, o8) < 0.05,
-        "overshoot 8x {o8:.2} ft, 16x {o16:.2} ft"
-    );
+    let x8 = study::refined(&f111, 8).unwrap();
+    let probe = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/cases/rounding_probe.ron"
+    ))
+    .unwrap();
+    let inputs = study::spread::parse(&probe, "rounding_probe.ron", &x8).unwrap();
+    let draws: Vec<_> = (0..9)
+        .into_par_iter()
+        .map(|i| run_sample(&x8, &inputs, 1, i))
+        .collect();
+    let median = |key: &str| {
+        let mut v: Vec<f64> = draws.iter().map(|d| d.item.figure(key).unwrap()).collect();
+        v.sort_by(f64::total_cmp);
+        v[4]
+    };
+    let x16 = at_factor(&f111, 16);
+    for (key, got, within) in [
+        ("line_stretch_s", x16.line_stretch_s, 0.02),
+        ("canopy_stretch_s", x16.canopy_stretch_s, 0.01),
+        ("max_overshoot_ft", x16.max_overshoot_ft, 0.05),
+    ] {
+        let (m8, g16) = (median(key), got.unwrap());
+        assert!(
+            rel(g16, m8) < within,
+            "{key}: 8x median {m8:.4}, 16x {g16:.4}"
+        );
+    }
 }
 
 #[test]

@@ -8,34 +8,77 @@
 use super::{case, run};
 use serde_json::{Map, Value};
 
-/// Every named option of the model away from its default (MODEL.md's resolved ambiguities,
-/// the integrators, the controls, the payouts, the bag), each on every built-in case (the
-/// paper's cases' own discrete payout and point bag included, which repeat their base run).
-pub const OPTIONS: [(&str, &str); 14] = [
-    ("bag.model", "point"),
-    ("aero.node_load", "paper"),
-    ("aero.node_load", "segment"),
-    ("solver.integrator", "euler"),
-    ("solver.integrator", "implicit_tension"),
+/// The named options whose value is a number (off at 0 or `None` by default), each with a
+/// value to run it at. Every other named option, one of a few names or a switch, is read from
+/// the case itself by [`options`], so that a new one is in the guard without being listed
+/// here; `tests/core/bits.rs` holds this list against the table of docs/model/options.md.
+pub const NUMERIC: [(&str, &str); 10] = [
     ("lines.bending_stiffness_lb_ft2", "5"),
     ("lines.hourglass_damping", "0.2"),
     ("lines.zigzag_damping", "0.2"),
-    ("aero.reynolds_factor", "true"),
-    ("aero.crossflow_mach", "freestream"),
-    ("bag.payout", "discrete"),
-    ("bag.payout", "crossing"),
+    ("lines.line_sail_threshold_ft", "1"),
     ("bag.extraction_stroke_ft", "3"),
-    ("forebody.fixed", "true"),
+    ("bag.lip_friction", "0.4"),
+    ("pilot.fill_time_s", "0.039"),
+    ("loads.filter_hz", "200"),
+    ("loads.snatch_window_s", "0.03"),
+    ("solver.dt_s", "1e-5"),
 ];
 
-/// The options a body bag does not take (docs/model/bag.md): on a case with a body bag they
-/// run on MODEL.md's point bag, so their records are the point bag's.
-pub const POINT_BAG_ONLY: [(&str, &str); 4] = [
-    ("solver.integrator", "implicit_tension"),
-    ("bag.payout", "discrete"),
-    ("bag.payout", "crossing"),
-    ("bag.extraction_stroke_ft", "3"),
-];
+/// The names a named option at `path` takes, from the refusal of a name it does not know
+/// (serde's "unknown variant `x`, expected `a` or `b`"); `None` where the field is free text.
+fn names_of(base: &case::Case, path: &str) -> Option<Vec<String>> {
+    let e = case::with_overrides(base, [(path, "linesail-no-such-option")])
+        .err()?
+        .to_string();
+    let (_, expected) = e.split_once("unknown variant")?.1.split_once("expected")?;
+    Some(
+        expected
+            .split('`')
+            .skip(1)
+            .step_by(2)
+            .map(String::from)
+            .collect(),
+    )
+}
+
+/// Every named option of `base` away from its value there: each other name of every field
+/// that takes one of a few names (MODEL.md's resolved ambiguities, the integrators, the
+/// payouts, the bag), every switch turned over, and each of [`NUMERIC`]; all read from the
+/// case's own fields, in their order.
+pub fn options(base: &case::Case) -> Vec<(String, String)> {
+    let value = serde_json::to_value(base).unwrap();
+    let mut out = Vec::new();
+    for path in case::leaf_paths() {
+        match value.pointer(&format!("/{}", path.replace('.', "/"))) {
+            Some(Value::Bool(b)) => out.push((path, (!b).to_string())),
+            Some(Value::String(now)) => {
+                for name in names_of(base, &path).into_iter().flatten() {
+                    if &name != now {
+                        out.push((path.clone(), name));
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    out.extend(NUMERIC.iter().map(|&(p, v)| (p.to_string(), v.to_string())));
+    out
+}
+
+/// `base` with `field` set to `value`; an option one bag model refuses (the discrete
+/// payouts, the implicit step and the extraction stroke take only the point bag; the body
+/// only the continuous payout) runs on the other (a body with its continuous payout), so
+/// its record is that bag's.
+pub fn with_option(base: &case::Case, field: &str, value: &str) -> case::Case {
+    let other: &[(&str, &str)] = match base.bag.model {
+        case::BagModel::Body => &[("bag.model", "point")],
+        case::BagModel::Point => &[("bag.model", "body"), ("bag.payout", "continuous")],
+    };
+    case::with_overrides(base, [(field, value)])
+        .or_else(|_| case::with_overrides(base, other.iter().copied().chain([(field, value)])))
+        .unwrap_or_else(|e| panic!("{field}={value} on {}: {e}", base.name))
+}
 
 /// FNV-1a, 64 bits.
 pub fn digest(bytes: &[u8]) -> u64 {
@@ -58,13 +101,8 @@ pub fn current() -> Map<String, Value> {
     for b in case::BUILTIN {
         let base = case::builtin(b.name).unwrap();
         all.insert(b.name.into(), Value::String(record_digest(&base)));
-        for (field, value) in OPTIONS {
-            let c = if POINT_BAG_ONLY.contains(&(field, value)) {
-                case::with_overrides(&base, [("bag.model", "point"), (field, value)])
-            } else {
-                case::with_overrides(&base, [(field, value)])
-            }
-            .unwrap();
+        for (field, value) in options(&base) {
+            let c = with_option(&base, &field, &value);
             all.insert(
                 format!("{} {field}={value}", b.name),
                 Value::String(record_digest(&c)),

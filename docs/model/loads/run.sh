@@ -23,3 +23,15 @@ study f111_paper f111_paper
   --json > f111_discrete.json
 "$linesail" converge f111 "${point[@]}" --levels 5 --set bag.payout=discrete --set loads.filter_hz=200 \
   --plot f111_discrete.png > f111_discrete.txt
+# Lone peaks (docs/model/loads.md, "Lone peaks"): the largest raw peak near the riser of the
+# sailing F-111 (the body bag, the default) in the nodes and in the step, the point bag's,
+# and F-111 at 0 deg, which has none.
+{
+  for sets in "" "lines.nodes=60 canopy.nodes=40" "lines.nodes=120 canopy.nodes=80" \
+    "solver.courant=0.125" "solver.courant=0.0625" "bag.model=point"; do
+    # shellcheck disable=SC2086
+    cargo run -q --release -p linesail-core --example lone_peaks -- f111 --near 15 $sets
+  done
+  cargo run -q --release -p linesail-core --example lone_peaks -- f111 flight.aoa_deg=0
+} > lone_peaks.txt
+

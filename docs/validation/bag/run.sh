@@ -2,8 +2,8 @@
 # Reruns the bag-as-a-body study of docs/validation/bag.md: every option of the body bag
 # alone and the physically argued combination, at 1x, 2x and 4x nodes (the step following
 # the segments), on F-111 at 0, 10, 20 and 30 deg, f111_pilot_x4, mach124 and ground, as
-# JSON in this folder; the F-111 loads to 8x, the step refined alone, and the rounding
-# probe. About 3 minutes on 2 cores.
+# JSON in this folder; the F-111 loads to 8x, the step refined alone, the velocity
+# material leaves with, and the rounding probe. About 3 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")"
 linesail=${LINESAIL:-../../../target/release/linesail}
@@ -55,6 +55,12 @@ for refine in both time; do
     --refine $refine --compare bag.crossflow=cylinder --json > "f111_crossflow_loads_$refine.json"
   "$linesail" converge f111 "${combined[@]}" --set loads.filter_hz=200 --levels 4 \
     --refine $refine --compare lines.bag_friction_lb=300 --json > "f111_combined_loads_$refine.json"
+done
+# The velocity packed material leaves the body with (docs/model/bag.md, "The step, in
+# order"): the centre's (the default) against the mouth's, in the nodes and in the step.
+for refine in both time; do
+  "$linesail" converge f111 --set bag.model=body --set loads.filter_hz=200 --levels 3 \
+    --refine $refine --compare bag.exit_velocity=mouth --json > "f111_exit_velocity_$refine.json"
 done
 # The rounding probe of the body bag and of the argued combination at 20 deg: the spread
 # one ulp gives.

@@ -265,6 +265,9 @@ pub struct Bag {
     /// outside over the restraint inside is exp(mu x wrap angle), the angle between the
     /// leaving segment and the mouth's axis (the capstan law). Default 0 (no lip friction).
     pub lip_friction: f64,
+    /// `body`: the velocity packed material leaves the bag with, into the node it joins.
+    /// Default `centre` (docs/model/bag.md, "The step, in order").
+    pub exit_velocity: ExitVelocity,
 }
 
 impl Default for Bag {
@@ -280,6 +283,7 @@ impl Default for Bag {
             cds_ft2: 0.0,
             crossflow: BagCrossflow::None,
             lip_friction: 0.0,
+            exit_velocity: ExitVelocity::Centre,
         }
     }
 }
@@ -333,6 +337,20 @@ pub enum BagCrossflow {
     /// velocity of each point, the turn included: a side force and a moment that damps the
     /// turn.
     Cylinder,
+}
+
+/// The velocity packed material leaves a body bag with (docs/model/bag.md, "The step, in
+/// order"). Linear momentum is exact under both.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ExitVelocity {
+    /// The bag centre's velocity; the centre of what stays keeps it. The default.
+    #[default]
+    Centre,
+    /// The mouth's, with the bag's turn (the velocity of the point the material leaves
+    /// from); what stays moves on as the rigid body it is, its new centre at the rigid
+    /// body's velocity there and its rate kept.
+    Mouth,
 }
 
 /// What the bag and pilot do once the vent is out (`bag.model: body`).
@@ -643,6 +661,7 @@ pub struct Loads {
 named_option!(Payout { Discrete => "discrete", Crossing => "crossing", Continuous => "continuous" });
 named_option!(BagModel { Point => "point", Body => "body" });
 named_option!(BagCrossflow { None => "none", Cylinder => "cylinder" });
+named_option!(ExitVelocity { Centre => "centre", Mouth => "mouth" });
 named_option!(AfterCanopyStretch { Attached => "attached", Released => "released" });
 named_option!(CrossflowMach { Normal => "normal", Freestream => "freestream" });
 named_option!(SkinFriction { Paper => "paper", Prandtl => "prandtl" });

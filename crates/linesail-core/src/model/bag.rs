@@ -38,6 +38,9 @@ pub struct BagBody {
     pub bridle: Elastic,
     /// What happens at canopy stretch.
     pub after_canopy_stretch: AfterCanopyStretch,
+    /// `bag.exit_velocity: mouth`: packed material leaves with the mouth's velocity, not
+    /// the centre's.
+    pub exit_at_mouth: bool,
 }
 
 impl BagBody {
@@ -73,6 +76,7 @@ impl BagBody {
                 wave_speed_ft_s: f64::INFINITY,
             },
             after_canopy_stretch: p.after_canopy_stretch,
+            exit_at_mouth: b.exit_velocity == crate::case::ExitVelocity::Mouth,
         })
     }
 

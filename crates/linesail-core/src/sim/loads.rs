@@ -29,14 +29,19 @@ pub struct Margin {
     pub load_per_member_lb: f64,
     /// Strength per member, lb: a line's rated strength, the canopy's total strength.
     pub strength_per_member_lb: f64,
+    /// The load there is a lone peak ([`lone_peaks`]): one segment's, which its
+    /// neighbours do not carry, so a snap of the lumped chain rather than a load of the
+    /// line (docs/model/loads.md, "Lone peaks"); the filtered margin is the one to size to.
+    pub lone_peak: bool,
 }
 
 impl Margin {
     /// The margin and where, in words: "+0.25 at segment 10 (per line: 3200 lb against
     /// 4000 lb)". `line_segments` is n_L: segments below it are line segments.
+    /// A lone peak adds so: "..., a lone peak: one segment's, size to the filtered margin".
     pub fn describe(&self, line_segments: usize) -> String {
         format!(
-            "{:+.2} at segment {} ({}: {:.0} lb against {:.0} lb)",
+            "{:+.2} at segment {} ({}: {:.0} lb against {:.0} lb){}",
             self.margin,
             self.segment,
             if self.segment < line_segments {
@@ -45,7 +50,12 @@ impl Margin {
                 "canopy"
             },
             self.load_per_member_lb,
-            self.strength_per_member_lb
+            self.strength_per_member_lb,
+            if self.lone_peak {
+                ", a lone peak: one segment's, size to the filtered margin"
+            } else {
+                ""
+            }
         )
     }
 }
@@ -61,10 +71,13 @@ pub struct LoadSet {
     pub canopy_stretch_snatch: Option<Peak>,
     /// Largest tension of each segment 0..M-1 before canopy stretch, lb.
     pub envelope_lb: Vec<f64>,
-    /// Each segment's margin against its strength (`None`: never loaded).
+    /// Each segment's margin against its strength (`None`: never loaded, that is never
+    /// above [`UNLOADED_FRACTION`] of its strength).
     pub margins: Vec<Option<f64>>,
     /// The smallest of them, and where (`None` if no segment was loaded).
     pub smallest_margin: Option<Margin>,
+    /// The segments whose largest tension is a lone peak ([`lone_peaks`]), in order.
+    pub lone_peaks: Vec<usize>,
 }
 
 /// The loads of a run.
@@ -152,6 +165,7 @@ impl LoadRecorder {
                 .and_then(|s| peak_in(riser, s + 1, s + 1 + window, dt)),
             margins: margins(model, &envelope),
             smallest_margin: smallest_margin(model, &envelope),
+            lone_peaks: lone_peaks(&envelope),
             envelope_lb: envelope,
         };
         let raw = set(&self.riser, raw_envelope_lb.to_vec());
@@ -228,12 +242,54 @@ pub fn peak_in(x: &[f64], from: usize, to: usize, dt_s: f64) -> Option<Peak> {
     })
 }
 
-/// Each segment's margin of safety against its strength, strength over load minus 1.
+/// The largest load, as a fraction of a segment's strength, at which the segment counts as
+/// never loaded: its margin is `None` rather than a figure of a million or more. A segment
+/// that only ever sits at its rest length carries the rounding of its strain (1e-8 lb, a
+/// "margin" of 1e12), which is no load a designer sizes to (docs/model/loads.md,
+/// "Margins").
+pub const UNLOADED_FRACTION: f64 = 1e-6;
+
+/// Each segment's margin of safety against its strength, strength over load minus 1;
+/// `None` where the segment never carried more than [`UNLOADED_FRACTION`] of its strength.
 pub fn margins(model: &Model, envelope_lb: &[f64]) -> Vec<Option<f64>> {
     envelope_lb
         .iter()
         .zip(&model.strength_lb)
-        .map(|(&load, &strength)| (load > 0.0).then(|| strength / load - 1.0))
+        .map(|(&load, &strength)| {
+            (load > UNLOADED_FRACTION * strength).then(|| strength / load - 1.0)
+        })
+        .collect()
+}
+
+/// How many times the median of its neighbours' peaks a segment's peak must exceed to be a
+/// lone peak.
+pub const LONE_PEAK_RATIO: f64 = 1.5;
+
+/// The segments whose largest tension stands more than [`LONE_PEAK_RATIO`] times above the
+/// median of the largest tensions of the three segments on each side (fewer at the chain's
+/// ends; the median of an even count is the mean of the middle two). A line carries a snap
+/// as a wave that loads its neighbours within a few steps, so a load that stands alone is
+/// the lumped chain's, not the line's (docs/model/loads.md, "Lone peaks").
+pub fn lone_peaks(envelope_lb: &[f64]) -> Vec<usize> {
+    let n = envelope_lb.len();
+    (0..n)
+        .filter(|&j| {
+            let mut near: Vec<f64> = (j.saturating_sub(3)..(j + 4).min(n))
+                .filter(|&i| i != j)
+                .map(|i| envelope_lb[i])
+                .collect();
+            if near.is_empty() {
+                return false;
+            }
+            near.sort_by(f64::total_cmp);
+            let k = near.len();
+            let median = if k % 2 == 1 {
+                near[k / 2]
+            } else {
+                0.5 * (near[k / 2 - 1] + near[k / 2])
+            };
+            envelope_lb[j] > LONE_PEAK_RATIO * median
+        })
         .collect()
 }
 
@@ -253,6 +309,7 @@ fn smallest_margin(model: &Model, envelope_lb: &[f64]) -> Option<Margin> {
                 segment,
                 load_per_member_lb: envelope_lb[segment] / n,
                 strength_per_member_lb: model.strength_lb[segment] / n,
+                lone_peak: lone_peaks(envelope_lb).contains(&segment),
             }
         })
 }
@@ -272,23 +329,58 @@ mod tests {
     }
 
     #[test]
+    fn a_lone_peak_stands_over_half_as_high_again_as_its_neighbours_median() {
+        let mut e = vec![100.0; 20];
+        e[5] = 151.0; // over 1.5 times its neighbours' 100
+        e[9] = 150.0; // exactly 1.5: not
+                      // Two tall neighbours side by side: each has the other among its six, whose median
+                      // is then still 100.
+        e[14] = 400.0;
+        e[15] = 380.0;
+        // At the end, the neighbours it has: 17, 18, 19 against 200.
+        e[0] = 200.0;
+        assert_eq!(lone_peaks(&e), vec![0, 5, 14, 15]);
+        // Five in a row: the inner three's neighbours' median is 400, the ends' 250, so
+        // the ends stand out and the middle does not.
+        let mut e = vec![100.0; 20];
+        e[8..13].copy_from_slice(&[400.0; 5]);
+        assert_eq!(lone_peaks(&e), vec![8, 12]);
+    }
+
+    #[test]
     fn margins_are_strength_over_load_minus_one_per_member() {
         let model = Model::new(&crate::case::builtin("f111").unwrap()).unwrap();
         let mut envelope = vec![0.0; model.m];
         envelope[3] = 48.0 * 2000.0; // 2000 lb a line against 4000: margin 1
         envelope[35] = 144_000.0 / 4.0; // a quarter of the canopy's strength: margin 3
         envelope[10] = 48.0 * 3200.0; // 3200 lb a line: margin 0.25, the smallest
+                                      // A segment at its rest length carries only its strain's rounding: no margin.
+        envelope[49] = 144_000.0 * 0.5e-6;
+        envelope[20] = 48.0 * 4000.0 * 2e-6; // twice the floor: a (huge) margin
         let m = margins(&model, &envelope);
         assert_eq!(m[0], None);
+        assert_eq!(m[49], None);
+        assert!((m[20].unwrap() - 499_999.0).abs() < 1e-6);
         assert!((m[3].unwrap() - 1.0).abs() < 1e-12);
         assert!((m[35].unwrap() - 3.0).abs() < 1e-12);
         let s = smallest_margin(&model, &envelope).unwrap();
         assert_eq!(s.segment, 10);
+        // Segment 10 stands alone among unloaded neighbours: a lone peak.
+        assert!(s.lone_peak);
         assert!((s.margin - 0.25).abs() < 1e-12);
         assert!((s.load_per_member_lb - 3200.0).abs() < 1e-9);
         assert_eq!(s.strength_per_member_lb, 4000.0);
         assert_eq!(
             s.describe(30),
+            "+0.25 at segment 10 (per line: 3200 lb against 4000 lb), a lone peak: one \
+             segment's, size to the filtered margin"
+        );
+        let chain = Margin {
+            lone_peak: false,
+            ..s
+        };
+        assert_eq!(
+            chain.describe(30),
             "+0.25 at segment 10 (per line: 3200 lb against 4000 lb)"
         );
     }

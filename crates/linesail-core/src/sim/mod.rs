@@ -8,7 +8,7 @@ pub mod simulation;
 pub mod state;
 pub mod timeline;
 
-pub use loads::{LoadSet, Loads, Margin, Peak};
+pub use loads::{LoadSet, Loads, Margin, Peak, UNLOADED_FRACTION};
 pub use measures::{Measures, Shape};
 pub use run::{run, End, Outcome, Run, Summary};
 pub use simulation::{Deployment, Simulation};

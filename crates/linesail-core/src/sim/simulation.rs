@@ -431,7 +431,16 @@ impl Simulation {
         }
         let el = &model.constants(k).elastic;
         let (mouth, mouth_v) = st.mouth(model);
-        put(k, segment(pos[k], vel[k], mouth, mouth_v, prev, el));
+        let (t, s, rate, tn) = segment(pos[k], vel[k], mouth, mouth_v, prev, el);
+        // Under the continuous payout a segment still paying out has free line behind it
+        // at the mouth: it carries no tension until its paid-out length is whole, however
+        // far the mouth has moved since it was measured (docs/model/payout.md).
+        // (In the run-on segment M-1 runs to the bag whole: the vent is out.)
+        let paying_out = model.payout == Payout::Continuous
+            && k == st.deployed
+            && k < model.m
+            && st.paid_ft < el.s0_ft;
+        put(k, (t, s, rate, if paying_out { 0.0 } else { tn }));
     }
 
     /// Adds the chain's aerodynamic load on nodes 1..=k to the forces in `self.acc`, lumped
@@ -864,7 +873,8 @@ impl Simulation {
     /// follows the bag out to full length at zero strain, its new material merged into node
     /// k; at full length, node k+1 is released once the tension that would hold it beats
     /// its tie, at zero strain along the segment with node k's velocity and its share of the
-    /// segment's mass (docs/model/loads.md).
+    /// segment's mass. The release is judged on the state the step's forces then see: the
+    /// mouth where the merge has moved a body bag's centre (docs/model/bag.md, "The step").
     fn pay_out(&mut self) -> Option<Deployment> {
         let m = self.model.m;
         let k = self.state.deployed;
@@ -873,15 +883,21 @@ impl Simulation {
         }
         let class = *self.model.constants(k);
         let (s0, lambda) = (class.elastic.s0_ft, class.lambda_slug_ft);
-        let (mouth, mouth_v) = self.state.mouth(&self.model);
-        let d_vec = mouth - self.state.pos[k];
-        let d = d_vec.length();
+        let (mouth, _) = self.state.mouth(&self.model);
+        let d = (mouth - self.state.pos[k]).length();
         let paid = self.state.paid_ft.max(d.min(s0));
         if paid > self.state.paid_ft {
             self.merge_from_bag(k, lambda * (paid - self.state.paid_ft));
             self.state.paid_ft = paid;
         }
-        if paid < s0 || d <= s0 {
+        if paid < s0 {
+            return None;
+        }
+        // A point bag's mouth is where it was; a body bag's moved back with the material.
+        let (mouth, mouth_v) = self.state.mouth(&self.model);
+        let d_vec = mouth - self.state.pos[k];
+        let d = d_vec.length();
+        if d <= s0 {
             return None;
         }
         let t = d_vec / d;
@@ -919,8 +935,14 @@ impl Simulation {
     }
 
     /// Moves `dm` of packed material out of the bag into body `j` (0: the forebody), an
-    /// inelastic merge at the bag's velocity: mass and momentum kept exactly.
+    /// inelastic merge at the velocity the material leaves with (the bag centre's, or with
+    /// `bag.exit_velocity: mouth` the mouth's): mass and momentum kept exactly
+    /// (docs/model/bag.md, "The step, in order").
     fn merge_from_bag(&mut self, j: usize, dm: f64) {
+        let exit_v = match &self.model.bag_body {
+            Some(b) if b.exit_at_mouth => self.state.mouth(&self.model).1,
+            _ => self.state.bag_vel,
+        };
         let st = &mut self.state;
         let own = if j == 0 {
             self.model.forebody_mass_slug
@@ -929,14 +951,20 @@ impl Simulation {
         };
         let mass = own + st.node_mass_slug[j];
         if !(j == 0 && self.model.forebody_fixed) {
-            st.vel[j] = (mass * st.vel[j] + dm * st.bag_vel) / (mass + dm);
+            st.vel[j] = (mass * st.vel[j] + dm * exit_v) / (mass + dm);
         }
         st.node_mass_slug[j] += dm;
         if let Some(b) = &self.model.bag_body {
             // The material leaves at the mouth, so the centre of what stays moves back by
             // dm / (M - dm) times the half length.
             let half = 0.5 * b.length_ft(st.bag_mass_slug);
-            st.bag_pos += (dm * half / (st.bag_mass_slug - dm)) * st.bag_axis;
+            let shift = dm * half / (st.bag_mass_slug - dm);
+            st.bag_pos += shift * st.bag_axis;
+            if b.exit_at_mouth {
+                // What stays turns on as a rigid body: its new centre moves at the rigid
+                // velocity there, which keeps the momentum the material took at the mouth.
+                st.bag_vel += (shift * st.bag_rate_rad_s) * st.bag_axis.perp();
+            }
         }
         st.bag_mass_slug -= dm;
     }

@@ -161,6 +161,7 @@ impl Simulation {
 mod tests {
     use super::*;
     use crate::case::{builtin, with_overrides};
+    use crate::sim::State;
 
     /// F-111 with a body bag and the given overrides.
     fn sim(sets: &[(&str, &str)]) -> Simulation {
@@ -176,8 +177,9 @@ mod tests {
     ];
 
     /// The bag at rest along +x with the pilot at the bridle's rest length behind it, and
-    /// node 1 straight below the mouth, its segment 1 % long and lengthening at `sdot`
-    /// (ft/s); the forebody on node 1 (the riser slack). Returns the bag's half length.
+    /// node 1 straight below the mouth, its segment paid out whole, 1 % long and
+    /// lengthening at `sdot` (ft/s); the forebody on node 1 (the riser slack). Returns the
+    /// bag's half length.
     fn line_at_right_angles(s: &mut Simulation, sdot: f64) -> f64 {
         let b = s.model.bag_body.unwrap();
         let st = &mut s.state;
@@ -194,6 +196,7 @@ mod tests {
         st.vel[1] = DVec2::new(0.0, -sdot);
         st.pos[0] = st.pos[1];
         st.vel[0] = st.vel[1];
+        st.paid_ft = s0;
         half
     }
 
@@ -295,13 +298,64 @@ mod tests {
     }
 
     #[test]
+    fn material_leaving_at_the_mouth_takes_its_velocity_and_the_bag_turns_on_as_a_rigid_body() {
+        // A bag turning at 20 rad/s gives node 1 a slug of packed material: at the centre's
+        // velocity by default, at the mouth's with `bag.exit_velocity: mouth`, whose bag then
+        // moves its new centre at the rigid velocity there. Momentum is exact either way.
+        for mouth in [false, true] {
+            let mut s = sim(&[
+                NO_AIR.as_slice(),
+                &[("bag.exit_velocity", if mouth { "mouth" } else { "centre" })],
+            ]
+            .concat());
+            line_at_right_angles(&mut s, 0.0);
+            s.state.bag_rate_rad_s = 20.0;
+            s.state.node_mass_slug[1] = 0.01;
+            let before = s.state.clone();
+            let (_, mouth_v) = before.mouth(&s.model);
+            let dm = 0.002;
+            s.merge_from_bag(1, dm);
+            let st = &s.state;
+            let exit_v = if mouth { mouth_v } else { before.bag_vel };
+            let want = (0.01 * before.vel[1] + dm * exit_v) / (0.01 + dm);
+            assert!(
+                (st.vel[1] - want).length() < 1e-12,
+                "{mouth}: {}",
+                st.vel[1]
+            );
+            let b = s.model.bag_body.unwrap();
+            let shift = dm * 0.5 * b.length_ft(before.bag_mass_slug) / (before.bag_mass_slug - dm);
+            let rigid = before.bag_vel + shift * 20.0 * before.bag_axis.perp();
+            let bag_want = if mouth { rigid } else { before.bag_vel };
+            assert!(
+                (st.bag_vel - bag_want).length() < 1e-12,
+                "{mouth}: {}",
+                st.bag_vel
+            );
+            assert_eq!(st.bag_rate_rad_s, 20.0);
+            let p = |x: &State| x.bag_mass_slug * x.bag_vel + x.node_mass_slug[1] * x.vel[1];
+            let scale = before.bag_mass_slug * mouth_v.length();
+            assert!((p(st) - p(&before)).length() < 1e-12 * scale, "{mouth}");
+            // Turning, the mouth's velocity is not the centre's: the options differ.
+            assert!((mouth_v - before.bag_vel).length() > 1.0);
+        }
+    }
+
+    #[test]
     fn momentum_is_kept_with_the_bag_turning_and_the_pilot_swinging() {
+        for exit in ["centre", "mouth"] {
+            momentum_is_kept_with(exit);
+        }
+    }
+
+    fn momentum_is_kept_with(exit: &str) {
         let mut s = sim(&[
             NO_AIR.as_slice(),
             &[
                 ("bag.lip_friction", "0.8"),
                 ("lines.bag_friction_lb", "80"),
                 ("solver.t_end_s", "0.3"),
+                ("bag.exit_velocity", exit),
             ],
         ]
         .concat());
