@@ -115,22 +115,30 @@ impl Resolved {
     pub fn draw(&self, rng: &mut impl Rng) -> Result<f64, String> {
         for _ in 0..MAX_REJECTIONS {
             let v = match self.dist {
+                // `parse` has built each distribution once already (`drawable`); a
+                // Resolved made some other way fails its sample instead of the program.
                 Dist::Normal { mean, sd } => {
-                    let mean = mean.expect("resolved");
-                    Normal::new(mean, sd).expect("checked").sample(rng)
+                    let mean = mean.ok_or_else(|| format!("{}: no mean", self.path))?;
+                    Normal::new(mean, sd)
+                        .map_err(|e| format!("{}: {e}", self.path))?
+                        .sample(rng)
                 }
                 Dist::Uniform { lo, hi } => {
                     if lo == hi {
                         lo
                     } else {
-                        Uniform::new_inclusive(lo, hi).expect("checked").sample(rng)
+                        Uniform::new_inclusive(lo, hi)
+                            .map_err(|e| format!("{}: {e}", self.path))?
+                            .sample(rng)
                     }
                 }
                 Dist::Triangular { lo, mode, hi } => {
                     if lo == hi {
                         lo
                     } else {
-                        Triangular::new(lo, hi, mode).expect("checked").sample(rng)
+                        Triangular::new(lo, hi, mode)
+                            .map_err(|e| format!("{}: {e}", self.path))?
+                            .sample(rng)
                     }
                 }
             };
@@ -253,6 +261,12 @@ fn resolve(input: &Input, case: &Case) -> Result<Resolved, String> {
             )
         }
     };
+    if !drawable(&dist) {
+        return Err(format!(
+            "the distribution{unit} cannot be drawn from: scaled to the case its numbers or \
+             its width are not finite; narrow it"
+        ));
+    }
     let (mut lo, mut hi) = support;
     if let Some(t) = input.truncate {
         let tl = t.lo.map(|v| v * k);
@@ -309,6 +323,23 @@ fn resolve(input: &Input, case: &Case) -> Result<Resolved, String> {
     })
 }
 
+/// Whether `dist` can be sampled: its numbers, and the width the sampler scales by, are
+/// finite (a relative spread can overflow once multiplied by the case's value).
+fn drawable(dist: &Dist) -> bool {
+    let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+    match *dist {
+        Dist::Normal { mean, sd } => {
+            mean.is_some_and(|m| finite(&[m, sd]) && Normal::new(m, sd).is_ok())
+        }
+        Dist::Uniform { lo, hi } => {
+            finite(&[lo, hi]) && (lo == hi || Uniform::new_inclusive(lo, hi).is_ok())
+        }
+        Dist::Triangular { lo, mode, hi } => {
+            finite(&[lo, mode, hi]) && (lo == hi || Triangular::new(lo, hi, mode).is_ok())
+        }
+    }
+}
+
 fn ordered(a: f64, b: f64) -> (f64, f64) {
     if a <= b {
         (a, b)
@@ -355,6 +386,10 @@ mod tests {
             ("Spread(inputs: [\n  (path: \"canopy.weight_lb\", dist: Normal(sd: 5.0))])", "2:10", "add a truncation"),
             ("Spread(inputs: [(path: \"flight.aoa_deg\", dist: Uniform(lo: 0.0, hi: 200.0))])", "1:24", "upper end 200"),
             ("Spread(inputs: [(path: \"nope.x\", dist: Uniform(lo: 0.0, hi: 2.0))])", "1:24", "no such field"),
+            // Finite as written, not once scaled by the case's value (2400 lb).
+            ("Spread(inputs: [(path: \"forebody.weight_lb\", dist: Normal(sd: 1e307), relative: true, truncate: Some((lo: Some(0.5), hi: Some(2.0))))])", "1:24", "cannot be drawn"),
+            ("Spread(inputs: [(path: \"forebody.weight_lb\", dist: Uniform(lo: 0.5, hi: 1e306), relative: true)])", "1:24", "cannot be drawn"),
+            ("Spread(inputs: [(path: \"forebody.weight_lb\", dist: Triangular(lo: 0.5, mode: 1.0, hi: 1e306), relative: true)])", "1:24", "cannot be drawn"),
             ("Spread(inputs: [(path: \"lines.nodes\", dist: Uniform(lo: 10.0, hi: 20.0))])", "1:24", "real-valued"),
             ("Spread(inputs: [(path: \"flight.aoa_deg\", dist: Triangular(lo: 0.0, mode: 30.0, hi: 20.0))])", "1:24", "lo <= mode"),
             ("Spread(inputs: [(path: \"flight.aoa_deg\", dist: Gauss(sd: 1.0))])", "1:", "Gauss"),
@@ -383,6 +418,31 @@ mod tests {
         for _ in 0..1000 {
             let v = r[0].draw(&mut rng).unwrap();
             assert!((15.0..=22.0).contains(&v), "{v}");
+        }
+    }
+
+    #[test]
+    fn a_distribution_that_cannot_be_drawn_fails_its_draw_and_not_the_program() {
+        use rand::SeedableRng;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        for dist in [
+            Dist::Normal {
+                mean: Some(1.0),
+                sd: f64::INFINITY,
+            },
+            Dist::Uniform {
+                lo: 0.0,
+                hi: f64::INFINITY,
+            },
+        ] {
+            let r = Resolved {
+                path: "forebody.weight_lb".into(),
+                dist,
+                lo: None,
+                hi: None,
+            };
+            let e = r.draw(&mut rng).unwrap_err();
+            assert!(e.starts_with("forebody.weight_lb: "), "{e}");
         }
     }
 }
