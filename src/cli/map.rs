@@ -126,9 +126,9 @@ pub fn map(a: &MapArgs) -> Result<(), Failure> {
         write(&case, &params, &map, OutKind::Csv, p)?;
     }
     if a.json {
-        print!("{}", json_text(&case, &map));
+        out!("{}", json_text(&case, &map));
     } else {
-        print!("{}", table(&case, &map));
+        out!("{}", table(&case, &map));
     }
     Ok(())
 }

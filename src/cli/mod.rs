@@ -1,5 +1,24 @@
 //! The `linesail` command line.
 
+/// `print!` to stdout that ends the command with exit status 1 and a message when the write
+/// fails (a full disk, a closed file), instead of panicking as `print!` does. A closed
+/// pipe still ends the program quietly (SIGPIPE, in [`main`]). Only in functions that
+/// return `Result<_, Failure>`.
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        write!(std::io::stdout(), $($arg)*).map_err($crate::cli::stdout_failed)?
+    }};
+}
+
+/// [`out!`] with a newline, as `println!`.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout(), $($arg)*).map_err($crate::cli::stdout_failed)?
+    }};
+}
+
 mod chart;
 mod load;
 mod map;
@@ -138,6 +157,11 @@ impl Failure {
     }
 }
 
+/// A failed write to stdout: the run's failure (exit 1), naming what failed.
+pub(crate) fn stdout_failed(e: std::io::Error) -> Failure {
+    Failure::Run(anyhow::anyhow!("writing to standard output: {e}"))
+}
+
 /// Maps a library error to its exit class.
 pub fn classify(e: linesail::Error) -> Failure {
     match e {
@@ -165,6 +189,12 @@ pub fn main() -> ExitCode {
         }
         Some(cmd) => dispatch(cmd),
     };
+    // What is still buffered (a table's last line without its newline) is written now, so
+    // that its failure is reported too rather than lost at exit.
+    let result = result.and_then(|()| {
+        use std::io::Write as _;
+        std::io::stdout().flush().map_err(stdout_failed)
+    });
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Input(e)) => {
@@ -182,16 +212,16 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
     match cmd {
         Command::Cases => {
             for b in case::BUILTIN {
-                println!("{:<14} {}", b.name, b.title);
+                outln!("{:<14} {}", b.name, b.title);
             }
             Ok(())
         }
         Command::Case { case, ron } => {
             let c = load::load_case(&case.case, &case.set).map_err(Failure::input)?;
             if ron {
-                print!("{}", case::to_ron(&c));
+                out!("{}", case::to_ron(&c));
             } else {
-                println!("{}", case::to_json(&c));
+                outln!("{}", case::to_json(&c));
             }
             Ok(())
         }
@@ -217,7 +247,7 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
                 .transpose()
                 .map_err(Failure::input)?;
             let base = url.split('#').next().unwrap_or(&url);
-            println!("{base}#{}", case::link::fragment(&c, other.as_ref()));
+            outln!("{base}#{}", case::link::fragment(&c, other.as_ref()));
             Ok(())
         }
         #[cfg(feature = "gui")]
@@ -330,20 +360,20 @@ fn run(
             measured: comparison.as_ref(),
             resolution: checked.as_deref(),
         };
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&r).expect("a summary always serializes")
         );
     } else {
-        print!("{}", report::summary_table(&c, &out.summary));
+        out!("{}", report::summary_table(&c, &out.summary));
         if events {
-            print!("{}", report::events_table(&out.summary));
+            out!("{}", report::events_table(&out.summary));
         }
         if let Some(cmp) = &comparison {
-            print!("{}", report::comparison_table(cmp));
+            out!("{}", report::comparison_table(cmp));
         }
         if let Some(rows) = &checked {
-            print!("{}", report::resolution_table(rows));
+            out!("{}", report::resolution_table(rows));
         }
     }
     Ok(())

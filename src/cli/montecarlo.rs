@@ -97,9 +97,9 @@ pub fn montecarlo(a: &MonteCarloArgs) -> Result<(), Failure> {
         write(&case, &params, &samples, &summary, OutKind::Csv, p)?;
     }
     if a.json {
-        print!("{}", json_text(&case, &params, &summary));
+        out!("{}", json_text(&case, &params, &summary));
     } else {
-        print!("{}", table(&case, &params, &summary));
+        out!("{}", table(&case, &params, &summary));
     }
     Ok(())
 }

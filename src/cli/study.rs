@@ -153,42 +153,44 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
     }
     if a.json {
         let doc = linesail::report::converge(&case, a.refine, &studies);
-        println!("{}", serde_json::to_string_pretty(&doc).expect("json"));
+        outln!("{}", serde_json::to_string_pretty(&doc).expect("json"));
         return Ok(());
     }
     for st in &studies {
-        println!(
+        outln!(
             "{}: refinement study ({}: {}), {}",
             case.name,
             a.refine.name(),
             a.refine.describe(),
             st.label
         );
-        print!("  {:<40}", "level");
+        out!("  {:<40}", "level");
         for l in &st.levels {
-            print!(" {:>10}", l.variant.label);
+            out!(" {:>10}", l.variant.label);
         }
-        println!(
+        outln!(
             " {:>12} {:>7} {:>11}  behaviour",
-            "finest chg", "order", "limit"
+            "finest chg",
+            "order",
+            "limit"
         );
-        print!("  {:<40}", "line + canopy nodes");
+        out!("  {:<40}", "line + canopy nodes");
         for s in &st.summaries {
-            print!(" {:>10}", format!("{}+{}", s.line_nodes, s.canopy_nodes));
+            out!(" {:>10}", format!("{}+{}", s.line_nodes, s.canopy_nodes));
         }
-        println!();
-        print!("  {:<40}", "dt, s");
+        outln!();
+        out!("  {:<40}", "dt, s");
         for s in &st.summaries {
-            print!(" {:>10.3e}", s.dt_s);
+            out!(" {:>10.3e}", s.dt_s);
         }
-        println!();
+        outln!();
         for f in FIGURES {
-            print!("  {:<40}", format!("{} ({})", f.key, f.unit));
+            out!("  {:<40}", format!("{} ({})", f.key, f.unit));
             for v in st.values(&f) {
-                print!(" {:>10}", fmt(v));
+                out!(" {:>10}", fmt(v));
             }
             let an = st.analyse(&f);
-            println!(
+            outln!(
                 " {:>12} {:>7} {:>11}  {}",
                 pct(an.finest_change),
                 an.order.map_or("-".into(), |p| format!("{p:.2}")),
@@ -196,11 +198,11 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
                 an.behaviour.describe()
             );
         }
-        print!("  {:<40}", "line sail");
+        out!("  {:<40}", "line sail");
         for s in &st.summaries {
-            print!(" {:>10}", if s.line_sail { "yes" } else { "no" });
+            out!(" {:>10}", if s.line_sail { "yes" } else { "no" });
         }
-        println!();
+        outln!();
     }
     Ok(())
 }
@@ -304,7 +306,7 @@ pub fn fit(a: &FitArgs) -> Result<(), Failure> {
         return Err(e);
     }
     if a.json {
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&json!({
                 "case": case.name,
@@ -322,7 +324,7 @@ pub fn fit(a: &FitArgs) -> Result<(), Failure> {
         );
         return Ok(());
     }
-    println!(
+    outln!(
         "{}: {} in {} +- {} {} by {path} in {lo}..{hi} ({} runs, resolution {:.3e})",
         case.name,
         figure.key,
@@ -333,17 +335,17 @@ pub fn fit(a: &FitArgs) -> Result<(), Failure> {
         result.resolution
     );
     if result.ranges.is_empty() {
-        println!("  no value lands in the band");
+        outln!("  no value lands in the band");
     }
     for (a, b) in &result.ranges {
-        println!("  in the band: {path} from {a:.6} to {b:.6}");
+        outln!("  in the band: {path} from {a:.6} to {b:.6}");
     }
     for (a, b) in &result.jumps {
-        println!("  jumps across the target between {a:.6} and {b:.6}");
+        outln!("  jumps across the target between {a:.6} and {b:.6}");
     }
     match result.best {
-        Some((x, f)) => println!("  best: {path} = {x:.6} gives {} = {f:.6}", figure.key),
-        None => println!("  no run reached {}", figure.key),
+        Some((x, f)) => outln!("  best: {path} = {x:.6} gives {} = {f:.6}", figure.key),
+        None => outln!("  no run reached {}", figure.key),
     }
     Ok(())
 }

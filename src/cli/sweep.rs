@@ -65,24 +65,24 @@ pub fn sweep(a: &SweepArgs) -> Result<(), Failure> {
         write(&params, &items, OutKind::Csv, p)?;
     }
     if a.json {
-        print!("{}", json_text(&params, &items));
+        out!("{}", json_text(&params, &items));
         return Ok(());
     }
-    println!("{}: sweep of {path}", case.name);
-    print!("  {:>12}", path.rsplit('.').next().unwrap_or(path));
+    outln!("{}: sweep of {path}", case.name);
+    out!("  {:>12}", path.rsplit('.').next().unwrap_or(path));
     for f in FIGURES {
-        print!(
+        out!(
             " {:>14}",
             f.key.trim_end_matches("_ft_s").trim_end_matches("_s")
         );
     }
-    println!("  line sail");
+    outln!("  line sail");
     for (v, it) in params.values.iter().zip(&items) {
-        print!("  {v:>12}");
+        out!("  {v:>12}");
         for x in &it.figures {
-            print!(" {:>14}", fmt(*x));
+            out!(" {:>14}", fmt(*x));
         }
-        println!("  {}", if it.line_sail { "yes" } else { "no" });
+        outln!("  {}", if it.line_sail { "yes" } else { "no" });
     }
     Ok(())
 }

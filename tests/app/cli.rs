@@ -608,3 +608,34 @@ fn a_body_bag_run_prints_its_bridle_s_peak_and_a_point_bag_s_does_not() {
         .get("peak_bridle_tension")
         .is_none());
 }
+
+#[cfg(target_os = "linux")]
+#[test]
+fn a_full_stdout_ends_the_command_with_exit_1_and_a_message_not_a_panic() {
+    // /dev/full refuses every write with ENOSPC, as a full disk does.
+    for args in [
+        &["cases"][..],
+        &["case", "f111", "--ron"],
+        &["run", "ground", "--json"],
+        &["run", "ground", "--events"],
+        &["sweep", "ground", "--vary", "ties.strength_lb=0:300:2"],
+    ] {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_linesail"))
+            .args(args)
+            .stdout(
+                std::fs::File::options()
+                    .write(true)
+                    .open("/dev/full")
+                    .unwrap(),
+            )
+            .output()
+            .unwrap();
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {e}");
+        assert!(
+            e.contains("writing to standard output: No space left on device"),
+            "{args:?}: {e}"
+        );
+        assert!(!e.contains("panicked"), "{args:?}: {e}");
+    }
+}
