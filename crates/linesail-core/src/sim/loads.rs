@@ -155,18 +155,22 @@ impl LoadRecorder {
         let window = model.run_on_steps as usize;
         // Steps up to and including canopy stretch count for the peaks and the envelope.
         let deploying = self.canopy_stretch_step.map_or(self.riser.len(), |s| s + 1);
-        let set = |riser: &[f64], envelope: Vec<f64>| LoadSet {
-            peak_riser: peak_in(riser, 0, deploying, dt).unwrap_or(Peak { lb: 0.0, t_s: 0.0 }),
-            line_stretch_snatch: self
-                .line_stretch_step
-                .and_then(|s| peak_in(riser, s + 1, s + 1 + window, dt)),
-            canopy_stretch_snatch: self
-                .canopy_stretch_step
-                .and_then(|s| peak_in(riser, s + 1, s + 1 + window, dt)),
-            margins: margins(model, &envelope),
-            smallest_margin: smallest_margin(model, &envelope),
-            lone_peaks: lone_peaks(&envelope),
-            envelope_lb: envelope,
+        let set = |riser: &[f64], envelope: Vec<f64>| {
+            let margins = margins(model, &envelope);
+            let lone = lone_peaks(&envelope);
+            LoadSet {
+                peak_riser: peak_in(riser, 0, deploying, dt).unwrap_or(Peak { lb: 0.0, t_s: 0.0 }),
+                line_stretch_snatch: self
+                    .line_stretch_step
+                    .and_then(|s| peak_in(riser, s + 1, s + 1 + window, dt)),
+                canopy_stretch_snatch: self
+                    .canopy_stretch_step
+                    .and_then(|s| peak_in(riser, s + 1, s + 1 + window, dt)),
+                smallest_margin: smallest_margin(model, &envelope, &margins, &lone),
+                margins,
+                lone_peaks: lone,
+                envelope_lb: envelope,
+            }
         };
         let raw = set(&self.riser, raw_envelope_lb.to_vec());
         let filtered = model.load_filter.map(|f| {
@@ -293,8 +297,15 @@ pub fn lone_peaks(envelope_lb: &[f64]) -> Vec<usize> {
         .collect()
 }
 
-fn smallest_margin(model: &Model, envelope_lb: &[f64]) -> Option<Margin> {
-    margins(model, envelope_lb)
+/// The smallest of `margins` (each segment's, from [`margins`]) and where, marked when
+/// that segment is among `lone` ([`lone_peaks`]).
+fn smallest_margin(
+    model: &Model,
+    envelope_lb: &[f64],
+    margins: &[Option<f64>],
+    lone: &[usize],
+) -> Option<Margin> {
+    margins
         .iter()
         .enumerate()
         .filter_map(|(j, m)| m.map(|m| (j, m)))
@@ -309,7 +320,7 @@ fn smallest_margin(model: &Model, envelope_lb: &[f64]) -> Option<Margin> {
                 segment,
                 load_per_member_lb: envelope_lb[segment] / n,
                 strength_per_member_lb: model.strength_lb[segment] / n,
-                lone_peak: lone_peaks(envelope_lb).contains(&segment),
+                lone_peak: lone.contains(&segment),
             }
         })
 }
@@ -363,7 +374,7 @@ mod tests {
         assert!((m[20].unwrap() - 499_999.0).abs() < 1e-6);
         assert!((m[3].unwrap() - 1.0).abs() < 1e-12);
         assert!((m[35].unwrap() - 3.0).abs() < 1e-12);
-        let s = smallest_margin(&model, &envelope).unwrap();
+        let s = smallest_margin(&model, &envelope, &m, &lone_peaks(&envelope)).unwrap();
         assert_eq!(s.segment, 10);
         // Segment 10 stands alone among unloaded neighbours: a lone peak.
         assert!(s.lone_peak);
