@@ -63,13 +63,7 @@ fn main() {
     let middle_ft = |j: usize| (0..j).map(s0).sum::<f64>() + 0.5 * s0(j);
     let lone = linesail_core::sim::loads::lone_peaks(&envelope);
     let ratio = |j: usize| {
-        let mut around: Vec<f64> = (j.saturating_sub(3)..(j + 4).min(m))
-            .filter(|&i| i != j)
-            .map(|i| envelope[i])
-            .collect();
-        around.sort_by(f64::total_cmp);
-        let k = around.len();
-        envelope[j] / (0.5 * (around[(k - 1) / 2] + around[k / 2]))
+        linesail_core::sim::loads::neighbours_median(&envelope, j).map_or(0.0, |m| envelope[j] / m)
     };
     let j = match near {
         Some(ft) => (0..m).filter(|&j| middle_ft(j) <= ft).fold(0, |a, b| {

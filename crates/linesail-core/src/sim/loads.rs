@@ -275,26 +275,28 @@ pub const LONE_PEAK_RATIO: f64 = 1.5;
 /// as a wave that loads its neighbours within a few steps, so a load that stands alone is
 /// the lumped chain's, not the line's (docs/model/loads.md, "Lone peaks").
 pub fn lone_peaks(envelope_lb: &[f64]) -> Vec<usize> {
-    let n = envelope_lb.len();
-    (0..n)
+    (0..envelope_lb.len())
         .filter(|&j| {
-            let mut near: Vec<f64> = (j.saturating_sub(3)..(j + 4).min(n))
-                .filter(|&i| i != j)
-                .map(|i| envelope_lb[i])
-                .collect();
-            if near.is_empty() {
-                return false;
-            }
-            near.sort_by(f64::total_cmp);
-            let k = near.len();
-            let median = if k % 2 == 1 {
-                near[k / 2]
-            } else {
-                0.5 * (near[k / 2 - 1] + near[k / 2])
-            };
-            envelope_lb[j] > LONE_PEAK_RATIO * median
+            neighbours_median(envelope_lb, j).is_some_and(|m| envelope_lb[j] > LONE_PEAK_RATIO * m)
         })
         .collect()
+}
+
+/// The median of the largest tensions of the three segments on each side of segment `j`
+/// (fewer at the chain's ends; the mean of the middle two of an even count), lb; `None`
+/// for a chain of one segment.
+pub fn neighbours_median(envelope_lb: &[f64], j: usize) -> Option<f64> {
+    let mut near: Vec<f64> = (j.saturating_sub(3)..(j + 4).min(envelope_lb.len()))
+        .filter(|&i| i != j)
+        .map(|i| envelope_lb[i])
+        .collect();
+    near.sort_by(f64::total_cmp);
+    let k = near.len();
+    match k {
+        0 => None,
+        _ if k % 2 == 1 => Some(near[k / 2]),
+        _ => Some(0.5 * (near[k / 2 - 1] + near[k / 2])),
+    }
 }
 
 /// The smallest of `margins` (each segment's, from [`margins`]) and where, marked when
@@ -342,15 +344,22 @@ mod tests {
     #[test]
     fn a_lone_peak_stands_over_half_as_high_again_as_its_neighbours_median() {
         let mut e = vec![100.0; 20];
-        e[5] = 151.0; // over 1.5 times its neighbours' 100
-        e[9] = 150.0; // exactly 1.5: not
-                      // Two tall neighbours side by side: each has the other among its six, whose median
-                      // is then still 100.
+        // Segment 5 stands over 1.5 times above its neighbours' 100, segment 9 exactly 1.5
+        // times (not lone).
+        e[5] = 151.0;
+        e[9] = 150.0;
+        // Two tall neighbours side by side: each has the other among its six, whose median
+        // is then still 100.
         e[14] = 400.0;
         e[15] = 380.0;
-        // At the end, the neighbours it has: 17, 18, 19 against 200.
+        // At the end, the neighbours it has: segments 1, 2 and 3, against 200.
         e[0] = 200.0;
         assert_eq!(lone_peaks(&e), vec![0, 5, 14, 15]);
+        assert_eq!(neighbours_median(&e, 0), Some(100.0));
+        // Six neighbours of segment 12 (9, 10, 11, 13, 14, 15): 150, 100, 100, 100, 400,
+        // 380, whose middle two are 100 and 150.
+        assert_eq!(neighbours_median(&e, 12), Some(125.0));
+        assert_eq!(neighbours_median(&[5.0], 0), None);
         // Five in a row: the inner three's neighbours' median is 400, the ends' 250, so
         // the ends stand out and the middle does not.
         let mut e = vec![100.0; 20];
@@ -365,7 +374,8 @@ mod tests {
         envelope[3] = 48.0 * 2000.0; // 2000 lb a line against 4000: margin 1
         envelope[35] = 144_000.0 / 4.0; // a quarter of the canopy's strength: margin 3
         envelope[10] = 48.0 * 3200.0; // 3200 lb a line: margin 0.25, the smallest
-                                      // A segment at its rest length carries only its strain's rounding: no margin.
+
+        // A segment at its rest length carries only its strain's rounding: no margin.
         envelope[49] = 144_000.0 * 0.5e-6;
         envelope[20] = 48.0 * 4000.0 * 2e-6; // twice the floor: a (huge) margin
         let m = margins(&model, &envelope);

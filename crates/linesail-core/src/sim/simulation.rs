@@ -874,7 +874,7 @@ impl Simulation {
     /// k; at full length, node k+1 is released once the tension that would hold it beats
     /// its tie, at zero strain along the segment with node k's velocity and its share of the
     /// segment's mass. The release is judged on the state the step's forces then see: the
-    /// mouth where the merge has moved a body bag's centre (docs/model/bag.md, "The step").
+    /// mouth where the merge has moved a body bag's centre (docs/model/bag.md, "The step, in order").
     fn pay_out(&mut self) -> Option<Deployment> {
         let m = self.model.m;
         let k = self.state.deployed;
