@@ -40,7 +40,7 @@ pub use linesail_study::files;
 pub use linesail_study::{export, measured, report, study};
 
 // The simulation core, its own crate (crates/linesail-core), under its modules' names.
-pub use linesail_core::{atmosphere, case, error, model, signal, sim, table, units};
+pub use linesail_core::{atmosphere, case, error, model, num, signal, sim, table, units};
 
 pub use case::Case;
 pub use error::{CaseError, Error, SimError};

@@ -112,11 +112,19 @@ def test_a_time_outside_the_run_raises_case_error():
 
 
 def test_a_failed_run_raises_run_error_with_the_command_lines_message(cli):
-    p = cli.run("run", "f111", "--set", "aero.flat_plate_cd=1e300")
+    # A 1e-300 lb store with a 1e6 ft^2 drag area, each in its range: the first step's
+    # acceleration overflows.
+    p = cli.run(
+        "run", "f111", "--set", "forebody.weight_lb=1e-300", "--set", "forebody.cds_ft2=1e6"
+    )
     assert p.returncode == 1
     expected = p.stderr.strip()[len("run failed: "):]
     with pytest.raises(linesail.RunError) as e:
-        linesail.run(linesail.case("f111").set("aero.flat_plate_cd", 1e300))
+        linesail.run(
+            linesail.case("f111")
+            .set("forebody.weight_lb", 1e-300)
+            .set("forebody.cds_ft2", 1e6)
+        )
     assert str(e.value) == expected
     assert "non-finite" in str(e.value)
     assert isinstance(e.value, RuntimeError)

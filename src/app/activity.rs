@@ -15,6 +15,9 @@ pub struct Activity {
     pub busy: bool,
 }
 
+/// A run estimated past this (at the reference rate) shows its estimate, s.
+pub const LONG_RUN_S: f64 = 2.0;
+
 fn busy(text: impl Into<String>, progress: Option<f32>) -> Activity {
     Activity {
         text: text.into(),
@@ -35,8 +38,14 @@ pub fn activity(live: &LiveRun, map: Option<(usize, usize)>) -> Activity {
     }
     if live.running() {
         let f = live.fraction.clamp(0.0, 1.0);
+        // A long run says how long it should take in all, as the command line's bar does.
+        let estimate = live
+            .estimate_s
+            .filter(|&s| s > LONG_RUN_S)
+            .map(|s| format!(", at most {} in all", crate::model::work::duration(s)))
+            .unwrap_or_default();
         return busy(
-            format!("running the case: {:.0} % of its time", 100.0 * f),
+            format!("running the case: {:.0} % of its time{estimate}", 100.0 * f),
             Some(f as f32),
         );
     }
@@ -120,5 +129,27 @@ mod tests {
         assert_eq!(a.text, "map: 10 of 99 cells");
         assert_eq!(a.progress, Some(10.0 / 99.0));
         assert!(!activity(&live, Some((99, 99))).busy);
+    }
+
+    #[test]
+    fn a_long_run_shows_its_estimate_and_a_short_one_does_not() {
+        let short = LiveRun::new(1, crate::case::builtin("ground").unwrap());
+        let a = activity(&short, None);
+        assert_eq!(a.text, "running the case: 0 % of its time");
+        // f111 at 1000 line nodes to t_end: 1.7e9 node-steps, at most 17 s at the
+        // reference rate (the run ends at canopy stretch, in about 5 s).
+        let c = crate::case::with_overrides(
+            &crate::case::builtin("f111").unwrap(),
+            [("lines.nodes", "1000")],
+        )
+        .unwrap();
+        let mut long = LiveRun::new(1, c);
+        long.fraction = 0.25;
+        let a = activity(&long, None);
+        assert_eq!(
+            a.text,
+            "running the case: 25 % of its time, at most 17 s in all"
+        );
+        assert_eq!(a.progress, Some(0.25));
     }
 }

@@ -20,6 +20,9 @@ pub struct LiveRun {
     pub error: Option<String>,
     /// Fraction of t_end reached.
     pub fraction: f64,
+    /// The run's estimated time at the reference rate, s (docs/guide/limits.md; `None`
+    /// where the case is refused).
+    pub estimate_s: Option<f64>,
     /// Wall time the whole run took.
     pub elapsed: Option<Duration>,
     /// Sample times, for the time control.
@@ -36,6 +39,9 @@ pub struct LiveRun {
 impl LiveRun {
     /// A run just requested.
     pub fn new(generation: u64, case: Case) -> Self {
+        let estimate_s = crate::model::Model::new(&case)
+            .ok()
+            .map(|m| m.work.seconds());
         Self {
             generation,
             case,
@@ -43,6 +49,7 @@ impl LiveRun {
             outcome: None,
             error: None,
             fraction: 0.0,
+            estimate_s,
             elapsed: None,
             times: Vec::new(),
             check: None,

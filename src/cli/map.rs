@@ -83,7 +83,7 @@ struct Params {
 
 /// Runs `linesail map`.
 pub fn map(a: &MapArgs) -> Result<(), Failure> {
-    let case = load::load_case(&a.case.case, &a.case.set).map_err(Failure::input)?;
+    let case = load::load_case(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
     let x = Axis::parse(&a.x, &case).map_err(|e| Failure::input(anyhow!("--x {}: {e}", a.x)))?;
     let y = Axis::parse(&a.y, &case).map_err(|e| Failure::input(anyhow!("--y {}: {e}", a.y)))?;
     if x.path == y.path {
@@ -142,6 +142,18 @@ pub fn merged(
 ) -> Result<(), Failure> {
     let params: Params = shard::params(fp)?;
     let case = shard::case(fp)?;
+    // The parameters as a fresh `map` would check them.
+    let bad = |axis: &str, e: String| Failure::input(anyhow!("the parts' {axis} axis: {e}"));
+    params.spec.x.check(&case).map_err(|e| bad("x", e))?;
+    params.spec.y.check(&case).map_err(|e| bad("y", e))?;
+    if Figure::by_key(&params.spec.metric).is_none() {
+        return Err(Failure::input(anyhow!(
+            "the parts' metric {}: no such figure",
+            linesail::num::clip(&params.spec.metric)
+        )));
+    }
+    shard::check_size(params.size)?;
+    shard::check_total("cells", params.spec.len(), items.len())?;
     let map = Map::new(params.spec.clone(), &case, shard::typed(items)?);
     write(&case, &params, &map, kind, out)
 }

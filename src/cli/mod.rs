@@ -21,6 +21,7 @@ macro_rules! outln {
 
 mod chart;
 mod load;
+mod long;
 mod map;
 mod montecarlo;
 #[cfg(feature = "gui")]
@@ -62,6 +63,22 @@ pub struct CaseArgs {
     /// solver.integrator=euler. Repeatable; an unknown PATH lists the valid ones.
     #[arg(long = "set", value_name = "PATH=VALUE", value_parser = load::parse_set)]
     pub set: Vec<(String, String)>,
+    /// Run even when a run is estimated past the work limit of a minute (sets
+    /// solver.allow_long; docs/guide/limits.md). `run` and `render` show a long run's
+    /// progress on a terminal and stop cleanly on Ctrl-C.
+    #[arg(long)]
+    pub long: bool,
+}
+
+impl CaseArgs {
+    /// The overrides: every `--set`, then `--long`'s.
+    pub fn overrides(&self) -> Vec<(String, String)> {
+        let mut out = self.set.clone();
+        if self.long {
+            out.push(("solver.allow_long".into(), "true".into()));
+        }
+        out
+    }
 }
 
 #[derive(Subcommand, Debug)]
@@ -149,6 +166,8 @@ pub enum Failure {
     Input(anyhow::Error),
     /// The run itself failed: exit 1.
     Run(anyhow::Error),
+    /// Ctrl-C stopped a run before it wrote anything: exit 130, as a shell reports SIGINT.
+    Interrupted(String),
 }
 
 impl Failure {
@@ -179,6 +198,7 @@ pub fn main() -> ExitCode {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
+    quiet_device_select();
     let cli = Cli::parse();
     let result = match cli.command {
         None => open_app(cli.case.as_deref(), cli.data.as_deref()),
@@ -205,6 +225,26 @@ pub fn main() -> ExitCode {
             eprintln!("run failed: {e:#}");
             ExitCode::from(1)
         }
+        Err(Failure::Interrupted(why)) => {
+            eprintln!("{why}");
+            ExitCode::from(130)
+        }
+    }
+}
+
+/// Mesa's Vulkan device-select layer asks Wayland which display to prefer, and where no
+/// session is (no XDG_RUNTIME_DIR: a batch job, CI, a container) libwayland prints "error:
+/// XDG_RUNTIME_DIR is invalid or not set" for every adapter search, though nothing is
+/// wrong. Without a session there is no display to prefer, so the layer is switched off
+/// (its own NODEVICE_SELECT) unless the user chose a device (MESA_VK_DEVICE_SELECT) or set
+/// it either way. Before any thread starts: the environment is changed once, here.
+fn quiet_device_select() {
+    let session =
+        std::env::var_os("XDG_RUNTIME_DIR").is_some_and(|d| std::path::Path::new(&d).is_dir());
+    let chosen = std::env::var_os("NODEVICE_SELECT").is_some()
+        || std::env::var_os("MESA_VK_DEVICE_SELECT").is_some();
+    if !session && !chosen {
+        std::env::set_var("NODEVICE_SELECT", "1");
     }
 }
 
@@ -217,7 +257,7 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
             Ok(())
         }
         Command::Case { case, ron } => {
-            let c = load::load_case(&case.case, &case.set).map_err(Failure::input)?;
+            let c = load::load_case(&case.case, &case.overrides()).map_err(Failure::input)?;
             if ron {
                 out!("{}", case::to_ron(&c));
             } else {
@@ -240,7 +280,7 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
         Command::MonteCarlo(args) => montecarlo::montecarlo(&args),
         Command::Merge(args) => merge(&args),
         Command::Link { case, url, compare } => {
-            let c = load::load_case(&case.case, &case.set).map_err(Failure::input)?;
+            let c = load::load_case(&case.case, &case.overrides()).map_err(Failure::input)?;
             let other = compare
                 .as_deref()
                 .map(|name| load::load_case(name, &[]))
@@ -311,7 +351,7 @@ fn run(
     data: Option<&std::path::Path>,
     check: bool,
 ) -> Result<(), Failure> {
-    let c = load::load_case(&args.case, &args.set).map_err(Failure::input)?;
+    let c = load::load_case(&args.case, &args.overrides()).map_err(Failure::input)?;
     // The checks' cases are made before anything runs, so that a case they cannot refine
     // fails at once.
     let checks = check
@@ -331,17 +371,13 @@ fn run(
         check_writable(path).map_err(Failure::Input)?;
     }
     let (out, checked) = match &checks {
-        None => (linesail::run(&c).map_err(classify)?, None),
+        None => (long::run(&c, "run")?, None),
         Some((nodes, step)) => {
             let (run, (n, s)) = rayon::join(
-                || linesail::run(&c),
-                || rayon::join(|| linesail::run(nodes), || linesail::run(step)),
+                || long::run(&c, "run"),
+                || rayon::join(|| long::run(nodes, "2x nodes"), || long::run(step, "dt/2")),
             );
-            let (run, n, s) = (
-                run.map_err(classify)?,
-                n.map_err(classify)?,
-                s.map_err(classify)?,
-            );
+            let (run, n, s) = (run?, n?, s?);
             let rows = linesail::study::resolution::rows(&run.summary, &n.summary, &s.summary);
             (run, Some(rows))
         }

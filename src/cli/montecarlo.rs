@@ -55,7 +55,7 @@ struct Params {
 
 /// Runs `linesail montecarlo`.
 pub fn montecarlo(a: &MonteCarloArgs) -> Result<(), Failure> {
-    let case = load::load_case(&a.case.case, &a.case.set).map_err(Failure::input)?;
+    let case = load::load_case(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
     let name = a.spread.display().to_string();
     let text = std::fs::read_to_string(&a.spread)
         .with_context(|| format!("--spread: cannot read {name}"))
@@ -113,6 +113,14 @@ pub fn merged(
 ) -> Result<(), Failure> {
     let params: Params = shard::params(fp)?;
     let case = shard::case(fp)?;
+    spread::check_resolved(&params.inputs, &case).map_err(|e| {
+        Failure::input(anyhow!(
+            "the parts' spread {}: {e}",
+            linesail::num::clip(&params.spread)
+        ))
+    })?;
+    shard::check_size(params.size)?;
+    shard::check_total("samples", params.n, items.len())?;
     let samples: Vec<Sample> = shard::typed(items)?;
     let summary = mc::summarise(&samples);
     write(&case, &params, &samples, &summary, kind, out)

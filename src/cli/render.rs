@@ -1,6 +1,6 @@
 //! `linesail render`: the deployment view off-screen, to PNG.
 
-use super::{check_writable, classify, load, CaseArgs, Failure};
+use super::{check_writable, load, CaseArgs, Failure};
 use anyhow::{anyhow, Context};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -82,7 +82,7 @@ fn gpu() -> Result<Headless, Failure> {
 
 /// Runs `linesail render`.
 pub fn render(a: &RenderArgs) -> Result<(), Failure> {
-    let case = load::load_case(&a.case.case, &a.case.set).map_err(Failure::input)?;
+    let case = load::load_case(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
     let data = a
         .data
         .as_deref()
@@ -133,7 +133,7 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
             )));
         }
     }
-    let out = linesail::run(&case).map_err(classify)?;
+    let out = super::long::run(&case, "run")?;
     let control = ViewControl {
         view_box: a.view_box,
         inset: a.inset,

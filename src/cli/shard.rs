@@ -236,10 +236,36 @@ pub fn params<T: serde::de::DeserializeOwned>(fp: &Fingerprint) -> Result<T, Fai
     })
 }
 
-/// The study's case back from its fingerprint.
+/// The study's case back from its fingerprint, validated as a case file is.
 pub fn case(fp: &Fingerprint) -> Result<linesail::Case, Failure> {
-    serde_json::from_value(fp.case.clone())
-        .map_err(|e| Failure::input(anyhow!("the parts' case does not read back ({e})")))
+    let case: linesail::Case = serde_json::from_value(fp.case.clone())
+        .map_err(|e| Failure::input(anyhow!("the parts' case does not read back ({e})")))?;
+    linesail::case::validate(&case)
+        .map_err(|e| Failure::input(anyhow!("the parts' case is not a valid case: {e}")))?;
+    Ok(case)
+}
+
+/// Refuses parts whose item count is not the one their parameters make.
+pub fn check_total(what: &str, expected: usize, got: usize) -> Result<(), Failure> {
+    if expected == got {
+        return Ok(());
+    }
+    Err(Failure::input(anyhow!(
+        "the parts hold {got} items, but their parameters make {expected} {what}"
+    )))
+}
+
+/// Refuses a picture size outside what the command line takes (`--size`).
+pub fn check_size(size: [u32; 2]) -> Result<(), Failure> {
+    let (lo, hi) = linesail::export::SIZE_RANGE;
+    if size.iter().all(|s| (lo..=hi).contains(s)) {
+        return Ok(());
+    }
+    Err(Failure::input(anyhow!(
+        "the parts' picture size {}x{}: each side must be {lo} to {hi} px",
+        size[0],
+        size[1]
+    )))
 }
 
 /// Formats a figure for CSV: shortest text that reads back to the same number; empty for none.

@@ -119,7 +119,7 @@ fn pct(x: Option<f64>) -> String {
 
 pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
     super::chart::need_renderer("--plot", a.plot.is_some())?;
-    let case: Case = load::load_case(&a.case.case, &a.case.set).map_err(Failure::input)?;
+    let case: Case = load::load_case(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
     if let Some(path) = &a.plot {
         check_writable(path).map_err(Failure::Input)?;
     }
@@ -231,7 +231,7 @@ pub struct FitArgs {
 }
 
 pub fn fit(a: &FitArgs) -> Result<(), Failure> {
-    let case: Case = load::load_case(&a.case.case, &a.case.set).map_err(Failure::input)?;
+    let case: Case = load::load_case(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
     let (path, range) = &a.vary;
     let (lo, hi) = study::parse_range(range)
         .map_err(|e| Failure::input(anyhow::anyhow!("--vary {path}={range}: {e}")))?;

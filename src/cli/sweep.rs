@@ -35,7 +35,7 @@ struct Params {
 
 /// Runs `linesail sweep`.
 pub fn sweep(a: &SweepArgs) -> Result<(), Failure> {
-    let case = load::load_case(&a.case.case, &a.case.set).map_err(Failure::input)?;
+    let case = load::load_case(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
     let (path, spec) = &a.vary;
     let values = study::sweep_values(spec)
         .map_err(|e| Failure::input(anyhow!("--vary {path}={spec}: {e}")))?;
@@ -95,6 +95,11 @@ pub fn merged(
     out: &Path,
 ) -> Result<(), Failure> {
     let params: Params = shard::params(fp)?;
+    // The field and every value as a fresh `sweep` would check them.
+    let case = shard::case(fp)?;
+    study::sweep_variants(&case, &params.path, &params.values)
+        .map_err(|e| Failure::input(anyhow!("the parts' sweep: {e}")))?;
+    shard::check_total("values", params.values.len(), items.len())?;
     if kind == OutKind::Png {
         return Err(Failure::input(anyhow!(
             "--out {}: a sweep merges to .json or .csv",

@@ -80,7 +80,9 @@ fn a_failed_run_leaves_no_csv_and_exits_1() {
         "run",
         "f111",
         "--set",
-        "aero.flat_plate_cd=1e300",
+        "forebody.weight_lb=1e-300",
+        "--set",
+        "forebody.cds_ft2=1e6",
         "--csv",
         path.to_str().unwrap(),
     ]);

@@ -8,6 +8,7 @@ mod common;
 
 mod cli;
 mod cli_render;
+mod hardening;
 mod measured;
 mod render;
 mod studies;

@@ -604,7 +604,7 @@ fn bad_study_input_is_refused_and_writes_nothing() {
     );
     std::fs::write(
         &spread,
-        "Spread(inputs: [\n  (path: \"canopy.weight_lb\", dist: Normal(sd: 20.0)),\n])\n",
+        "Spread(inputs: [\n  (path: \"canopy.weight_lb\", dist: Normal(sd: 25.0)),\n])\n",
     )
     .unwrap();
     refused(

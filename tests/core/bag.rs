@@ -223,11 +223,11 @@ fn bad_body_bag_input_is_refused_by_field() {
         "bag.packing_density_lb_ft3",
         "> 0",
     );
-    refused(&[("bag.cds_ft2", "-1")], "bag.cds_ft2", ">= 0");
+    refused(&[("bag.cds_ft2", "-1")], "bag.cds_ft2", "between 0 and");
     refused(
         &[("pilot.fill_time_s", "-0.01")],
         "pilot.fill_time_s",
-        ">= 0",
+        "between 0 and",
     );
     refused(&[("bag.payout", "discrete")], "bag.payout", "continuous");
     // Each of the point bag's own options names the way to it.

@@ -217,7 +217,9 @@ fn an_unknown_node_load_scheme_names_the_place_and_the_schemes() {
 fn bending_stiffness_and_the_sail_threshold_are_range_checked() {
     let m = invalid(&[("lines.bending_stiffness_lb_ft2", "-1")]);
     assert!(
-        m.starts_with("lines.bending_stiffness_lb_ft2: must be >= 0, got -1"),
+        m.starts_with(
+            "lines.bending_stiffness_lb_ft2: must be between 0 and 1e9 lb ft^2, got -1 lb ft^2"
+        ),
         "{m}"
     );
     let mut c = case::builtin("f111").unwrap();

@@ -160,7 +160,15 @@ fn samples_every_millisecond_and_at_every_event() {
 
 #[test]
 fn a_run_that_goes_non_finite_says_where() {
-    let c = case_with("f111", &[("aero.flat_plate_cd", "1e300")]);
+    // A store of 1e-300 lb with a drag area of 1e6 ft^2, each in its range: its first
+    // step's acceleration overflows.
+    let c = case_with(
+        "f111",
+        &[
+            ("forebody.weight_lb", "1e-300"),
+            ("forebody.cds_ft2", "1e6"),
+        ],
+    );
     let err = run(&c).unwrap_err();
     let msg = err.to_string();
     assert!(msg.contains("non-finite"), "{msg}");

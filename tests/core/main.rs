@@ -17,6 +17,7 @@ mod formulas;
 mod headless;
 mod inspect;
 mod invariants;
+mod limits;
 mod loads;
 mod options;
 mod paper;

@@ -50,6 +50,10 @@ pub fn options(base: &case::Case) -> Vec<(String, String)> {
     let value = serde_json::to_value(base).unwrap();
     let mut out = Vec::new();
     for path in case::leaf_paths() {
+        // Lifts the work limit only: no number of a run depends on it.
+        if path == "solver.allow_long" {
+            continue;
+        }
         match value.pointer(&format!("/{}", path.replace('.', "/"))) {
             Some(Value::Bool(b)) => out.push((path, (!b).to_string())),
             Some(Value::String(now)) => {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Trunk's post-build hook: runs binaryen's wasm-opt -Oz over the release build's module.
+# Trunk's post-build hook: runs binaryen's wasm-opt -Oz, twice, over the release build's module.
 # wasm-opt comes from the npm registry's `binaryen` package, pinned in tests/web/package.json
 # (`npm ci` in tests/web installs it) and run under node, where it takes minutes on two
 # cores; its output is cached by the input's SHA-256, so an unchanged module costs nothing.
@@ -28,14 +28,16 @@ sri() { python3 -c 'import base64, hashlib, sys; print("sha384-" + base64.b64enc
 for wasm in "$TRUNK_STAGING_DIR"/*.wasm; do
   key=$(sha256sum "$wasm" | cut -c1-64)
   old_sri=$(sri "$wasm")
-  hit="$cache/$key-binaryen-$version-Oz.wasm"
+  hit="$cache/$key-binaryen-$version-Oz-Oz.wasm"
   before=$(stat -c %s "$wasm")
   if [ -f "$hit" ]; then
     echo "wasm-opt: cached output for $(basename "$wasm") ($key)"
   else
-    echo "wasm-opt: optimising $(basename "$wasm") ($before bytes) with binaryen $version -Oz (minutes under node)"
+    echo "wasm-opt: optimising $(basename "$wasm") ($before bytes) with binaryen $version -Oz -Oz (minutes under node)"
     start=$(date +%s)
-    node "$opt" "$wasm" -Oz --enable-bulk-memory --enable-nontrapping-float-to-int \
+    # Two rounds of -Oz: the second finds what the first's inlining and merging left (about
+    # 6 kB more; docs/guide/web.md, "Size and first draw").
+    node "$opt" "$wasm" -Oz -Oz --enable-bulk-memory --enable-nontrapping-float-to-int \
       --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue --enable-simd \
       -o "$hit.tmp"
     mv "$hit.tmp" "$hit"

@@ -17,6 +17,7 @@
 pub mod atmosphere;
 pub mod case;
 pub mod error;
+pub mod num;
 pub mod table;
 pub mod units;
 

@@ -21,7 +21,7 @@
 #![warn(missing_docs)]
 
 // The case layer below (crates/linesail-case), under its modules' names.
-pub use linesail_case::{atmosphere, case, error, table, units};
+pub use linesail_case::{atmosphere, case, error, num, table, units};
 
 pub mod model;
 pub mod signal;

@@ -44,6 +44,60 @@ pub fn load_data(path: &Path) -> Result<crate::measured::Measured> {
     )?)
 }
 
+/// The start of the names of `path`'s temporary files: `.linesail-NAME.`, then the writing
+/// process's id, a dot, random letters and `.part`.
+fn part_prefix(path: &Path) -> String {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    format!(".linesail-{name}.")
+}
+
+/// Removes the temporary files a killed write of the same target left in `dir`: those
+/// whose writing process no longer runs on this machine. A live writer's file is left
+/// alone, and so is every other file. Best effort: what cannot be read or removed stays.
+fn remove_stale_parts(dir: &Path, prefix: &str) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let Some(rest) = name
+            .to_str()
+            .and_then(|n| n.strip_prefix(prefix))
+            .filter(|r| r.ends_with(".part"))
+        else {
+            continue;
+        };
+        let Some(pid) = rest.split('.').next().and_then(|p| p.parse::<u32>().ok()) else {
+            continue;
+        };
+        if pid != std::process::id() && !process_runs(pid) {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
+}
+
+/// Whether process `pid` runs on this machine (where that cannot be told: yes, so that
+/// nothing is removed).
+fn process_runs(pid: u32) -> bool {
+    #[cfg(unix)]
+    {
+        let Ok(pid) = i32::try_from(pid) else {
+            return true;
+        };
+        // SAFETY: signal 0 sends nothing; it only asks whether the process exists.
+        let r = unsafe { libc::kill(pid, 0) };
+        r == 0 || std::io::Error::last_os_error().raw_os_error() != Some(libc::ESRCH)
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = pid;
+        true
+    }
+}
+
 /// Writes `bytes` to `path` atomically.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     write_atomic_with(path, |w| w.write_all(bytes))
@@ -58,8 +112,10 @@ pub fn write_atomic_with(
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
+    let prefix = part_prefix(path);
+    remove_stale_parts(dir, &prefix);
     let mut tmp = tempfile::Builder::new()
-        .prefix(".linesail-")
+        .prefix(&format!("{prefix}{}.", std::process::id()))
         .suffix(".part")
         .tempfile_in(dir)
         .with_context(|| {
@@ -87,4 +143,33 @@ pub fn write_atomic_with(
         .map_err(|e| e.error)
         .with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
+}
+
+#[cfg(all(test, unix))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_killed_write_s_part_is_removed_by_the_next_write() {
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("map.json");
+        // What a killed process left: a pid that runs no process (above the kernel's pid
+        // limit), and a live one's (this test's parent, pid 1's child chain: pid 1 runs).
+        let dead = dir.path().join(".linesail-map.json.4294967.abcdef.part");
+        let live = dir.path().join(".linesail-map.json.1.ghijkl.part");
+        let other = dir.path().join(".linesail-other.json.4294967.mnopqr.part");
+        for p in [&dead, &live, &other] {
+            std::fs::write(p, "half").unwrap();
+        }
+        write_atomic(&target, b"whole").unwrap();
+        assert_eq!(std::fs::read(&target).unwrap(), b"whole");
+        assert!(!dead.exists(), "the dead writer's part stays");
+        assert!(live.exists(), "a live writer's part was removed");
+        assert!(other.exists(), "another target's part was removed");
+        let left: Vec<_> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .collect();
+        assert_eq!(left.len(), 3, "{left:?}");
+    }
 }

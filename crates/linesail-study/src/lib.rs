@@ -15,5 +15,5 @@ pub mod report;
 pub mod study;
 
 // The core's modules under the names the studies use.
-use linesail_core::{case, error, model, sim};
+use linesail_core::{case, error, model, num, sim};
 use linesail_core::{run, Case, CaseError};

@@ -14,7 +14,9 @@ mod named;
 pub use builtin::{builtin, builtin_names, BuiltinCase, BUILTIN};
 pub use parse::{from_ron, to_json, to_ron};
 pub use set::{leaf_paths, real_at, set_path, with_overrides, Slider, SLIDERS, SLIDER_PATHS};
-pub use validate::validate;
+pub use validate::{
+    allowed, limit, validate, Limit, Range, LIMITS, MAX_LINES, MAX_NODES, MAX_TIES,
+};
 
 use named::named_option;
 use serde::{Deserialize, Serialize};
@@ -623,6 +625,9 @@ pub struct Solver {
     pub t_end_s: f64,
     /// Spacing of the recorded samples, s (events are recorded too). Default 0.001.
     pub sample_interval_s: f64,
+    /// Run even when the run's estimate passes the work limit (a minute at the reference
+    /// rate, docs/guide/limits.md); `--long` on the command line sets it. Default false.
+    pub allow_long: bool,
 }
 
 impl Default for Solver {
@@ -634,6 +639,7 @@ impl Default for Solver {
             dt_s: None,
             t_end_s: 1.0,
             sample_interval_s: 0.001,
+            allow_long: false,
         }
     }
 }

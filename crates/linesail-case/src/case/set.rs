@@ -140,7 +140,7 @@ fn parse_value(text: &str) -> Value {
 /// [`with_overrides`]).
 pub fn set_path(case: &Case, path: &str, value_text: &str) -> Result<Case, CaseError> {
     let unknown = || CaseError::UnknownPath {
-        path: path.to_string(),
+        path: crate::num::clip(path),
         valid: leaf_paths(),
     };
     let mut root = case_value(case);
@@ -154,13 +154,41 @@ pub fn set_path(case: &Case, path: &str, value_text: &str) -> Result<Case, CaseE
     if slot.is_object() {
         return Err(unknown());
     }
+    // A RON file refuses inf and NaN in a number field (the case reader's finite check),
+    // so `--set` does too, bare or as `Some(..)`, rather than let JSON turn them into null
+    // (an unset optional).
+    if let Some(v) = non_finite(value_text) {
+        return Err(match super::limit(path) {
+            Some(l) => {
+                super::validate::check(l, v).expect_err("a non-finite value is out of range")
+            }
+            None => CaseError::invalid(path, format!("must be finite, got {v}")),
+        });
+    }
     *slot = parse_value(value_text);
     let bad = |message: String| CaseError::BadValue {
         path: path.to_string(),
-        value: value_text.to_string(),
-        message,
+        value: crate::num::clip(value_text),
+        message: match super::allowed(path) {
+            Some(allowed) => format!("{message}; {allowed}"),
+            None => message,
+        },
     };
-    serde_json::from_value(root).map_err(|e| bad(e.to_string()))
+    // serde's message quotes the value whole: a long one is cut (to the echo's length,
+    // plus room for the words around it).
+    serde_json::from_value(root).map_err(|e| bad(crate::num::clip_to(&e.to_string(), 200)))
+}
+
+/// The non-finite number `text` spells (`inf`, `-inf`, `NaN`, `Some(inf)`), if it spells
+/// one.
+fn non_finite(text: &str) -> Option<f64> {
+    let t = text.trim();
+    let inner = t
+        .strip_prefix("Some(")
+        .and_then(|r| r.strip_suffix(')'))
+        .unwrap_or(t)
+        .trim();
+    inner.parse::<f64>().ok().filter(|v| !v.is_finite())
 }
 
 /// The case with every `(path, value)` override applied in order, then validated.

@@ -1,61 +1,383 @@
 //! Range checks on a case, each naming its field and what is allowed.
 
 use super::Case;
-use crate::atmosphere::{MAX_ALTITUDE_FT, MIN_ALTITUDE_FT};
 use crate::error::CaseError;
+use crate::num::short;
 use crate::table::{Axis, Table};
 
 /// Most nodes a chain class may have: far past any useful refinement, short of exhausting
 /// memory in the timeline.
 pub const MAX_NODES: u32 = 5000;
 
-fn finite(field: &str, v: f64) -> Result<f64, CaseError> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(CaseError::invalid(
-            field,
-            format!("must be a finite number, got {v}"),
-        ))
+/// Most suspension lines a case may have: past any parachute's (the largest have a few
+/// hundred), short of the twist factor's sum over them taking seconds.
+pub const MAX_LINES: u32 = 1000;
+
+/// Most ties a case may have, placed by spacing or listed: far more than the nodes that hold
+/// them, short of a list that exhausts memory.
+pub const MAX_TIES: usize = 10_000;
+
+/// The values a numeric field allows: from `min` to `max`, each end in or out. Integer
+/// fields (counts) allow the whole numbers in it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    /// Smallest value (or the bound above it, when `min_open`).
+    pub min: f64,
+    /// Whether `min` itself is refused.
+    pub min_open: bool,
+    /// Largest value allowed.
+    pub max: f64,
+    /// Whether the field is a count (u32).
+    pub integer: bool,
+}
+
+impl Range {
+    const fn closed(min: f64, max: f64) -> Self {
+        Self {
+            min,
+            min_open: false,
+            max,
+            integer: false,
+        }
+    }
+    const fn above(min: f64, max: f64) -> Self {
+        Self {
+            min,
+            min_open: true,
+            max,
+            integer: false,
+        }
+    }
+    const fn count(min: f64, max: f64) -> Self {
+        Self {
+            min,
+            min_open: false,
+            max,
+            integer: true,
+        }
+    }
+
+    /// Whether `v` is in the range (a NaN never is).
+    pub fn contains(&self, v: f64) -> bool {
+        let low = if self.min_open {
+            v > self.min
+        } else {
+            v >= self.min
+        };
+        low && v <= self.max && (!self.integer || v.fract() == 0.0)
     }
 }
 
-fn positive(field: &str, v: f64) -> Result<(), CaseError> {
-    if finite(field, v)? > 0.0 {
-        Ok(())
-    } else {
-        Err(CaseError::invalid(field, format!("must be > 0, got {v}")))
+impl std::fmt::Display for Range {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (lo, hi) = (short(self.min), short(self.max));
+        if self.integer {
+            write!(f, "an integer from {lo} to {hi}")
+        } else if self.min_open {
+            write!(f, "> {lo} and <= {hi}")
+        } else {
+            write!(f, "between {lo} and {hi}")
+        }
     }
 }
 
-fn non_negative(field: &str, v: f64) -> Result<(), CaseError> {
-    if finite(field, v)? >= 0.0 {
-        Ok(())
+/// A numeric field of a case and what it allows. [`LIMITS`] lists every one; `--set`'s
+/// and the RON reader's messages, the docs' table of limits (docs/guide/cases.md) and the
+/// property tests read it.
+#[derive(Debug, Clone, Copy)]
+pub struct Limit {
+    /// The field's path, as `--set` takes it.
+    pub path: &'static str,
+    /// The field's unit ("" for none).
+    pub unit: &'static str,
+    /// What it allows.
+    pub range: Range,
+    /// Reads the field (`None` for an optional field that is unset).
+    pub get: fn(&Case) -> Option<f64>,
+}
+
+macro_rules! limit {
+    ($path:literal, $unit:literal, $range:expr, |$c:ident| $get:expr) => {
+        Limit {
+            path: $path,
+            unit: $unit,
+            range: $range,
+            get: |$c| Some($get),
+        }
+    };
+    ($path:literal, $unit:literal, $range:expr, opt |$c:ident| $get:expr) => {
+        Limit {
+            path: $path,
+            unit: $unit,
+            range: $range,
+            get: |$c| $get,
+        }
+    };
+}
+
+const BIG: f64 = 1e9;
+
+/// Every numeric field's range, in file order. The upper ends are far past any parachute's
+/// and keep what the model derives from them (stiffness, wave speed, the step) finite, so
+/// that a value out of reason is refused against the field that was set rather than
+/// against a quantity derived from it.
+pub const LIMITS: &[Limit] = &[
+    limit!("flight.mach", "", Range::closed(0.0, 10.0), |c| c
+        .flight
+        .mach),
+    limit!("flight.aoa_deg", "deg", Range::closed(-180.0, 180.0), |c| c
+        .flight
+        .aoa_deg),
+    limit!(
+        "flight.altitude_ft",
+        "ft",
+        Range::closed(-16_404.0, 282_152.0),
+        |c| c.flight.altitude_ft
+    ),
+    limit!("forebody.weight_lb", "lb", Range::above(0.0, BIG), |c| c
+        .forebody
+        .weight_lb),
+    limit!("forebody.cds_ft2", "ft^2", Range::closed(0.0, 1e6), |c| c
+        .forebody
+        .cds_ft2),
+    limit!("forebody.length_ft", "ft", Range::closed(0.0, 1e4), |c| c
+        .forebody
+        .length_ft),
+    limit!("forebody.diameter_ft", "ft", Range::closed(0.0, 1e4), |c| c
+        .forebody
+        .diameter_ft),
+    limit!(
+        "lines.count",
+        "",
+        Range::count(1.0, MAX_LINES as f64),
+        |c| f64::from(c.lines.count)
+    ),
+    limit!("lines.length_ft", "ft", Range::above(0.0, 1e4), |c| c
+        .lines
+        .length_ft),
+    limit!(
+        "lines.nodes",
+        "",
+        Range::count(1.0, MAX_NODES as f64),
+        |c| f64::from(c.lines.nodes)
+    ),
+    limit!(
+        "lines.rated_strength_lb",
+        "lb",
+        Range::above(0.0, BIG),
+        |c| c.lines.rated_strength_lb
+    ),
+    limit!("lines.break_strain", "", Range::closed(1e-4, 1.0), |c| c
+        .lines
+        .break_strain),
+    limit!(
+        "lines.weight_lb_per_ft",
+        "lb/ft",
+        Range::closed(1e-6, 1e3),
+        |c| c.lines.weight_lb_per_ft
+    ),
+    limit!("lines.width_ft", "ft", Range::closed(0.0, 10.0), |c| c
+        .lines
+        .width_ft),
+    limit!(
+        "lines.bag_friction_lb",
+        "lb",
+        Range::closed(0.0, BIG),
+        |c| c.lines.bag_friction_lb
+    ),
+    limit!(
+        "lines.bending_stiffness_lb_ft2",
+        "lb ft^2",
+        Range::closed(0.0, BIG),
+        |c| c.lines.bending_stiffness_lb_ft2
+    ),
+    limit!(
+        "lines.hourglass_damping",
+        "",
+        Range::closed(0.0, 1.0),
+        |c| c.lines.hourglass_damping
+    ),
+    limit!("lines.zigzag_damping", "", Range::closed(0.0, 1.0), |c| c
+        .lines
+        .zigzag_damping),
+    limit!(
+        "lines.line_sail_threshold_ft",
+        "ft",
+        Range::above(0.0, 1e4),
+        opt | c | c.lines.line_sail_threshold_ft
+    ),
+    limit!("canopy.length_ft", "ft", Range::above(0.0, 1e4), |c| c
+        .canopy
+        .length_ft),
+    limit!(
+        "canopy.nodes",
+        "",
+        Range::count(1.0, MAX_NODES as f64),
+        |c| f64::from(c.canopy.nodes)
+    ),
+    limit!("canopy.weight_lb", "lb", Range::closed(1e-6, BIG), |c| c
+        .canopy
+        .weight_lb),
+    limit!(
+        "canopy.total_strength_lb",
+        "lb",
+        Range::above(0.0, 1e12),
+        |c| c.canopy.total_strength_lb
+    ),
+    limit!("canopy.break_strain", "", Range::closed(1e-4, 1.0), |c| c
+        .canopy
+        .break_strain),
+    limit!(
+        "canopy.bundle_width_ft",
+        "ft",
+        Range::closed(0.0, 1e3),
+        |c| c.canopy.bundle_width_ft
+    ),
+    limit!(
+        "canopy.bag_friction_lb",
+        "lb",
+        Range::closed(0.0, BIG),
+        |c| c.canopy.bag_friction_lb
+    ),
+    limit!("bag.weight_lb", "lb", Range::above(0.0, BIG), |c| c
+        .bag
+        .weight_lb),
+    limit!("bag.diameter_ft", "ft", Range::above(0.0, 1e3), |c| c
+        .bag
+        .diameter_ft),
+    limit!(
+        "bag.ejection_speed_ft_s",
+        "ft/s",
+        Range::closed(0.0, 1e5),
+        |c| c.bag.ejection_speed_ft_s
+    ),
+    limit!(
+        "bag.extraction_stroke_ft",
+        "ft",
+        Range::closed(0.0, 1e4),
+        |c| c.bag.extraction_stroke_ft
+    ),
+    limit!(
+        "bag.packing_density_lb_ft3",
+        "lb/ft^3",
+        Range::above(0.0, BIG),
+        |c| c.bag.packing_density_lb_ft3
+    ),
+    limit!("bag.cds_ft2", "ft^2", Range::closed(0.0, 1e6), |c| c
+        .bag
+        .cds_ft2),
+    limit!("bag.lip_friction", "", Range::closed(0.0, 2.0), |c| c
+        .bag
+        .lip_friction),
+    limit!("pilot.cds_scale", "", Range::closed(0.0, 1e3), |c| c
+        .pilot
+        .cds_scale),
+    limit!("pilot.weight_lb", "lb", Range::closed(0.0, BIG), |c| c
+        .pilot
+        .weight_lb),
+    limit!(
+        "pilot.bridle_length_ft",
+        "ft",
+        Range::above(0.0, 1e4),
+        |c| c.pilot.bridle_length_ft
+    ),
+    limit!(
+        "pilot.bridle_strength_lb",
+        "lb",
+        Range::above(0.0, 1e12),
+        |c| c.pilot.bridle_strength_lb
+    ),
+    limit!(
+        "pilot.bridle_elongation",
+        "",
+        Range::closed(1e-4, 1.0),
+        |c| c.pilot.bridle_elongation
+    ),
+    limit!("pilot.fill_time_s", "s", Range::closed(0.0, 1e3), |c| c
+        .pilot
+        .fill_time_s),
+    limit!("ties.spacing_ft", "ft", Range::above(0.0, 1e4), |c| c
+        .ties
+        .spacing_ft),
+    limit!("ties.strength_lb", "lb", Range::closed(0.0, 1e12), |c| c
+        .ties
+        .strength_lb),
+    limit!("aero.flat_plate_cd", "", Range::closed(0.0, 100.0), |c| c
+        .aero
+        .flat_plate_cd),
+    limit!("solver.damping_b0", "", Range::closed(0.0, 100.0), |c| c
+        .solver
+        .damping_b0),
+    limit!("solver.courant", "", Range::above(0.0, 100.0), |c| c
+        .solver
+        .courant),
+    limit!(
+        "solver.dt_s",
+        "s",
+        Range::above(0.0, 1.0),
+        opt | c | c.solver.dt_s
+    ),
+    limit!("solver.t_end_s", "s", Range::above(0.0, 1e4), |c| c
+        .solver
+        .t_end_s),
+    limit!(
+        "solver.sample_interval_s",
+        "s",
+        Range::above(0.0, 1e4),
+        |c| c.solver.sample_interval_s
+    ),
+    limit!(
+        "loads.snatch_window_s",
+        "s",
+        Range::above(0.0, 1e4),
+        opt | c | c.loads.snatch_window_s
+    ),
+    limit!(
+        "loads.filter_hz",
+        "Hz",
+        Range::above(0.0, 1e12),
+        opt | c | c.loads.filter_hz
+    ),
+];
+
+/// The limit of the numeric field at `path`, if it is one.
+pub fn limit(path: &str) -> Option<&'static Limit> {
+    LIMITS.iter().find(|l| l.path == path)
+}
+
+/// "must be between -180 and 180 deg": what `path` allows, for a message.
+pub fn allowed(path: &str) -> Option<String> {
+    limit(path).map(|l| format!("must be {}{}", l.range, unit(l)))
+}
+
+fn unit(l: &Limit) -> String {
+    if l.unit.is_empty() || l.range.integer {
+        String::new()
     } else {
-        Err(CaseError::invalid(field, format!("must be >= 0, got {v}")))
+        format!(" {}", l.unit)
     }
 }
 
-fn within(field: &str, v: f64, lo: f64, hi: f64) -> Result<(), CaseError> {
-    if (lo..=hi).contains(&finite(field, v)?) {
-        Ok(())
-    } else {
-        Err(CaseError::invalid(
-            field,
-            format!("must be between {lo} and {hi}, got {v}"),
-        ))
+/// Refuses `v` outside `l`'s range, naming the field, its range and the value.
+pub(crate) fn check(l: &Limit, v: f64) -> Result<(), CaseError> {
+    if l.range.contains(v) {
+        return Ok(());
     }
-}
-
-fn nodes(field: &str, n: u32) -> Result<(), CaseError> {
-    if (1..=MAX_NODES).contains(&n) {
-        Ok(())
+    let finite = if v.is_finite() {
+        ""
     } else {
-        Err(CaseError::invalid(
-            field,
-            format!("must be an integer from 1 to {MAX_NODES}, got {n}"),
-        ))
-    }
+        "a finite number "
+    };
+    Err(CaseError::invalid(
+        l.path,
+        format!(
+            "must be {finite}{}{}, got {}{}",
+            l.range,
+            unit(l),
+            short(v),
+            unit(l)
+        ),
+    ))
 }
 
 /// A table of (x, y) points with x strictly increasing and y >= 0.
@@ -64,28 +386,20 @@ pub(crate) fn table(field: &str, points: &[(f64, f64)], axis: Axis) -> Result<Ta
     if let Some((i, p)) = points.iter().enumerate().find(|(_, p)| p.1 < 0.0) {
         return Err(CaseError::invalid(
             field,
-            format!("values must be >= 0: point {i} is ({}, {})", p.0, p.1),
+            format!(
+                "values must be >= 0: point {i} is ({}, {})",
+                short(p.0),
+                short(p.1)
+            ),
         ));
     }
     Ok(t)
 }
 
-/// The bag as a body: its own fields and the pilot's bridle, and the options it needs
-/// (docs/model/bag.md). A point bag ignores them but still needs them finite.
+/// The bag as a body: the pilot's share of the bag and the options it needs
+/// (docs/model/bag.md). A point bag ignores them.
 fn body_bag(c: &Case) -> Result<(), CaseError> {
     let (b, p) = (&c.bag, &c.pilot);
-    positive("bag.packing_density_lb_ft3", b.packing_density_lb_ft3)?;
-    non_negative("bag.cds_ft2", b.cds_ft2)?;
-    within("bag.lip_friction", b.lip_friction, 0.0, 2.0)?;
-    non_negative("pilot.weight_lb", p.weight_lb)?;
-    positive("pilot.bridle_length_ft", p.bridle_length_ft)?;
-    positive("pilot.bridle_strength_lb", p.bridle_strength_lb)?;
-    within(
-        "pilot.bridle_elongation",
-        p.bridle_elongation,
-        f64::MIN_POSITIVE,
-        1.0,
-    )?;
     if c.bag.model != super::BagModel::Body {
         return Ok(());
     }
@@ -94,7 +408,8 @@ fn body_bag(c: &Case) -> Result<(), CaseError> {
             "pilot.weight_lb",
             format!(
                 "with bag.model: body the pilot is a body of its own out of bag.weight_lb ({} lb): must be > 0 and < that, got {}",
-                b.weight_lb, p.weight_lb
+                short(b.weight_lb),
+                short(p.weight_lb)
             ),
         ));
     }
@@ -119,91 +434,68 @@ fn body_bag(c: &Case) -> Result<(), CaseError> {
     Ok(())
 }
 
-/// Checks every field of a case; the first problem found is the error.
+/// Checks every field of a case: each numeric field against its range ([`LIMITS`], in
+/// file order), then the tables, the ties and what fields must satisfy together. The first
+/// problem found is the error.
 pub fn validate(c: &Case) -> Result<(), CaseError> {
-    let f = &c.flight;
-    within("flight.mach", f.mach, 0.0, 10.0)?;
-    within("flight.aoa_deg", f.aoa_deg, -180.0, 180.0)?;
-    within(
-        "flight.altitude_ft",
-        f.altitude_ft,
-        MIN_ALTITUDE_FT.ceil(),
-        MAX_ALTITUDE_FT.floor(),
-    )?;
-
-    positive("forebody.weight_lb", c.forebody.weight_lb)?;
-    non_negative("forebody.cds_ft2", c.forebody.cds_ft2)?;
-    non_negative("forebody.length_ft", c.forebody.length_ft)?;
-    non_negative("forebody.diameter_ft", c.forebody.diameter_ft)?;
-
-    let l = &c.lines;
-    if l.count == 0 {
-        return Err(CaseError::invalid("lines.count", "must be >= 1, got 0"));
+    for l in LIMITS {
+        if let Some(v) = (l.get)(c) {
+            check(l, v)?;
+        }
     }
-    positive("lines.length_ft", l.length_ft)?;
-    nodes("lines.nodes", l.nodes)?;
-    positive("lines.rated_strength_lb", l.rated_strength_lb)?;
-    within("lines.break_strain", l.break_strain, f64::MIN_POSITIVE, 1.0)?;
-    positive("lines.weight_lb_per_ft", l.weight_lb_per_ft)?;
-    non_negative("lines.width_ft", l.width_ft)?;
-    non_negative("lines.bag_friction_lb", l.bag_friction_lb)?;
-    non_negative("lines.bending_stiffness_lb_ft2", l.bending_stiffness_lb_ft2)?;
-    within("lines.hourglass_damping", l.hourglass_damping, 0.0, 1.0)?;
-    within("lines.zigzag_damping", l.zigzag_damping, 0.0, 1.0)?;
-    if let Some(t) = l.line_sail_threshold_ft {
-        positive("lines.line_sail_threshold_ft", t)?;
-    }
-
-    let k = &c.canopy;
-    positive("canopy.length_ft", k.length_ft)?;
-    nodes("canopy.nodes", k.nodes)?;
-    positive("canopy.weight_lb", k.weight_lb)?;
-    positive("canopy.total_strength_lb", k.total_strength_lb)?;
-    within(
-        "canopy.break_strain",
-        k.break_strain,
-        f64::MIN_POSITIVE,
-        1.0,
-    )?;
-    non_negative("canopy.bundle_width_ft", k.bundle_width_ft)?;
-    non_negative("canopy.bag_friction_lb", k.bag_friction_lb)?;
-
-    let b = &c.bag;
-    positive("bag.weight_lb", b.weight_lb)?;
-    positive("bag.diameter_ft", b.diameter_ft)?;
-    non_negative("bag.ejection_speed_ft_s", b.ejection_speed_ft_s)?;
-    non_negative("bag.extraction_stroke_ft", b.extraction_stroke_ft)?;
-
     table(
         "pilot.cds_ft2_vs_mach",
         &c.pilot.cds_ft2_vs_mach,
         Axis::Linear,
     )?;
-    non_negative("pilot.cds_scale", c.pilot.cds_scale)?;
-    non_negative("pilot.fill_time_s", c.pilot.fill_time_s)?;
     body_bag(c)?;
 
-    let t = &c.ties;
-    positive("ties.spacing_ft", t.spacing_ft)?;
-    non_negative("ties.strength_lb", t.strength_lb)?;
-    if let Some(positions) = &t.positions_ft {
-        for (i, &s) in positions.iter().enumerate() {
-            let field = format!("ties.positions_ft[{i}]");
-            finite(&field, s)?;
-            if s <= 0.0 || s > l.length_ft + super::ON_NODE_FT {
+    let (t, l) = (&c.ties, &c.lines);
+    match &t.positions_ft {
+        None if t.strength_lb > 0.0 => {
+            // The ties at spacing, spacing * 2, ... up to the lines' length.
+            let ties = ((l.length_ft + super::ON_NODE_FT) / t.spacing_ft).floor();
+            if ties > MAX_TIES as f64 {
                 return Err(CaseError::invalid(
-                    field,
+                    "ties.spacing_ft",
                     format!(
-                        "a tie must lie on the lines, 0 < s <= lines.length_ft ({} ft), got {s}",
-                        l.length_ft
+                        "{} ft along lines.length_ft {} ft makes {} ties; at most {MAX_TIES} are allowed (a spacing >= {} ft)",
+                        short(t.spacing_ft),
+                        short(l.length_ft),
+                        short(ties),
+                        short(l.length_ft / MAX_TIES as f64)
                     ),
                 ));
+            }
+        }
+        None => {}
+        Some(positions) => {
+            if positions.len() > MAX_TIES {
+                return Err(CaseError::invalid(
+                    "ties.positions_ft",
+                    format!(
+                        "lists {} ties; at most {MAX_TIES} are allowed",
+                        positions.len()
+                    ),
+                ));
+            }
+            for (i, &s) in positions.iter().enumerate() {
+                let field = format!("ties.positions_ft[{i}]");
+                if !s.is_finite() || s <= 0.0 || s > l.length_ft + super::ON_NODE_FT {
+                    return Err(CaseError::invalid(
+                        field,
+                        format!(
+                            "a tie must lie on the lines, 0 < s <= lines.length_ft ({} ft), got {}",
+                            short(l.length_ft),
+                            short(s)
+                        ),
+                    ));
+                }
             }
         }
     }
 
     let a = &c.aero;
-    non_negative("aero.flat_plate_cd", a.flat_plate_cd)?;
     let mach = table(
         "aero.cylinder_cd_vs_mach",
         &a.cylinder_cd_vs_mach,
@@ -222,13 +514,6 @@ pub fn validate(c: &Case) -> Result<(), CaseError> {
     )?;
 
     let s = &c.solver;
-    non_negative("solver.damping_b0", s.damping_b0)?;
-    positive("solver.courant", s.courant)?;
-    if let Some(dt) = s.dt_s {
-        positive("solver.dt_s", dt)?;
-    }
-    positive("solver.t_end_s", s.t_end_s)?;
-    positive("solver.sample_interval_s", s.sample_interval_s)?;
     match s.integrator.courant_limit(s.damping_b0) {
         None => {
             return Err(CaseError::invalid(
@@ -241,19 +526,77 @@ pub fn validate(c: &Case) -> Result<(), CaseError> {
                 "solver.courant",
                 format!(
                     "{:?} integration at damping_b0 = {} is stable up to courant {limit:.4}, got {}",
-                    s.integrator, s.damping_b0, s.courant
+                    s.integrator,
+                    short(s.damping_b0),
+                    short(s.courant)
                 ),
             ))
         }
         _ => {}
     }
-
-    let l = &c.loads;
-    if let Some(w) = l.snatch_window_s {
-        positive("loads.snatch_window_s", w)?;
-    }
-    if let Some(hz) = l.filter_hz {
-        positive("loads.filter_hz", hz)?;
-    }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::atmosphere::{MAX_ALTITUDE_FT, MIN_ALTITUDE_FT};
+
+    #[test]
+    fn altitude_limits_are_the_atmosphere_s_whole_feet() {
+        let r = limit("flight.altitude_ft").unwrap().range;
+        assert_eq!(r.min, MIN_ALTITUDE_FT.ceil());
+        assert_eq!(r.max, MAX_ALTITUDE_FT.floor());
+    }
+
+    #[test]
+    fn every_limit_reads_its_own_path() {
+        // Each accessor reads the field its path names: set that field through `--set`'s
+        // path and read it back.
+        let base = Case::default();
+        for l in LIMITS {
+            let v = if l.range.integer { 7.0 } else { 0.5 };
+            let c = super::super::set_path(&base, l.path, &v.to_string()).unwrap();
+            assert_eq!((l.get)(&c), Some(v), "{}", l.path);
+        }
+    }
+
+    #[test]
+    fn messages_print_short_numbers_and_the_range() {
+        let mut c = Case::default();
+        c.flight.aoa_deg = 1e300;
+        let e = validate(&c).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "flight.aoa_deg: must be between -180 and 180 deg, got 1e300 deg"
+        );
+        let mut c = Case::default();
+        c.lines.break_strain = 2.3e-308;
+        let e = validate(&c).unwrap_err().to_string();
+        assert!(
+            e.starts_with("lines.break_strain: must be between 0.0001 and 1, got 2.3e-308"),
+            "{e}"
+        );
+        let mut c = Case::default();
+        c.lines.count = 4_294_967_295;
+        let e = validate(&c).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "lines.count: must be an integer from 1 to 1000, got 4294967295"
+        );
+    }
+
+    #[test]
+    fn tie_spacing_is_bounded_by_the_count_of_ties() {
+        let mut c = Case::default();
+        c.ties.spacing_ft = 1e-9;
+        let e = validate(&c).unwrap_err().to_string();
+        assert!(
+            e.starts_with("ties.spacing_ft: 1e-9 ft along lines.length_ft"),
+            "{e}"
+        );
+        assert!(e.contains("at most 10000"), "{e}");
+        c.ties.spacing_ft = c.lines.length_ft / MAX_TIES as f64;
+        validate(&c).unwrap();
+    }
 }

@@ -7,10 +7,12 @@ pub mod bending;
 pub mod lanes;
 pub mod tension;
 pub mod ties;
+pub mod work;
 
 use crate::atmosphere::{self, Air};
 use crate::case::{validate, Case, NodeLoad};
 use crate::error::CaseError;
+use crate::num::{short, short_sig};
 use crate::table::{Axis, Table};
 use crate::units::{rad, slug_from_lb, G0_FT_S2};
 use aero::Crossflow;
@@ -199,6 +201,8 @@ pub struct Model {
     pub snatch_window_s: f64,
     /// Steps the run goes on past canopy stretch to fill that window (loads only).
     pub run_on_steps: u64,
+    /// The run's estimated cost, checked against the limits before it starts.
+    pub work: work::Work,
     /// The telemetry filter over the step-by-step tensions, if the case asks for one.
     pub load_filter: Option<crate::signal::ZeroPhaseLowPass>,
     /// Its cut-off, Hz.
@@ -300,6 +304,23 @@ fn explicit_terms_stable(
         ));
     }
     Ok(())
+}
+
+/// Where a case's step comes from, in words, for the messages that refuse it: its fixed
+/// `solver.dt_s`, or the Courant number times the chain's fastest transit.
+#[cold]
+#[inline(never)]
+fn step_source(dt_s: Option<f64>, courant: f64, transit_s: f64, s0_l: f64, s0_c: f64) -> String {
+    match dt_s {
+        Some(_) => "solver.dt_s".to_string(),
+        None => format!(
+            "solver.courant {} x the chain's fastest transit, {} s over a {} ft line segment (lines.length_ft / lines.nodes) or a {} ft canopy segment",
+            short(courant),
+            short_sig(transit_s),
+            short_sig(s0_l),
+            short_sig(s0_c)
+        ),
+    }
 }
 
 /// The time scale of the bending stiffness's highest mode on a chain of segment `s0_ft`,
@@ -410,11 +431,29 @@ impl Model {
                 ));
             }
         }
+        // Where the step comes from, for the messages that refuse it (made only for them).
+        let step_from = || step_source(case.solver.dt_s, courant, min_transit, s0_l, s0_c);
+        if !(dt_s.is_finite() && dt_s > 0.0) {
+            return Err(CaseError::invalid(
+                "solver.courant",
+                format!(
+                    "the step is {} s ({}): the lines' or canopy's stiffness, weight and length give no usable step",
+                    short_sig(dt_s),
+                    step_from()
+                ),
+            ));
+        }
         let steps = (case.solver.t_end_s / dt_s * (1.0 - 1e-12)).ceil();
         if steps > MAX_STEPS as f64 {
             return Err(CaseError::invalid(
                 "solver.t_end_s",
-                format!("needs {steps:e} steps of {dt_s:e} s; at most {MAX_STEPS} are allowed"),
+                format!(
+                    "{} s needs {} steps of {} s (the step: {}); at most {MAX_STEPS} are allowed",
+                    short(case.solver.t_end_s),
+                    short_sig(steps),
+                    short_sig(dt_s),
+                    step_from()
+                ),
             ));
         }
 
@@ -436,12 +475,39 @@ impl Model {
         let chain_transit_s = l.length_ft / line.elastic.wave_speed_ft_s
             + c.length_ft / canopy.elastic.wave_speed_ft_s;
         let snatch_window_s = case.loads.snatch_window_s.unwrap_or(2.0 * chain_transit_s);
-        let run_on_steps = (snatch_window_s / dt_s).ceil() as u64;
-        if steps + run_on_steps as f64 > MAX_STEPS as f64 {
+        let run_on = (snatch_window_s / dt_s).ceil();
+        if steps + run_on > MAX_STEPS as f64 {
+            let (field, what) = match case.loads.snatch_window_s {
+                Some(_) => ("loads.snatch_window_s", String::new()),
+                // The default window is derived: name what it came from.
+                None => (
+                    "solver.t_end_s",
+                    " (the snatch window, by default twice the chain's wave transit from lines.length_ft and canopy.length_ft)".to_string(),
+                ),
+            };
             return Err(CaseError::invalid(
-                "loads.snatch_window_s",
-                format!("{snatch_window_s} s is {run_on_steps} steps of {dt_s:e} s past t_end's {steps:e}; at most {MAX_STEPS} steps in all"),
+                field,
+                format!(
+                    "the snatch window{what} of {} s is {} steps of {} s past t_end's {}; at most {MAX_STEPS} steps in all",
+                    short_sig(snatch_window_s),
+                    short_sig(run_on),
+                    short_sig(dt_s),
+                    short_sig(steps)
+                ),
             ));
+        }
+        let run_on_steps = run_on as u64;
+        let work = work::Work::new(
+            steps + run_on,
+            m + 1,
+            dt_s,
+            case.solver.t_end_s,
+            case.solver.sample_interval_s,
+            case.loads.filter_hz.is_some(),
+        );
+        work.check_memory()?;
+        if !case.solver.allow_long {
+            work.check_time()?;
         }
         let step_rate_hz = 1.0 / dt_s;
         let load_filter = match case.loads.filter_hz {
@@ -541,6 +607,7 @@ impl Model {
             runaway_speed_ft_s: runaway,
             snatch_window_s,
             run_on_steps,
+            work,
             load_filter,
             filter_hz: case.loads.filter_hz,
             strength_lb,

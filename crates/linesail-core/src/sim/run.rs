@@ -335,7 +335,9 @@ impl Run {
         }
         if sample_due || event || finished {
             if sample_due {
-                tr.next_mark = (t / interval + 1e-9).floor() as u64 + 1;
+                // Saturating: an interval of 1e-307 s puts t / interval past u64, and then
+                // every step is a sample (the timeline's size is bounded by the steps).
+                tr.next_mark = ((t / interval + 1e-9).floor() as u64).saturating_add(1);
             }
             self.record(&ms);
             if dep.is_some_and(|d| d.node == n_lines) {

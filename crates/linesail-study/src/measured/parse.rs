@@ -29,7 +29,8 @@ impl At<'_> {
         DataError {
             file: self.file.to_string(),
             line: self.line,
-            column: column.map(str::to_string),
+            // A header cell is the user's text: a long one is cut.
+            column: column.map(crate::num::clip),
             message: message.into(),
         }
     }
@@ -117,7 +118,10 @@ pub fn from_csv(text: &str, file: &str) -> Result<Measured, DataError> {
             let Some(s) = cell(name) else { return Ok(None) };
             match s.parse::<f64>() {
                 Ok(v) if v.is_finite() => Ok(Some(v)),
-                _ => Err(at.err(Some(name), format!("`{s}` is not a number; {what}"))),
+                _ => Err(at.err(
+                    Some(name),
+                    format!("`{}` is not a number; {what}", crate::num::clip(s)),
+                )),
             }
         };
         let t = number("t_s", "a time in s, >= 0")?
@@ -152,8 +156,9 @@ pub fn from_csv(text: &str, file: &str) -> Result<Measured, DataError> {
                     return Err(at.err(
                         Some("event"),
                         format!(
-                        "unknown event `{other}`; the events are line_stretch and canopy_stretch"
-                    ),
+                            "unknown event `{}`; the events are line_stretch and canopy_stretch",
+                            crate::num::clip(other)
+                        ),
                     ))
                 }
             };
@@ -196,7 +201,7 @@ pub fn from_csv(text: &str, file: &str) -> Result<Measured, DataError> {
                     Some(s) => Some(node_label(s).ok_or_else(|| {
                         at.err(
                             Some("node"),
-                            format!("`{s}` is not a body; use bag, L1..L<n_L> (line node), C1..C<n_C> (canopy node) or leave it empty"),
+                            format!("`{}` is not a body; use bag, L1..L<n_L> (line node), C1..C<n_C> (canopy node) or leave it empty", crate::num::clip(s)),
                         )
                     })?),
                 };
@@ -333,6 +338,7 @@ mod tests {
             (&format!("{h}0.3,1,2\n"), "d.csv:2: 3 fields, but the header has 7"),
             (&format!("# only\n{h}"), "d.csv:2: the file has a header but no data rows"),
             (&format!("{h}0.1,inf,2,,,,\n"), "d.csv:2: column `x_ft`: `inf` is not a number"),
+            (&format!("{h}0.1,{},2,,,,\n", "9".repeat(5_000_000)), "d.csv:2: column `x_ft`: `9999999999999999999999999999999999999999... (5000000 characters)` is not a number"),
         ];
         for (text, want) in cases {
             let got = bad(text);

@@ -139,12 +139,53 @@ pub struct Part {
     pub items: Vec<(usize, Value)>,
 }
 
-/// Reassembles the items of every part, in index order. Refuses parts of different studies,
-/// an item in two parts and missing items, naming them.
+/// Most items a study may have, and so a part file may claim: a map's 1000 x 1000 cells, a
+/// Monte Carlo's million samples.
+pub const MAX_ITEMS: usize = 1_000_000;
+
+/// Checks one part on its own before anything is allocated for it: its shard is one of its
+/// count, its total is from 1 to [`MAX_ITEMS`], and its items are in index order, each
+/// below the total and owned by its shard.
+pub fn check_part(name: &str, p: &Part) -> Result<(), String> {
+    Shard::new(p.shard.index, p.shard.count).map_err(|e| format!("{name}: shard: {e}"))?;
+    if !(1..=MAX_ITEMS).contains(&p.total) {
+        return Err(format!(
+            "{name}: total must be from 1 to {MAX_ITEMS} items, got {}",
+            p.total
+        ));
+    }
+    let mut last = None;
+    for (i, _) in &p.items {
+        if *i >= p.total {
+            return Err(format!(
+                "{name}: item {i} is past the study's {} items",
+                p.total
+            ));
+        }
+        if !p.shard.owns(*i) {
+            return Err(format!(
+                "{name}: item {i} is not shard {}/{}'s (its items are those whose index mod {} is {})",
+                p.shard.index, p.shard.count, p.shard.count, p.shard.index
+            ));
+        }
+        if last.is_some_and(|l| *i <= l) {
+            return Err(format!("{name}: item {i} is out of index order"));
+        }
+        last = Some(*i);
+    }
+    Ok(())
+}
+
+/// Reassembles the items of every part, in index order. Refuses a part that does not hold
+/// together ([`check_part`]), parts of different studies, an item in two parts and missing
+/// items, naming them.
 pub fn merge(parts: &[(String, Part)]) -> Result<(Fingerprint, Vec<Value>), String> {
     let Some((first_name, first)) = parts.first() else {
         return Err("no part files given".into());
     };
+    for (name, p) in parts {
+        check_part(name, p)?;
+    }
     for (name, p) in &parts[1..] {
         let (a, b) = (&first.fingerprint, &p.fingerprint);
         let field = if a.study != b.study {
@@ -293,6 +334,23 @@ mod tests {
         assert!(e.contains("p1.json") && e.contains("parameters"), "{e}");
         let e = merge(&[part(0, 3, 10, 1), part(0, 3, 10, 1)]).unwrap_err();
         assert!(e.contains("item 0 is in both"), "{e}");
+        let mut bad = part(0, 3, 10, 1);
+        bad.1.shard.count = 0;
+        assert!(merge(&[bad])
+            .unwrap_err()
+            .contains("shard count must be at least 1"));
+        let mut bad = part(0, 1, 10, 1);
+        bad.1.total = 0;
+        bad.1.items.clear();
+        assert!(merge(&[bad]).unwrap_err().contains("total must be from 1"));
+        let mut bad = part(0, 1, 10, 1);
+        bad.1.total = usize::MAX;
+        assert!(merge(&[bad])
+            .unwrap_err()
+            .contains("total must be from 1 to 1000000"));
+        let mut bad = part(1, 3, 10, 1);
+        bad.1.items[0].0 = 2;
+        assert!(merge(&[bad]).unwrap_err().contains("not shard 1/3's"));
         let e = merge(&[part(0, 3, 10, 1), part(2, 3, 10, 1)]).unwrap_err();
         assert!(
             e.contains("3 of 10 items are missing: 1, 4, 7") && e.contains("1/3"),

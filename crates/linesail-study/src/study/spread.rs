@@ -17,6 +17,10 @@ use rand::Rng;
 use rand_distr::{Distribution, Normal, Triangular, Uniform};
 use serde::{Deserialize, Serialize};
 
+/// How far out a normal's open end is probed against its field's range, in standard
+/// deviations: beyond it lies a draw in 1e18.
+const NORMAL_PROBE_SD: f64 = 9.0;
+
 /// Most draws a truncated distribution may reject before a sample counts as failed.
 const MAX_REJECTIONS: usize = 1_000_000;
 
@@ -303,15 +307,23 @@ fn resolve(input: &Input, case: &Case) -> Result<Resolved, String> {
             }
         }
     }
-    // Both ends of what can be drawn must make a valid case; an open end is probed far out,
-    // so that a normal without truncation on a bounded field is refused.
+    // Both ends of what can be drawn must make a valid case. A normal's open end is probed
+    // NORMAL_PROBE_SD out from its mean: a draw goes further once in 1e18, and then fails
+    // its sample by the field's own check; every field's range is bounded (its limit), so
+    // probing further out would refuse every untruncated normal.
     for (end, v) in [("lower", lo), ("upper", hi)] {
-        let probe = if v.is_finite() { v } else { v.signum() * 1e300 };
+        let probe = match dist {
+            _ if v.is_finite() => v,
+            Dist::Normal {
+                mean: Some(m), sd, ..
+            } => m + v.signum() * NORMAL_PROBE_SD * sd,
+            _ => v.signum() * 1e300,
+        };
         if let Err(e) = with_overrides(case, [(input.path.as_str(), format!("{probe}").as_str())]) {
             return Err(if v.is_finite() {
                 format!("its {end} end {v} leaves the field's allowed range ({e}); narrow it or truncate it")
             } else {
-                format!("the distribution is unbounded below or above, and the field is not ({e}); add a truncation")
+                format!("the distribution reaches past the field's range within {NORMAL_PROBE_SD} sd of its mean ({e}); add a truncation")
             });
         }
     }
@@ -321,6 +333,33 @@ fn resolve(input: &Input, case: &Case) -> Result<Resolved, String> {
         lo: lo.is_finite().then_some(lo),
         hi: hi.is_finite().then_some(hi),
     })
+}
+
+/// Checks inputs already resolved (a part file's, read back for a merge) as [`parse`]
+/// checks a spread file's: each names a real-valued field once, can be drawn from, and keeps
+/// the field in its allowed range. The error names the input.
+pub fn check_resolved(inputs: &[Resolved], case: &Case) -> Result<(), String> {
+    if inputs.is_empty() {
+        return Err("the spread lists no input".into());
+    }
+    for (i, r) in inputs.iter().enumerate() {
+        if inputs[..i].iter().any(|o| o.path == r.path) {
+            return Err(format!(
+                "inputs[{i}] ({}): the field is listed twice",
+                r.path
+            ));
+        }
+        let absolute = Input {
+            path: r.path.clone(),
+            dist: r.dist.clone(),
+            relative: false,
+            truncate: (r.lo.is_some() || r.hi.is_some()).then_some(Truncate { lo: r.lo, hi: r.hi }),
+            note: String::new(),
+        };
+        resolve(&absolute, case)
+            .map_err(|e| format!("inputs[{i}] ({}): {e}", crate::num::clip(&r.path)))?;
+    }
+    Ok(())
 }
 
 /// Whether `dist` can be sampled: its numbers, and the width the sampler scales by, are
@@ -383,7 +422,7 @@ mod tests {
         let case = f111();
         let cases = [
             ("Spread(inputs: [(path: \"canopy.weight_lb\", dist: Normal(sd: -1.0))])", "1:24", "sd must be"),
-            ("Spread(inputs: [\n  (path: \"canopy.weight_lb\", dist: Normal(sd: 5.0))])", "2:10", "add a truncation"),
+            ("Spread(inputs: [\n  (path: \"canopy.weight_lb\", dist: Normal(sd: 25.0))])", "2:10", "add a truncation"),
             ("Spread(inputs: [(path: \"flight.aoa_deg\", dist: Uniform(lo: 0.0, hi: 200.0))])", "1:24", "upper end 200"),
             ("Spread(inputs: [(path: \"nope.x\", dist: Uniform(lo: 0.0, hi: 2.0))])", "1:24", "no such field"),
             // Finite as written, not once scaled by the case's value (2400 lb).
