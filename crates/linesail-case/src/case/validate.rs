@@ -96,21 +96,40 @@ pub struct Limit {
     pub get: fn(&Case) -> Option<f64>,
 }
 
+/// A field's value as a real number, for [`Limit::get`] (counts are u32).
+trait Real {
+    fn real(self) -> f64;
+}
+
+impl Real for f64 {
+    fn real(self) -> f64 {
+        self
+    }
+}
+
+impl Real for u32 {
+    fn real(self) -> f64 {
+        f64::from(self)
+    }
+}
+
+/// One [`Limit`]: its path and its accessor made from the same field, so that they cannot
+/// disagree; `opt` for an optional field.
 macro_rules! limit {
-    ($path:literal, $unit:literal, $range:expr, |$c:ident| $get:expr) => {
+    ($sec:ident . $field:ident, $unit:literal, $kind:ident($($arg:expr),*)) => {
         Limit {
-            path: $path,
+            path: concat!(stringify!($sec), ".", stringify!($field)),
             unit: $unit,
-            range: $range,
-            get: |$c| Some($get),
+            range: Range::$kind($($arg),*),
+            get: |c| Some(Real::real(c.$sec.$field)),
         }
     };
-    ($path:literal, $unit:literal, $range:expr, opt |$c:ident| $get:expr) => {
+    (opt $sec:ident . $field:ident, $unit:literal, $kind:ident($($arg:expr),*)) => {
         Limit {
-            path: $path,
+            path: concat!(stringify!($sec), ".", stringify!($field)),
             unit: $unit,
-            range: $range,
-            get: |$c| $get,
+            range: Range::$kind($($arg),*),
+            get: |c| c.$sec.$field,
         }
     };
 }
@@ -122,222 +141,55 @@ const BIG: f64 = 1e9;
 /// that a value out of reason is refused against the field that was set rather than
 /// against a quantity derived from it.
 pub const LIMITS: &[Limit] = &[
-    limit!("flight.mach", "", Range::closed(0.0, 10.0), |c| c
-        .flight
-        .mach),
-    limit!("flight.aoa_deg", "deg", Range::closed(-180.0, 180.0), |c| c
-        .flight
-        .aoa_deg),
-    limit!(
-        "flight.altitude_ft",
-        "ft",
-        Range::closed(-16_404.0, 282_152.0),
-        |c| c.flight.altitude_ft
-    ),
-    limit!("forebody.weight_lb", "lb", Range::above(0.0, BIG), |c| c
-        .forebody
-        .weight_lb),
-    limit!("forebody.cds_ft2", "ft^2", Range::closed(0.0, 1e6), |c| c
-        .forebody
-        .cds_ft2),
-    limit!("forebody.length_ft", "ft", Range::closed(0.0, 1e4), |c| c
-        .forebody
-        .length_ft),
-    limit!("forebody.diameter_ft", "ft", Range::closed(0.0, 1e4), |c| c
-        .forebody
-        .diameter_ft),
-    limit!(
-        "lines.count",
-        "",
-        Range::count(1.0, MAX_LINES as f64),
-        |c| f64::from(c.lines.count)
-    ),
-    limit!("lines.length_ft", "ft", Range::above(0.0, 1e4), |c| c
-        .lines
-        .length_ft),
-    limit!(
-        "lines.nodes",
-        "",
-        Range::count(1.0, MAX_NODES as f64),
-        |c| f64::from(c.lines.nodes)
-    ),
-    limit!(
-        "lines.rated_strength_lb",
-        "lb",
-        Range::above(0.0, BIG),
-        |c| c.lines.rated_strength_lb
-    ),
-    limit!("lines.break_strain", "", Range::closed(1e-4, 1.0), |c| c
-        .lines
-        .break_strain),
-    limit!(
-        "lines.weight_lb_per_ft",
-        "lb/ft",
-        Range::closed(1e-6, 1e3),
-        |c| c.lines.weight_lb_per_ft
-    ),
-    limit!("lines.width_ft", "ft", Range::closed(0.0, 10.0), |c| c
-        .lines
-        .width_ft),
-    limit!(
-        "lines.bag_friction_lb",
-        "lb",
-        Range::closed(0.0, BIG),
-        |c| c.lines.bag_friction_lb
-    ),
-    limit!(
-        "lines.bending_stiffness_lb_ft2",
-        "lb ft^2",
-        Range::closed(0.0, BIG),
-        |c| c.lines.bending_stiffness_lb_ft2
-    ),
-    limit!(
-        "lines.hourglass_damping",
-        "",
-        Range::closed(0.0, 1.0),
-        |c| c.lines.hourglass_damping
-    ),
-    limit!("lines.zigzag_damping", "", Range::closed(0.0, 1.0), |c| c
-        .lines
-        .zigzag_damping),
-    limit!(
-        "lines.line_sail_threshold_ft",
-        "ft",
-        Range::above(0.0, 1e4),
-        opt | c | c.lines.line_sail_threshold_ft
-    ),
-    limit!("canopy.length_ft", "ft", Range::above(0.0, 1e4), |c| c
-        .canopy
-        .length_ft),
-    limit!(
-        "canopy.nodes",
-        "",
-        Range::count(1.0, MAX_NODES as f64),
-        |c| f64::from(c.canopy.nodes)
-    ),
-    limit!("canopy.weight_lb", "lb", Range::closed(1e-6, BIG), |c| c
-        .canopy
-        .weight_lb),
-    limit!(
-        "canopy.total_strength_lb",
-        "lb",
-        Range::above(0.0, 1e12),
-        |c| c.canopy.total_strength_lb
-    ),
-    limit!("canopy.break_strain", "", Range::closed(1e-4, 1.0), |c| c
-        .canopy
-        .break_strain),
-    limit!(
-        "canopy.bundle_width_ft",
-        "ft",
-        Range::closed(0.0, 1e3),
-        |c| c.canopy.bundle_width_ft
-    ),
-    limit!(
-        "canopy.bag_friction_lb",
-        "lb",
-        Range::closed(0.0, BIG),
-        |c| c.canopy.bag_friction_lb
-    ),
-    limit!("bag.weight_lb", "lb", Range::above(0.0, BIG), |c| c
-        .bag
-        .weight_lb),
-    limit!("bag.diameter_ft", "ft", Range::above(0.0, 1e3), |c| c
-        .bag
-        .diameter_ft),
-    limit!(
-        "bag.ejection_speed_ft_s",
-        "ft/s",
-        Range::closed(0.0, 1e5),
-        |c| c.bag.ejection_speed_ft_s
-    ),
-    limit!(
-        "bag.extraction_stroke_ft",
-        "ft",
-        Range::closed(0.0, 1e4),
-        |c| c.bag.extraction_stroke_ft
-    ),
-    limit!(
-        "bag.packing_density_lb_ft3",
-        "lb/ft^3",
-        Range::above(0.0, BIG),
-        |c| c.bag.packing_density_lb_ft3
-    ),
-    limit!("bag.cds_ft2", "ft^2", Range::closed(0.0, 1e6), |c| c
-        .bag
-        .cds_ft2),
-    limit!("bag.lip_friction", "", Range::closed(0.0, 2.0), |c| c
-        .bag
-        .lip_friction),
-    limit!("pilot.cds_scale", "", Range::closed(0.0, 1e3), |c| c
-        .pilot
-        .cds_scale),
-    limit!("pilot.weight_lb", "lb", Range::closed(0.0, BIG), |c| c
-        .pilot
-        .weight_lb),
-    limit!(
-        "pilot.bridle_length_ft",
-        "ft",
-        Range::above(0.0, 1e4),
-        |c| c.pilot.bridle_length_ft
-    ),
-    limit!(
-        "pilot.bridle_strength_lb",
-        "lb",
-        Range::above(0.0, 1e12),
-        |c| c.pilot.bridle_strength_lb
-    ),
-    limit!(
-        "pilot.bridle_elongation",
-        "",
-        Range::closed(1e-4, 1.0),
-        |c| c.pilot.bridle_elongation
-    ),
-    limit!("pilot.fill_time_s", "s", Range::closed(0.0, 1e3), |c| c
-        .pilot
-        .fill_time_s),
-    limit!("ties.spacing_ft", "ft", Range::above(0.0, 1e4), |c| c
-        .ties
-        .spacing_ft),
-    limit!("ties.strength_lb", "lb", Range::closed(0.0, 1e12), |c| c
-        .ties
-        .strength_lb),
-    limit!("aero.flat_plate_cd", "", Range::closed(0.0, 100.0), |c| c
-        .aero
-        .flat_plate_cd),
-    limit!("solver.damping_b0", "", Range::closed(0.0, 100.0), |c| c
-        .solver
-        .damping_b0),
-    limit!("solver.courant", "", Range::above(0.0, 100.0), |c| c
-        .solver
-        .courant),
-    limit!(
-        "solver.dt_s",
-        "s",
-        Range::above(0.0, 1.0),
-        opt | c | c.solver.dt_s
-    ),
-    limit!("solver.t_end_s", "s", Range::above(0.0, 1e4), |c| c
-        .solver
-        .t_end_s),
-    limit!(
-        "solver.sample_interval_s",
-        "s",
-        Range::above(0.0, 1e4),
-        |c| c.solver.sample_interval_s
-    ),
-    limit!(
-        "loads.snatch_window_s",
-        "s",
-        Range::above(0.0, 1e4),
-        opt | c | c.loads.snatch_window_s
-    ),
-    limit!(
-        "loads.filter_hz",
-        "Hz",
-        Range::above(0.0, 1e12),
-        opt | c | c.loads.filter_hz
-    ),
+    limit!(flight.mach, "", closed(0.0, 10.0)),
+    limit!(flight.aoa_deg, "deg", closed(-180.0, 180.0)),
+    limit!(flight.altitude_ft, "ft", closed(-16_404.0, 282_152.0)),
+    limit!(forebody.weight_lb, "lb", above(0.0, BIG)),
+    limit!(forebody.cds_ft2, "ft^2", closed(0.0, 1e6)),
+    limit!(forebody.length_ft, "ft", closed(0.0, 1e4)),
+    limit!(forebody.diameter_ft, "ft", closed(0.0, 1e4)),
+    limit!(lines.count, "", count(1.0, MAX_LINES as f64)),
+    limit!(lines.length_ft, "ft", above(0.0, 1e4)),
+    limit!(lines.nodes, "", count(1.0, MAX_NODES as f64)),
+    limit!(lines.rated_strength_lb, "lb", above(0.0, BIG)),
+    limit!(lines.break_strain, "", closed(1e-4, 1.0)),
+    limit!(lines.weight_lb_per_ft, "lb/ft", closed(1e-6, 1e3)),
+    limit!(lines.width_ft, "ft", closed(0.0, 10.0)),
+    limit!(lines.bag_friction_lb, "lb", closed(0.0, BIG)),
+    limit!(lines.bending_stiffness_lb_ft2, "lb ft^2", closed(0.0, BIG)),
+    limit!(lines.hourglass_damping, "", closed(0.0, 1.0)),
+    limit!(lines.zigzag_damping, "", closed(0.0, 1.0)),
+    limit!(opt lines.line_sail_threshold_ft, "ft", above(0.0, 1e4)),
+    limit!(canopy.length_ft, "ft", above(0.0, 1e4)),
+    limit!(canopy.nodes, "", count(1.0, MAX_NODES as f64)),
+    limit!(canopy.weight_lb, "lb", closed(1e-6, BIG)),
+    limit!(canopy.total_strength_lb, "lb", above(0.0, 1e12)),
+    limit!(canopy.break_strain, "", closed(1e-4, 1.0)),
+    limit!(canopy.bundle_width_ft, "ft", closed(0.0, 1e3)),
+    limit!(canopy.bag_friction_lb, "lb", closed(0.0, BIG)),
+    limit!(bag.weight_lb, "lb", above(0.0, BIG)),
+    limit!(bag.diameter_ft, "ft", above(0.0, 1e3)),
+    limit!(bag.ejection_speed_ft_s, "ft/s", closed(0.0, 1e5)),
+    limit!(bag.extraction_stroke_ft, "ft", closed(0.0, 1e4)),
+    limit!(bag.packing_density_lb_ft3, "lb/ft^3", above(0.0, BIG)),
+    limit!(bag.cds_ft2, "ft^2", closed(0.0, 1e6)),
+    limit!(bag.lip_friction, "", closed(0.0, 2.0)),
+    limit!(pilot.cds_scale, "", closed(0.0, 1e3)),
+    limit!(pilot.weight_lb, "lb", closed(0.0, BIG)),
+    limit!(pilot.bridle_length_ft, "ft", above(0.0, 1e4)),
+    limit!(pilot.bridle_strength_lb, "lb", above(0.0, 1e12)),
+    limit!(pilot.bridle_elongation, "", closed(1e-4, 1.0)),
+    limit!(pilot.fill_time_s, "s", closed(0.0, 1e3)),
+    limit!(ties.spacing_ft, "ft", above(0.0, 1e4)),
+    limit!(ties.strength_lb, "lb", closed(0.0, 1e12)),
+    limit!(aero.flat_plate_cd, "", closed(0.0, 100.0)),
+    limit!(solver.damping_b0, "", closed(0.0, 100.0)),
+    limit!(solver.courant, "", above(0.0, 100.0)),
+    limit!(opt solver.dt_s, "s", above(0.0, 1.0)),
+    limit!(solver.t_end_s, "s", above(0.0, 1e4)),
+    limit!(solver.sample_interval_s, "s", above(0.0, 1e4)),
+    limit!(opt loads.snatch_window_s, "s", above(0.0, 1e4)),
+    limit!(opt loads.filter_hz, "Hz", above(0.0, 1e12)),
 ];
 
 /// The limit of the numeric field at `path`, if it is one.
