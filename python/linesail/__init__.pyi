@@ -78,6 +78,7 @@ FieldPath = Literal[
     "pilot.cds_scale",
     "pilot.fill_time_s",
     "pilot.weight_lb",
+    "solver.allow_long",
     "solver.courant",
     "solver.damping_b0",
     "solver.dt_s",
