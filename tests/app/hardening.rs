@@ -6,42 +6,37 @@ use crate::common::{linesail, refused, stderr};
 use std::path::Path;
 use std::process::Command;
 
+/// `linesail run f111 --set SET` is refused with `says` in its message.
+fn set_refused(set: &str, says: &str) {
+    refused(&["run", "f111", "--set", set], says);
+}
+
 #[test]
 fn set_refuses_what_a_ron_file_refuses_naming_the_field_and_its_range() {
     for v in ["-inf", "Some(inf)", "Some(nan)", "inf", "NaN"] {
-        refused(
-            &["run", "f111", "--set", &format!("solver.dt_s={v}")],
+        set_refused(
+            &format!("solver.dt_s={v}"),
             "solver.dt_s: must be a finite number > 0 and <= 1 s, got",
         );
     }
-    refused(
-        &["run", "f111", "--set", "flight.aoa_deg=-inf"],
-        "flight.aoa_deg: must be a finite number between -180 and 180 deg, got -inf",
-    );
-    refused(
-        &["run", "f111", "--set", "flight.aoa_deg=nan"],
-        "flight.aoa_deg: must be a finite number between -180 and 180 deg, got NaN",
-    );
+    for (v, got) in [("-inf", "-inf"), ("nan", "NaN")] {
+        set_refused(
+            &format!("flight.aoa_deg={v}"),
+            &format!("flight.aoa_deg: must be a finite number between -180 and 180 deg, got {got}"),
+        );
+    }
 }
 
 #[test]
 fn messages_print_short_numbers_and_blame_the_field_that_was_set() {
-    refused(
-        &["run", "f111", "--set", "flight.aoa_deg=1e300"],
-        "flight.aoa_deg: must be between -180 and 180 deg, got 1e300 deg",
-    );
-    refused(
-        &["run", "f111", "--set", "lines.length_ft=1e300"],
-        "lines.length_ft: must be > 0 and <= 10000 ft, got 1e300 ft",
-    );
-    refused(
-        &["run", "f111", "--set", "lines.break_strain=2.3e-308"],
-        "lines.break_strain: must be between 0.0001 and 1, got 2.3e-308",
-    );
-    refused(
-        &["run", "f111", "--set", "lines.count=-1"],
-        "lines.count=-1: invalid value: integer `-1`, expected u32; must be an integer from 1 to 1000",
-    );
+    for (set, says) in [
+        ("flight.aoa_deg=1e300", "flight.aoa_deg: must be between -180 and 180 deg, got 1e300 deg"),
+        ("lines.length_ft=1e300", "lines.length_ft: must be > 0 and <= 10000 ft, got 1e300 ft"),
+        ("lines.break_strain=2.3e-308", "lines.break_strain: must be between 0.0001 and 1, got 2.3e-308"),
+        ("lines.count=-1", "lines.count=-1: invalid value: integer `-1`, expected u32; must be an integer from 1 to 1000"),
+    ] {
+        set_refused(set, says);
+    }
     // A RON integer error names the field and its range.
     let dir = tempfile::tempdir().unwrap();
     let f = dir.path().join("c.ron");
@@ -61,8 +56,8 @@ fn messages_print_short_numbers_and_blame_the_field_that_was_set() {
 #[test]
 fn counts_that_would_exhaust_memory_are_refused_before_allocating() {
     for v in ["1e-9", "1e-300", "5e-324"] {
-        refused(
-            &["run", "f111", "--set", &format!("ties.spacing_ft={v}")],
+        set_refused(
+            &format!("ties.spacing_ft={v}"),
             "ties; at most 10000 are allowed (a spacing >= 0.005 ft)",
         );
     }
@@ -96,21 +91,21 @@ fn counts_that_would_exhaust_memory_are_refused_before_allocating() {
         ],
         "at most 10000 are allowed",
     );
-    refused(
-        &["run", "f111", "--set", "lines.count=4294967295"],
+    set_refused(
+        "lines.count=4294967295",
         "lines.count: must be an integer from 1 to 1000, got 4294967295",
     );
 }
 
 #[test]
 fn a_run_estimated_past_a_minute_is_refused_with_its_estimate() {
-    refused(
-        &["run", "f111", "--set", "lines.nodes=5000"],
+    set_refused(
+        "lines.nodes=5000",
         "solver.allow_long: the run is estimated at 4.1e10 node-steps (8200000 steps of 1.2e-7 s x 5021 nodes, to t_end), at most about 7 min at the reference rate, past the limit of 60 s: pass --long",
     );
     // A step of 1e-9 s: 1e9 steps, whose riser record alone would take 7.6 GiB.
-    refused(
-        &["run", "f111", "--set", "solver.dt_s=1e-9"],
+    set_refused(
+        "solver.dt_s=1e-9",
         "solver.t_end_s: the run's records would take 7.6 GiB (the riser's record of 1e9 steps takes 7.6 GiB); at most 4.0 GiB",
     );
     // --long lifts the time limit but not the memory one.
