@@ -68,6 +68,7 @@ fn main() {
         size: small,
         delay: 4,
         data: None,
+        title: None,
     };
     let path = dir.path().join("run.gif");
     let start = Instant::now();

@@ -15,6 +15,9 @@ pub struct CaseData {
     pub case: Arc<Case>,
     /// The overrides applied since it was built or read, (PATH, VALUE) in order.
     pub sets: Vec<(String, String)>,
+    /// The case as it was built or read, before the overrides: a study's document names
+    /// what they changed, as the command line's does.
+    pub base: Arc<Case>,
 }
 
 /// The command line's form of a layered error: each context, then the cause.
@@ -63,6 +66,7 @@ impl CaseData {
         Ok(CaseData {
             case: Arc::new(c),
             sets: all,
+            base: self.base.clone(),
         })
     }
 
@@ -100,9 +104,16 @@ impl CaseData {
 
 impl CaseData {
     fn new(c: Case) -> Self {
+        let case = Arc::new(c);
         CaseData {
-            case: Arc::new(c),
+            base: case.clone(),
+            case,
             sets: Vec::new(),
         }
+    }
+
+    /// What the overrides changed, by path: a document's `overrides`.
+    pub fn overrides(&self) -> serde_json::Map<String, serde_json::Value> {
+        linesail_study::report::overrides(&self.base, &self.case)
     }
 }

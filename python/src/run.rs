@@ -14,6 +14,8 @@ use std::sync::Arc;
 #[pyclass(module = "linesail._native", frozen)]
 pub struct RunData {
     pub out: Arc<Outcome>,
+    /// What the case's overrides changed, by path (the summary's `overrides`).
+    pub overrides: serde_json::Map<String, serde_json::Value>,
 }
 
 /// Fills `buf` with the native-endian bytes of `values`.
@@ -29,6 +31,7 @@ impl RunData {
     fn summary_json(&self) -> String {
         let r = RunReport {
             case: &self.out.case.name,
+            overrides: self.overrides.clone(),
             summary: &self.out.summary,
             measured: None,
             resolution: None,

@@ -23,13 +23,17 @@ fn doc(v: serde_json::Value) -> Result<Done, Failed> {
 #[pyfunction]
 pub fn start_run(case: &CaseData) -> Job {
     let c: Arc<Case> = case.case.clone();
+    let overrides = case.overrides();
     Job::start(1, move |ctl| {
         let out = linesail_core::run(&c).map_err(|e| match e {
             linesail_core::Error::Case(e) => Failed::Case(e.to_string()),
             linesail_core::Error::Sim(e) => Failed::Run(e.to_string()),
         })?;
         ctl.done.store(1, Ordering::Relaxed);
-        Ok(Done::Run(RunData { out: Arc::new(out) }))
+        Ok(Done::Run(RunData {
+            out: Arc::new(out),
+            overrides,
+        }))
     })
 }
 
@@ -62,6 +66,7 @@ pub fn start_sweep(case: &CaseData, path: &str, spec: &str) -> PyResult<Job> {
 #[pyfunction]
 pub fn start_map(case: &CaseData, x: &str, y: &str, metric: &str) -> PyResult<Job> {
     let c: Arc<Case> = case.case.clone();
+    let overrides = case.overrides();
     let xa = Axis::parse(x, &c).map_err(|e| CaseError::new_err(format!("x {x}: {e}")))?;
     let ya = Axis::parse(y, &c).map_err(|e| CaseError::new_err(format!("y {y}: {e}")))?;
     if xa.path == ya.path {
@@ -85,7 +90,7 @@ pub fn start_map(case: &CaseData, x: &str, y: &str, metric: &str) -> PyResult<Jo
         let items =
             run_items(spec.len(), ctl, |i| spec.run_cell(&c, i)).ok_or(Failed::Cancelled)?;
         let map = Map::new(spec.clone(), &c, items);
-        doc(report::map(&c, &map))
+        doc(report::with_overrides(report::map(&c, &map), overrides))
     }))
 }
 
@@ -100,6 +105,7 @@ pub fn start_montecarlo(
     seed: u64,
 ) -> PyResult<Job> {
     let c: Arc<Case> = case.case.clone();
+    let overrides = case.overrides();
     let inputs = spread::parse(text, name, &c).map_err(CaseError::new_err)?;
     if !(1..=MAX_SAMPLES).contains(&n) {
         return Err(CaseError::new_err(format!(
@@ -117,7 +123,10 @@ pub fn start_montecarlo(
             n,
             seed,
         };
-        doc(report::montecarlo(&c, &asked, &summary))
+        doc(report::with_overrides(
+            report::montecarlo(&c, &asked, &summary),
+            overrides,
+        ))
     }))
 }
 
@@ -133,6 +142,7 @@ pub fn start_converge(
 ) -> PyResult<Job> {
     let refine = Refine::parse(refine).map_err(|e| CaseError::new_err(format!("refine: {e}")))?;
     let c: Arc<Case> = case.case.clone();
+    let overrides = case.overrides();
     let mut variants = vec![(report::converge_base_label(&c, &case.sets), (*c).clone())];
     for (path, value) in &compare {
         let v = with_overrides(&c, [(path.as_str(), value.as_str())])
@@ -162,7 +172,10 @@ pub fn start_converge(
                 summaries: sums.by_ref().take(lv.len()).collect(),
             });
         }
-        doc(report::converge(&c, refine, &studies))
+        doc(report::with_overrides(
+            report::converge(&c, refine, &studies),
+            overrides,
+        ))
     }))
 }
 

@@ -104,6 +104,8 @@ def test_a_missing_file_raises_case_error(tmp_path):
 def test_field_paths_are_the_command_lines(cli):
     paths = linesail.field_paths()
     assert "flight.aoa_deg" in paths and "pilot.cds_scale" in paths
-    listed = cli.error("case", "f111", "--set", "x.y=1")
-    for p in paths:
-        assert f"  {p}\n" in listed + "\n"
+    # An unknown path in a section lists that section's fields, as the command line has them.
+    for section in sorted({p.split(".")[0] for p in paths if "." in p}):
+        listed = cli.error("case", "f111", "--set", f"{section}.zzz=1")
+        ours = [p for p in paths if p.startswith(section + ".")]
+        assert ours and all(f"  {p}\n" in listed + "\n" for p in ours), (section, listed)

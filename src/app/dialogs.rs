@@ -184,11 +184,14 @@ pub fn perform(
             if !path.to_ascii_lowercase().ends_with(".gif") {
                 return Err(format!("{path}: an animation is a .gif file"));
             }
+            // The frames carry the view's title: the case's name and its overrides.
+            let title = scene.map(|s| s.title.clone());
             Ok(Done::Exporting(export_animation(
                 out,
                 path,
                 view,
                 data.cloned(),
+                title,
             )))
         }
         FileAction::ExportPng => {
@@ -211,6 +214,7 @@ fn export_animation(
     path: &str,
     view: ViewControl,
     data: Option<crate::measured::Measured>,
+    title: Option<String>,
 ) -> Export {
     use crate::render::animation::{write_gif, Animation};
     use crate::view::scene::{every_times, fit_run};
@@ -240,6 +244,7 @@ fn export_animation(
                 size: ANIMATION_SIZE,
                 delay: ANIMATION_DELAY,
                 data: data.as_ref(),
+                title: title.as_deref(),
             };
             let r = Headless::new()
                 .map_err(|e| e.to_string())

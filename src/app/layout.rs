@@ -50,8 +50,8 @@ impl Pane {
         match self {
             Pane::Controls => 0.6,
             Pane::Data => 0.4,
-            Pane::View => 0.46,
-            Pane::Plots => 0.28,
+            Pane::View => 0.42,
+            Pane::Plots => 0.26,
             Pane::Map => 0.27,
         }
     }
@@ -79,7 +79,8 @@ pub fn default_tree() -> Tree<Pane> {
     }
     let column = tiles.insert_new(Tile::Container(Container::Linear(column)));
     let mut row = Linear::new(LinearDir::Horizontal, vec![column]);
-    row.shares.set_share(column, 0.26);
+    // Wide enough for the summary's five columns at 1280 wide.
+    row.shares.set_share(column, 0.32);
     for pane in [Pane::View, Pane::Plots, Pane::Map] {
         let t = tab(&mut tiles, pane);
         row.children.push(t);

@@ -146,6 +146,10 @@ pub struct LinesailApp {
     view_rect: Option<egui::Rect>,
     /// The graphics backend and adapter, for the toolbar.
     adapter: String,
+    /// Whether the view is still to be framed on the chain at line stretch, as the app
+    /// opens a case (docs/guide/app.md, "Framing"): once, when its first run is in, unless
+    /// the view was framed by hand before.
+    frame_on_open: bool,
     /// The body a click in the view pinned: its history joins the plots.
     pinned: Option<inspector::Pick>,
     /// The keyboard-shortcut overlay.
@@ -264,6 +268,7 @@ impl LinesailApp {
             run_started: Instant::now(),
             first_drawn: false,
             time_touched: false,
+            frame_on_open: true,
             fit: None,
             shown_after: None,
             view_rect: None,
@@ -414,7 +419,13 @@ impl LinesailApp {
         };
         Scene::from_timeline(&self.live.case, tl, &times)
             .ok()
-            .map(|s| s.with_film(self.data.data()))
+            .map(|s| {
+                s.with_film(self.data.data()).titled(crate::case::title(
+                    &self.original,
+                    &self.live.case,
+                    &[],
+                ))
+            })
     }
 
     /// The measured data shown over the model, if any.
@@ -569,6 +580,7 @@ impl LinesailApp {
         self.original = case.clone();
         self.source = source;
         self.view = ViewControl::default();
+        self.frame_on_open = true;
         self.set_case(case);
     }
 
@@ -689,6 +701,7 @@ impl LinesailApp {
     /// The view pane: its row (Compare and the framing) and the view, split while
     /// comparing.
     fn view_ui(&mut self, ui: &mut Ui, ctx: &egui::Context) {
+        self.frame_opening();
         if let Some(scene) = self.scene() {
             let base = self.baseline.as_ref().and_then(|b| {
                 let times: Vec<f64> = scene.instants.iter().map(|i| i.t_s).collect();
@@ -747,10 +760,34 @@ impl LinesailApp {
             if !self.first_drawn && self.live.outcome.is_some() {
                 self.first_drawn = true;
                 self.shown_after = Some(self.run_started.elapsed());
-                platform::first_drawn(self.generation, r.rect, &scene, &self.view);
+                let run_s = self.live.elapsed.map_or(0.0, |d| d.as_secs_f64());
+                platform::first_drawn(self.generation, r.rect, &scene, &self.view, run_s);
             }
         } else {
             ui.centered_and_justified(|ui| ui.label("running..."));
+        }
+    }
+
+    /// Frames the view on the chain at line stretch (its end, where the lines never
+    /// stretch) once the first run is in: the whole run's box shows the chain as a strip
+    /// across a fraction of the view. A view framed by hand before stays as it is.
+    fn frame_opening(&mut self) {
+        if !self.frame_on_open {
+            return;
+        }
+        if self.view.view_box.is_some() || self.view.follow != view::Follow::Off {
+            self.frame_on_open = false;
+            return;
+        }
+        let Some(out) = &self.live.outcome else {
+            return;
+        };
+        self.frame_on_open = false;
+        let tl = &self.live.timeline;
+        let end = tl.samples.last().map_or(0.0, |s| s.t_s);
+        let t = out.summary.line_stretch_s.unwrap_or(end);
+        if let Ok(scene) = Scene::from_timeline(&self.live.case, tl, &[t]) {
+            self.view.view_box = Some(scene.chain_box());
         }
     }
 

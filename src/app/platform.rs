@@ -70,14 +70,21 @@ pub fn compare_drawn(rect: egui::Rect, scene: &Scene, control: &ViewControl) {
     let _ = (rect, scene, control);
 }
 
-/// Reports the first whole deployment drawn (run `generation`, in `rect`) to the web page,
-/// for its check and its first-draw time: where each chain node landed. Nothing natively.
-pub fn first_drawn(generation: u64, rect: egui::Rect, scene: &Scene, control: &ViewControl) {
+/// Reports the first whole deployment drawn (run `generation`, in `rect`, the run having
+/// taken `run_s` of wall time, as the summary says) to the web page, for its check and its
+/// first-draw time: where each chain node landed. Nothing natively.
+pub fn first_drawn(
+    generation: u64,
+    rect: egui::Rect,
+    scene: &Scene,
+    control: &ViewControl,
+    run_s: f64,
+) {
     #[cfg(target_arch = "wasm32")]
     if generation == 1 {
         let nodes = node_pixels(rect, scene, control);
-        super::web::report_first_draw(super::web::since_page_load_ms(), rect, &nodes);
+        super::web::report_first_draw(super::web::since_page_load_ms(), rect, &nodes, run_s);
     }
     #[cfg(not(target_arch = "wasm32"))]
-    let _ = (generation, rect, scene, control);
+    let _ = (generation, rect, scene, control, run_s);
 }

@@ -345,6 +345,19 @@ pub fn show(ui: &mut Ui, h: Histories<'_>, filtered: &mut bool) -> Option<f64> {
     clicked
 }
 
+/// The least spacing of a plot's grid lines, points (egui_plot's default).
+const GRID_MIN_PT: f32 = 8.0;
+
+/// Grid steps whose middle one is labelled at least every 70 points, the spacing egui_plot
+/// wants between the labels of an x axis (60 to 80 points): its own decades would label a
+/// 100 ft chain on a pane 300 points wide at 0 alone.
+fn labelled_steps(input: egui_plot::GridInput) -> [f64; 3] {
+    let per_pt = input.base_step_size / f64::from(GRID_MIN_PT);
+    let span = (input.bounds.1 - input.bounds.0).abs();
+    let step = crate::view::axes::tick_step(span, span / per_pt.max(1e-300), 70.0);
+    [step / 5.0, step, step * 10.0]
+}
+
 /// The tension of every segment against its distance from the forebody along the chain,
 /// at the sample shown: the tension now, its largest so far over the recorded samples (the
 /// summary's envelope takes every step), and the strength.
@@ -394,24 +407,44 @@ fn chain_plot(ui: &mut Ui, timeline: &Timeline, t_s: f64, case: &Case, height: f
         .chain(&now)
         .map(|p| p[1])
         .collect();
+    // The key on a row above the plot, not a legend inside it: three rows of legend would
+    // take most of a short plot's height and squeeze its data (and its ticks) to a line.
+    let curves = [
+        ("strength", Color32::from_rgb(200, 60, 40)),
+        ("largest so far (sampled)", Color32::from_rgb(200, 100, 20)),
+        ("tension now", Color32::from_rgb(30, 70, 170)),
+    ];
+    let key = ui.horizontal_wrapped(|ui| {
+        for (label, colour) in curves {
+            ui.colored_label(colour, label);
+        }
+    });
+    let top = values
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    let length = case.lines.length_ft + case.canopy.length_ft;
     let plot = Plot::new(CHAIN)
         .id(plot_id(CHAIN))
-        .height(height)
-        .legend(Legend::default().position(egui_plot::Corner::LeftTop))
+        .height((height - key.response.rect.height()).max(MIN_PLOT_PT * 0.75))
         .x_axis_label("along the chain from the forebody, ft")
         .y_axis_label(CHAIN_LABEL)
+        // The whole chain and the range from no tension to the largest of the three.
+        .include_x(0.0)
+        .include_x(length)
+        .include_y(0.0)
+        .include_y(top)
+        .grid_spacing(egui::Rangef::new(GRID_MIN_PT, 300.0))
+        .x_grid_spacer(egui_plot::uniform_grid_spacer(labelled_steps))
         .allow_scroll(false);
-    with_legend_room(plot, values.into_iter(), 3, height).show(ui, |p| {
-        p.line(
-            Line::new("strength", PlotPoints::from(strength)).color(Color32::from_rgb(200, 60, 40)),
-        );
-        p.line(
-            Line::new("largest so far (sampled)", PlotPoints::from(envelope))
-                .color(Color32::from_rgb(200, 100, 20)),
-        );
+    plot.show(ui, |p| {
+        let [strength_c, envelope_c, now_c] = curves.map(|c| c.1);
+        p.line(Line::new("strength", PlotPoints::from(strength)).color(strength_c));
+        p.line(Line::new("largest so far (sampled)", PlotPoints::from(envelope)).color(envelope_c));
         p.line(
             Line::new("tension now", PlotPoints::from(now))
-                .color(Color32::from_rgb(30, 70, 170))
+                .color(now_c)
                 .width(1.5),
         );
     });

@@ -196,6 +196,8 @@ pub fn show(
         .show(ui, |ui| {
             egui::Grid::new("summary")
                 .striped(true)
+                // Tighter than egui's default: the five columns fit the pane at 1280 wide.
+                .spacing([6.0, 3.0])
                 .num_columns(if baseline.is_some() { 7 } else { 5 })
                 .show(ui, |ui| {
                     // The other run's columns beside the value, where a narrow panel

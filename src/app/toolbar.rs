@@ -35,6 +35,8 @@ pub struct ToolbarView<'a> {
 pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<Action> {
     let mut asked = Vec::new();
     ui.horizontal_wrapped(|ui| {
+        // Closer than egui's default, so that the row fits in one line at 1280 wide.
+        ui.spacing_mut().item_spacing.x = 4.0;
         egui::ComboBox::from_label("built-in cases")
             .selected_text(format!("case: {}", view.source))
             .show_ui(ui, |ui| {
@@ -119,8 +121,6 @@ pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<
         ui.checkbox(&mut settings.show_map, "Map")
             .on_hover_text("A coarse line-sail map of this case over angle of attack and pilot factor, computed after each run; click a cell to load it");
         ui.separator();
-        ui.weak(view.adapter)
-            .on_hover_text("The graphics backend drawing this window");
         if ui
             .button("?")
             .on_hover_text("Keys and gestures (? or F1)")
@@ -135,17 +135,14 @@ pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<
         }
     });
     ui.horizontal(|ui| {
-        let a = &view.activity;
-        match a.progress {
-            Some(f) => {
-                ui.add(egui::ProgressBar::new(f).desired_width(90.0));
-            }
-            None if a.busy => {
-                ui.spinner();
-            }
-            None => {}
-        }
-        ui.weak(&a.text);
+        // The backend on the right of the status row: the buttons' row fits at 1280 wide.
+        ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+            ui.weak(view.adapter)
+                .on_hover_text("The graphics backend drawing this window");
+            ui.with_layout(egui::Layout::left_to_right(egui::Align::Center), |ui| {
+                activity_row(ui, &view.activity);
+            });
+        });
     });
     if let Some(s) = view.status {
         let color = if s.error {
@@ -156,6 +153,20 @@ pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<
         ui.colored_label(color, &s.text);
     }
     asked
+}
+
+/// What runs in the background: a progress bar or a spinner, and its words.
+fn activity_row(ui: &mut Ui, a: &super::activity::Activity) {
+    match a.progress {
+        Some(f) => {
+            ui.add(egui::ProgressBar::new(f).desired_width(90.0));
+        }
+        None if a.busy => {
+            ui.spinner();
+        }
+        None => {}
+    }
+    ui.weak(&a.text);
 }
 
 /// The Recent menu: case and data files opened before, newest first.

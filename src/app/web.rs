@@ -54,8 +54,9 @@ pub fn since_page_load_ms() -> f64 {
 /// Tells the page that the first deployment is drawn: the title says so, with the time
 /// since page load, and the body carries where the view is and where its nodes should be
 /// drawn (CSS px), for the page's check to look at those pixels: `data-view-rect` is
-/// "x,y,w,h" and `data-node-pixels` is "x,y x,y ...".
-pub fn report_first_draw(ms: f64, view: egui::Rect, nodes: &[egui::Pos2]) {
+/// "x,y,w,h" and `data-node-pixels` is "x,y x,y ..."; `data-run-ms` is the run's wall time
+/// as the summary shows it.
+pub fn report_first_draw(ms: f64, view: egui::Rect, nodes: &[egui::Pos2], run_s: f64) {
     if let Ok(d) = document() {
         if let Some(body) = d.body() {
             let rect = format!(
@@ -71,6 +72,7 @@ pub fn report_first_draw(ms: f64, view: egui::Rect, nodes: &[egui::Pos2]) {
                 .collect();
             let _ = body.set_attribute("data-view-rect", &rect);
             let _ = body.set_attribute("data-node-pixels", &pixels.join(" "));
+            let _ = body.set_attribute("data-run-ms", &format!("{:.1}", run_s * 1000.0));
         }
         d.set_title(&format!(
             "linesail: first deployment drawn {ms:.0} ms after page load"

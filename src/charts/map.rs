@@ -65,6 +65,8 @@ pub fn show(ui: &mut Ui, id: &str, title: &str, map: &Map, marks: &[Mark]) -> Op
             .height(height)
             .x_axis_label(axis_label(&spec.x.path))
             .y_axis_label(axis_label(&spec.y.path))
+            // The axes span the tiles, no more: a margin would put ticks past the data.
+            .set_margin_fraction(egui::Vec2::ZERO)
             .include_x(spec.x.lo - hx)
             .include_x(spec.x.hi + hx)
             .include_y(spec.y.lo - hy)

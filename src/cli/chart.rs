@@ -11,11 +11,8 @@ pub fn png(
 ) -> Result<Vec<u8>, Failure> {
     let mut gpu = linesail::render::Headless::new().map_err(|e| Failure::Run(e.into()))?;
     let img = gpu
-        .render(size, |ui| {
-            *ui.visuals_mut() = eframe::egui::Visuals::light();
-            eframe::egui::Frame::central_panel(ui.style())
-                .fill(eframe::egui::Color32::WHITE)
-                .show(ui, &mut draw);
+        .render_passes(size, linesail::charts::PASSES, |ui| {
+            linesail::charts::page(ui, &mut draw)
         })
         .map_err(|e| Failure::Run(e.into()))?;
     Ok(linesail::export::encode_png(&img))

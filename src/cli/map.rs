@@ -73,17 +73,39 @@ fn parse_mark(s: &str) -> Result<MarkArg, String> {
     Ok(MarkArg { label, at: [x, y] })
 }
 
+/// Most characters of a title a part file carries (an edited part cannot make a chart's
+/// title pages long).
+pub const TITLE_CHARS: usize = 300;
+
 /// What fixes a map's outputs: its fingerprint's parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct Params {
     spec: MapSpec,
     marks: Vec<MarkArg>,
     size: [u32; 2],
+    /// The case's title with the axes named as varied (`case::title`).
+    #[serde(default)]
+    title: String,
+    /// What the overrides changed, by path: the JSON's `overrides`.
+    #[serde(default)]
+    overrides: serde_json::Map<String, serde_json::Value>,
+}
+
+impl Params {
+    /// The title, or the case's name where the parts carry none.
+    fn title<'a>(&'a self, case: &'a Case) -> &'a str {
+        if self.title.is_empty() {
+            &case.name
+        } else {
+            &self.title
+        }
+    }
 }
 
 /// Runs `linesail map`.
 pub fn map(a: &MapArgs) -> Result<(), Failure> {
-    let case = load::load_case(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
+    let loaded = load::Loaded::new(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
+    let case = loaded.case.clone();
     let x = Axis::parse(&a.x, &case).map_err(|e| Failure::input(anyhow!("--x {}: {e}", a.x)))?;
     let y = Axis::parse(&a.y, &case).map_err(|e| Failure::input(anyhow!("--y {}: {e}", a.y)))?;
     if x.path == y.path {
@@ -101,12 +123,14 @@ pub fn map(a: &MapArgs) -> Result<(), Failure> {
     }
     let params = Params {
         spec: MapSpec {
-            x,
-            y,
+            x: x.clone(),
+            y: y.clone(),
             metric: a.metric.clone(),
         },
         marks: a.marks.clone(),
         size: a.size,
+        title: linesail::num::clip_to(&loaded.title(&[&x.path, &y.path]), TITLE_CHARS),
+        overrides: loaded.overrides(),
     };
     super::chart::need_renderer("--png", a.png.is_some())?;
     let shard = a.shard.resolve()?;
@@ -126,9 +150,9 @@ pub fn map(a: &MapArgs) -> Result<(), Failure> {
         write(&case, &params, &map, OutKind::Csv, p)?;
     }
     if a.json {
-        out!("{}", json_text(&case, &map));
+        out!("{}", json_text(&case, &params, &map));
     } else {
-        out!("{}", table(&case, &map));
+        out!("{}", table(&case, &params, &map));
     }
     Ok(())
 }
@@ -140,7 +164,9 @@ pub fn merged(
     kind: OutKind,
     out: &std::path::Path,
 ) -> Result<(), Failure> {
-    let params: Params = shard::params(fp)?;
+    let mut params: Params = shard::params(fp)?;
+    // An edited part's title is cut as a fresh study's is.
+    params.title = linesail::num::clip_to(&params.title, TITLE_CHARS);
     let case = shard::case(fp)?;
     // The parameters as a fresh `map` would check them.
     let bad = |axis: &str, e: String| Failure::input(anyhow!("the parts' {axis} axis: {e}"));
@@ -166,7 +192,7 @@ fn write(
     path: &std::path::Path,
 ) -> Result<(), Failure> {
     let bytes = match kind {
-        OutKind::Json => json_text(case, map).into_bytes(),
+        OutKind::Json => json_text(case, params, map).into_bytes(),
         OutKind::Csv => csv(map).into_bytes(),
         OutKind::Png => png(case, params, map)?,
     };
@@ -193,7 +219,7 @@ fn png(case: &Case, params: &Params, map: &Map) -> Result<Vec<u8>, Failure> {
     });
     let title = format!(
         "{}: {figure} over {} x {} runs; white: the line-sail boundary (overshoot = {:.3} ft); red: this case",
-        case.name,
+        params.title(case),
         map.spec.x.n,
         map.spec.y.n,
         map.items
@@ -232,10 +258,15 @@ fn csv(map: &Map) -> String {
     out
 }
 
-fn json_text(case: &Case, map: &Map) -> String {
-    serde_json::to_string_pretty(&linesail::report::map(case, map)).expect("json") + "\n"
+fn json_text(case: &Case, params: &Params, map: &Map) -> String {
+    let doc = linesail::report::with_overrides(
+        linesail::report::map(case, map),
+        params.overrides.clone(),
+    );
+    serde_json::to_string_pretty(&doc).expect("json") + "\n"
 }
 
+/// A figure in a cell: four significant digits or so, as the map's colour scale reads it.
 fn short(v: f64) -> String {
     if v.abs() >= 1000.0 {
         format!("{v:.0}")
@@ -246,30 +277,39 @@ fn short(v: f64) -> String {
     }
 }
 
-fn table(case: &Case, map: &Map) -> String {
+fn table(case: &Case, params: &Params, map: &Map) -> String {
     let s = &map.spec;
     let mut out = format!(
         "{}: {} over {} (columns) and {} (rows); * line sail, ! run failed\n",
-        case.name, s.metric, s.x.path, s.y.path
+        params.title(case),
+        s.metric,
+        s.x.path,
+        s.y.path
     );
-    out.push_str(&format!("  {:>10} |", ""));
-    for ix in 0..s.x.n {
-        out.push_str(&format!(" {:>8}", short(s.x.value(ix))));
-    }
-    out.push('\n');
-    for iy in (0..s.y.n).rev() {
-        out.push_str(&format!("  {:>10} |", short(s.y.value(iy))));
-        for ix in 0..s.x.n {
-            let it = &map.items[iy * s.x.n + ix];
-            let cell = match (&it.error, it.figure(&s.metric)) {
-                (Some(_), _) => "!".to_string(),
-                (None, None) => "-".to_string(),
-                (None, Some(v)) => format!("{}{}", short(v), if it.line_sail { "*" } else { " " }),
-            };
-            out.push_str(&format!(" {cell:>8}"));
-        }
-        out.push('\n');
-    }
+    // The axes to their grid's precision, one format along each.
+    let grid = super::table::Table {
+        corner: String::new(),
+        headings: (0..s.x.n).map(|ix| s.x.text(s.x.value(ix))).collect(),
+        rows: (0..s.y.n)
+            .rev()
+            .map(|iy| {
+                let cells = (0..s.x.n)
+                    .map(|ix| {
+                        let it = &map.items[iy * s.x.n + ix];
+                        match (&it.error, it.figure(&s.metric)) {
+                            (Some(_), _) => "!".to_string(),
+                            (None, None) => "-".to_string(),
+                            (None, Some(v)) => {
+                                format!("{}{}", short(v), if it.line_sail { "*" } else { " " })
+                            }
+                        }
+                    })
+                    .collect();
+                (s.y.text(s.y.value(iy)), cells)
+            })
+            .collect(),
+    };
+    out.push_str(&grid.render(super::table::width()));
     let failed: Vec<String> = map
         .items
         .iter()
@@ -288,14 +328,22 @@ fn table(case: &Case, map: &Map) -> String {
         out.push_str(&format!(
             "smallest pilot factor without line sail, per {other} (grid value; boundary interpolated):\n"
         ));
+        let (pilot, along) = if s.y.path == linesail::study::map::PILOT_FACTOR {
+            (&s.y, &s.x)
+        } else {
+            (&s.x, &s.y)
+        };
+        // The grid value to the grid's precision; the interpolated boundary to one
+        // decimal more, since it falls between grid values.
+        let fine = pilot.decimals() + 1;
         for a in answers {
             let g = a
                 .grid
-                .map_or("none up to the largest".into(), |g| format!("{g}"));
+                .map_or("none up to the largest".into(), |g| pilot.text(g));
             let i = a
                 .interpolated
-                .map_or(String::new(), |v| format!("  (boundary at {v:.3})"));
-            out.push_str(&format!("  {other} = {:>8}: {g}{i}\n", short(a.at)));
+                .map_or(String::new(), |v| format!("  (boundary at {v:.fine$})"));
+            out.push_str(&format!("  {other} = {:>8}: {g}{i}\n", along.text(a.at)));
         }
     }
     out

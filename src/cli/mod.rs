@@ -30,6 +30,7 @@ mod report;
 mod shard;
 mod study;
 mod sweep;
+mod table;
 
 use anyhow::Result;
 use clap::{Args, Parser, Subcommand};
@@ -251,8 +252,13 @@ fn quiet_device_select() {
 fn dispatch(cmd: Command) -> Result<(), Failure> {
     match cmd {
         Command::Cases => {
+            let w = case::BUILTIN
+                .iter()
+                .map(|b| b.name.len())
+                .max()
+                .unwrap_or(0);
             for b in case::BUILTIN {
-                outln!("{:<14} {}", b.name, b.title);
+                outln!("{:<w$}  {}", b.name, b.title);
             }
             Ok(())
         }
@@ -351,7 +357,8 @@ fn run(
     data: Option<&std::path::Path>,
     check: bool,
 ) -> Result<(), Failure> {
-    let c = load::load_case(&args.case, &args.overrides()).map_err(Failure::input)?;
+    let loaded = load::Loaded::new(&args.case, &args.overrides()).map_err(Failure::input)?;
+    let c = loaded.case.clone();
     // The checks' cases are made before anything runs, so that a case they cannot refine
     // fails at once.
     let checks = check
@@ -392,6 +399,7 @@ fn run(
     if json {
         let r = report::RunReport {
             case: &c.name,
+            overrides: loaded.overrides(),
             summary: &out.summary,
             measured: comparison.as_ref(),
             resolution: checked.as_deref(),
@@ -401,7 +409,10 @@ fn run(
             serde_json::to_string_pretty(&r).expect("a summary always serializes")
         );
     } else {
-        out!("{}", report::summary_table(&c, &out.summary));
+        out!(
+            "{}",
+            report::summary_table(&loaded.title(&[]), &c, &out.summary)
+        );
         if events {
             out!("{}", report::events_table(&out.summary));
         }

@@ -51,11 +51,29 @@ struct Params {
     n: usize,
     seed: u64,
     size: [u32; 2],
+    /// The case's title (`case::title`).
+    #[serde(default)]
+    title: String,
+    /// What the overrides changed, by path: the JSON's `overrides`.
+    #[serde(default)]
+    overrides: serde_json::Map<String, serde_json::Value>,
+}
+
+impl Params {
+    /// The title, or the case's name where the parts carry none.
+    fn title<'a>(&'a self, case: &'a Case) -> &'a str {
+        if self.title.is_empty() {
+            &case.name
+        } else {
+            &self.title
+        }
+    }
 }
 
 /// Runs `linesail montecarlo`.
 pub fn montecarlo(a: &MonteCarloArgs) -> Result<(), Failure> {
-    let case = load::load_case(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
+    let loaded = load::Loaded::new(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
+    let case = loaded.case.clone();
     let name = a.spread.display().to_string();
     let text = std::fs::read_to_string(&a.spread)
         .with_context(|| format!("--spread: cannot read {name}"))
@@ -73,6 +91,8 @@ pub fn montecarlo(a: &MonteCarloArgs) -> Result<(), Failure> {
         n: a.n,
         seed: a.seed,
         size: a.size,
+        title: linesail::num::clip_to(&loaded.title(&[]), super::map::TITLE_CHARS),
+        overrides: loaded.overrides(),
     };
     super::chart::need_renderer("--png", a.png.is_some())?;
     let shard = a.shard.resolve()?;
@@ -111,7 +131,9 @@ pub fn merged(
     kind: OutKind,
     out: &Path,
 ) -> Result<(), Failure> {
-    let params: Params = shard::params(fp)?;
+    let mut params: Params = shard::params(fp)?;
+    // An edited part's title is cut as a fresh study's is.
+    params.title = linesail::num::clip_to(&params.title, super::map::TITLE_CHARS);
     let case = shard::case(fp)?;
     spread::check_resolved(&params.inputs, &case).map_err(|e| {
         Failure::input(anyhow!(
@@ -141,7 +163,10 @@ fn write(
         OutKind::Png => {
             let title = format!(
                 "{}: {} Monte Carlo samples of {} (seed {})",
-                case.name, params.n, params.spread, params.seed
+                params.title(case),
+                params.n,
+                params.spread,
+                params.seed
             );
             super::chart::png(params.size, |ui| {
                 linesail::charts::histogram::show(ui, &title, samples, summary);
@@ -191,14 +216,21 @@ fn json_text(case: &Case, params: &Params, summary: &McSummary) -> String {
         n: params.n,
         seed: params.seed,
     };
-    let doc = linesail::report::montecarlo(case, &asked, summary);
+    let doc = linesail::report::with_overrides(
+        linesail::report::montecarlo(case, &asked, summary),
+        params.overrides.clone(),
+    );
     serde_json::to_string_pretty(&doc).expect("json") + "\n"
 }
 
 fn table(case: &Case, params: &Params, s: &McSummary) -> String {
     let mut out = format!(
         "{}: {} samples of {} (seed {}), {} failed\n",
-        case.name, s.samples, params.spread, params.seed, s.failed
+        params.title(case),
+        s.samples,
+        params.spread,
+        params.seed,
+        s.failed
     );
     for r in &params.inputs {
         out.push_str(&format!("  input {:<32} {}\n", r.path, describe_dist(r)));

@@ -82,7 +82,9 @@ fn gpu() -> Result<Headless, Failure> {
 
 /// Runs `linesail render`.
 pub fn render(a: &RenderArgs) -> Result<(), Failure> {
-    let case = load::load_case(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
+    let loaded = load::Loaded::new(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
+    let case = loaded.case.clone();
+    let title = loaded.title(&[]);
     let data = a
         .data
         .as_deref()
@@ -157,7 +159,8 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
         times.dedup();
         let scene = Scene::at_times(&out, &times)
             .map_err(Failure::input)?
-            .with_film(data);
+            .with_film(data)
+            .titled(&title);
         let control = match a.frame {
             Some(f) => ViewControl {
                 view_box: Some(scene.framed(f, || fit_run(&out))),
@@ -177,8 +180,11 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
 
     if let Some(path) = &a.animation {
         return animation(
-            &out,
-            data,
+            Shown {
+                out: &out,
+                title: &title,
+                data,
+            },
             path,
             a.fps,
             a.playback,
@@ -190,7 +196,13 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
         .frames
         .as_deref()
         .expect("clap requires --out, --frames or --animation");
-    frames(&out, data, dir, a.fps, a.size, followed(control, a.frame))
+    let control = followed(control, a.frame);
+    let shown = Shown {
+        out: &out,
+        title: &title,
+        data,
+    };
+    frames(shown, dir, a.fps, a.size, control)
 }
 
 /// A sequence's framing: the chain or the bag followed frame by frame, or (`run`, the
@@ -238,8 +250,7 @@ fn frame_bar(n: usize) -> ProgressBar {
 }
 
 fn animation(
-    out: &linesail::Outcome,
-    data: Option<&Measured>,
+    Shown { out, title, data }: Shown<'_>,
     path: &Path,
     fps: f64,
     playback: f64,
@@ -277,6 +288,7 @@ fn animation(
         size,
         delay,
         data,
+        title: Some(title),
     };
     let mut failure = None;
     linesail::files::write_atomic_with(path, |file| {
@@ -304,9 +316,16 @@ fn animation(
     Ok(())
 }
 
+/// What a sequence shows: the run, its title and the measured data over it.
+#[derive(Clone, Copy)]
+struct Shown<'a> {
+    out: &'a linesail::Outcome,
+    title: &'a str,
+    data: Option<&'a Measured>,
+}
+
 fn frames(
-    out: &linesail::Outcome,
-    data: Option<&Measured>,
+    Shown { out, title, data }: Shown<'_>,
     dir: &Path,
     fps: f64,
     size: [u32; 2],
@@ -321,7 +340,8 @@ fn frames(
     for (i, &t) in times.iter().enumerate() {
         let scene = Scene::at_times(out, &[t])
             .map_err(Failure::input)?
-            .with_film(data);
+            .with_film(data)
+            .titled(title);
         let img = render::render_scene(&mut gpu, &scene, control, size)
             .map_err(|e| Failure::Run(e.into()))?;
         let path = dir.join(format!("frame_{i:05}.png"));

@@ -30,7 +30,11 @@ pub fn resolution_table(rows: &[linesail::study::resolution::Row]) -> String {
         let _ = writeln!(
             o,
             "  {:<40} {:>12} {:>13} {:>13}",
-            format!("{} ({})", r.figure, r.unit),
+            format!(
+                "{} ({})",
+                linesail::study::Figure::by_key(r.figure).map_or(r.figure, |f| f.label),
+                r.unit
+            ),
             super::study::fmt(r.value),
             cell(r.nodes),
             cell(r.step)
@@ -61,9 +65,9 @@ fn fmt_ms(s: f64) -> String {
 }
 
 /// The summary as an aligned table.
-pub fn summary_table(case: &Case, s: &Summary) -> String {
+pub fn summary_table(title: &str, case: &Case, s: &Summary) -> String {
     let mut o = String::new();
-    let _ = writeln!(o, "{}", case.name);
+    let _ = writeln!(o, "{title}");
     let _ = writeln!(
         o,
         "  {} line + {} canopy nodes, dt {:.3e} s (courant {:.3}), {} steps, {:?} integration, {} node load",

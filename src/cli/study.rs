@@ -119,7 +119,9 @@ fn pct(x: Option<f64>) -> String {
 
 pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
     super::chart::need_renderer("--plot", a.plot.is_some())?;
-    let case: Case = load::load_case(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
+    let loaded = load::Loaded::new(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
+    let case: Case = loaded.case.clone();
+    let title = loaded.title(&[]);
     if let Some(path) = &a.plot {
         check_writable(path).map_err(Failure::Input)?;
     }
@@ -141,7 +143,7 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
     if let Some(path) = &a.plot {
         let title = format!(
             "{}: refinement study, {} levels ({}: {})",
-            case.name,
+            title,
             a.levels,
             a.refine.name(),
             a.refine.describe()
@@ -152,14 +154,17 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
         linesail::files::write_atomic(path, &png).map_err(Failure::Input)?;
     }
     if a.json {
-        let doc = linesail::report::converge(&case, a.refine, &studies);
+        let doc = linesail::report::with_overrides(
+            linesail::report::converge(&case, a.refine, &studies),
+            loaded.overrides(),
+        );
         outln!("{}", serde_json::to_string_pretty(&doc).expect("json"));
         return Ok(());
     }
     for st in &studies {
         outln!(
             "{}: refinement study ({}: {}), {}",
-            case.name,
+            title,
             a.refine.name(),
             a.refine.describe(),
             st.label
@@ -185,17 +190,26 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
         }
         outln!();
         for f in FIGURES {
-            out!("  {:<40}", format!("{} ({})", f.key, f.unit));
+            out!("  {:<40}", format!("{} ({})", f.label, f.unit));
             for v in st.values(&f) {
                 out!(" {:>10}", fmt(v));
             }
             let an = st.analyse(&f);
+            // A filtered figure of a case that does not filter has no value for want of
+            // a filter, not of levels.
+            let behaviour = if an.behaviour == study::Behaviour::NoValue
+                && f.key.starts_with("filtered_")
+                && case.loads.filter_hz.is_none()
+            {
+                "not computed: the case does not filter (loads.filter_hz)"
+            } else {
+                an.behaviour.describe()
+            };
             outln!(
-                " {:>12} {:>7} {:>11}  {}",
+                " {:>12} {:>7} {:>11}  {behaviour}",
                 pct(an.finest_change),
                 an.order.map_or("-".into(), |p| format!("{p:.2}")),
                 fmt(an.limit),
-                an.behaviour.describe()
             );
         }
         out!("  {:<40}", "line sail");
@@ -231,7 +245,8 @@ pub struct FitArgs {
 }
 
 pub fn fit(a: &FitArgs) -> Result<(), Failure> {
-    let case: Case = load::load_case(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
+    let loaded = load::Loaded::new(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
+    let case: Case = loaded.case.clone();
     let (path, range) = &a.vary;
     let (lo, hi) = study::parse_range(range)
         .map_err(|e| Failure::input(anyhow::anyhow!("--vary {path}={range}: {e}")))?;
@@ -308,43 +323,52 @@ pub fn fit(a: &FitArgs) -> Result<(), Failure> {
     if a.json {
         outln!(
             "{}",
-            serde_json::to_string_pretty(&json!({
-                "case": case.name,
-                "vary": path,
-                "figure": figure.key,
-                "target": target.value,
-                "band": target.band,
-                "ranges": result.ranges,
-                "jumps": result.jumps,
-                "best": result.best,
-                "resolution": result.resolution,
-                "points": result.points,
-            }))
+            serde_json::to_string_pretty(&linesail::report::with_overrides(
+                json!({
+                    "case": case.name,
+                    "vary": path,
+                    "figure": figure.key,
+                    "target": target.value,
+                    "band": target.band,
+                    "ranges": result.ranges,
+                    "jumps": result.jumps,
+                    "best": result.best,
+                    "resolution": result.resolution,
+                    "points": result.points,
+                }),
+                loaded.overrides()
+            ))
             .expect("json")
         );
         return Ok(());
     }
+    // The input to the bisection's resolution, the figure to six significant digits.
+    let d = linesail::study::decimals_for(result.resolution);
     outln!(
-        "{}: {} in {} +- {} {} by {path} in {lo}..{hi} ({} runs, resolution {:.3e})",
-        case.name,
-        figure.key,
+        "{}: {} in {} +- {} {} by {path} in {lo}..{hi} ({} runs, resolution {})",
+        loaded.title(&[path.as_str()]),
+        figure.label,
         target.value,
         target.band,
         figure.unit,
         result.points.len(),
-        result.resolution
+        linesail::num::short_sig(result.resolution)
     );
     if result.ranges.is_empty() {
         outln!("  no value lands in the band");
     }
     for (a, b) in &result.ranges {
-        outln!("  in the band: {path} from {a:.6} to {b:.6}");
+        outln!("  in the band: {path} from {a:.d$} to {b:.d$}");
     }
     for (a, b) in &result.jumps {
-        outln!("  jumps across the target between {a:.6} and {b:.6}");
+        outln!("  jumps across the target between {a:.d$} and {b:.d$}");
     }
     match result.best {
-        Some((x, f)) => outln!("  best: {path} = {x:.6} gives {} = {f:.6}", figure.key),
+        Some((x, f)) => outln!(
+            "  best: {path} = {x:.d$} gives {} = {}",
+            figure.label,
+            linesail::num::short(format!("{f:.5e}").parse().unwrap_or(f))
+        ),
         None => outln!("  no run reached {}", figure.key),
     }
     Ok(())

@@ -35,7 +35,8 @@ struct Params {
 
 /// Runs `linesail sweep`.
 pub fn sweep(a: &SweepArgs) -> Result<(), Failure> {
-    let case = load::load_case(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
+    let loaded = load::Loaded::new(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
+    let case = loaded.case.clone();
     let (path, spec) = &a.vary;
     let values = study::sweep_values(spec)
         .map_err(|e| Failure::input(anyhow!("--vary {path}={spec}: {e}")))?;
@@ -68,22 +69,35 @@ pub fn sweep(a: &SweepArgs) -> Result<(), Failure> {
         out!("{}", json_text(&params, &items));
         return Ok(());
     }
-    outln!("{}: sweep of {path}", case.name);
-    out!("  {:>12}", path.rsplit('.').next().unwrap_or(path));
-    for f in FIGURES {
-        out!(
-            " {:>14}",
-            f.key.trim_end_matches("_ft_s").trim_end_matches("_s")
-        );
-    }
-    outln!("  line sail");
-    for (v, it) in params.values.iter().zip(&items) {
-        out!("  {v:>12}");
-        for x in &it.figures {
-            out!(" {:>14}", fmt(*x));
-        }
-        outln!("  {}", if it.line_sail { "yes" } else { "no" });
-    }
+    outln!("{}: sweep of {path}", loaded.title(&[path.as_str()]));
+    let table = super::table::Table {
+        corner: path.rsplit('.').next().unwrap_or(path).to_string(),
+        headings: FIGURES
+            .iter()
+            .map(|f| {
+                f.key
+                    .trim_end_matches("_ft_s")
+                    .trim_end_matches("_s")
+                    .to_string()
+            })
+            .chain(["line sail".to_string()])
+            .collect(),
+        rows: params
+            .values
+            .iter()
+            .zip(&items)
+            .map(|(v, it)| {
+                let cells = it
+                    .figures
+                    .iter()
+                    .map(|x| fmt(*x))
+                    .chain([if it.line_sail { "yes" } else { "no" }.to_string()])
+                    .collect();
+                (v.clone(), cells)
+            })
+            .collect(),
+    };
+    out!("{}", table.render(super::table::width()));
     Ok(())
 }
 

@@ -42,12 +42,18 @@ pub struct Animation<'a> {
     pub data: Option<&'a crate::measured::Measured>,
     /// Display time of each frame, 1/100 s.
     pub delay: u16,
+    /// Each frame's title (`case::title`), or the case's name where `None`.
+    pub title: Option<&'a str>,
 }
 
 fn draw(gpu: &mut Headless, a: &Animation<'_>, t: f64) -> Result<Vec<u8>, RenderError> {
     let scene = Scene::at_times(a.outcome, &[t])
         .map_err(|e| RenderError::Input(e.to_string()))?
         .with_film(a.data);
+    let scene = match a.title {
+        Some(t) => scene.titled(t),
+        None => scene,
+    };
     Ok(render_scene(gpu, &scene, a.control, a.size)?.into_raw())
 }
 

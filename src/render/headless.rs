@@ -152,18 +152,36 @@ impl Headless {
     pub fn render(
         &mut self,
         size: [u32; 2],
+        ui: impl FnMut(&mut egui::Ui),
+    ) -> Result<RgbaImage, RenderError> {
+        self.render_passes(size, 1, ui)
+    }
+
+    /// Runs `ui` for `passes` egui frames of `size` pixels (at least one) and returns the
+    /// last one's picture. Widgets that size themselves from their last frame (a plot's
+    /// axes, from its tick labels' widths) are laid out from the second frame on, as in a
+    /// window: the study charts take [`crate::charts::PASSES`].
+    pub fn render_passes(
+        &mut self,
+        size: [u32; 2],
+        passes: usize,
         mut ui: impl FnMut(&mut egui::Ui),
     ) -> Result<RgbaImage, RenderError> {
-        let input = egui::RawInput {
+        let input = || egui::RawInput {
             screen_rect: Some(egui::Rect::from_min_size(
                 egui::Pos2::ZERO,
                 egui::vec2(size[0] as f32, size[1] as f32),
             )),
             ..Default::default()
         };
-        let output = self.ctx.run_ui(input, |root| ui(root));
+        let mut textures = egui::TexturesDelta::default();
+        for _ in 1..passes {
+            // Only laid out; the textures it made (the font atlas) are uploaded below.
+            textures.append(self.ctx.run_ui(input(), |root| ui(root)).textures_delta);
+        }
+        let output = self.ctx.run_ui(input(), |root| ui(root));
         let ppp = output.pixels_per_point;
-        let mut textures = output.textures_delta;
+        textures.append(output.textures_delta);
         let primitives = self.ctx.tessellate(output.shapes, ppp);
         for (id, deltas) in &textures.set {
             for delta in deltas {

@@ -240,6 +240,18 @@ pub fn instances(
     ));
 }
 
+/// The screen box of an instant's bag as the view draws it: a body bag's capsule, its
+/// diameter across, or a point bag's marker. Its time label goes below it.
+pub fn bag_rect(map: &Mapping, inst: &super::scene::Instant) -> Rect {
+    match &inst.bag_body {
+        Some(b) => {
+            let r = (0.5 * b.diameter_ft * map.scale) as f32;
+            Rect::from_two_pos(map.to_screen(b.mouth), map.to_screen(b.back)).expand(r.max(2.0))
+        }
+        None => Rect::from_center_size(map.to_screen(inst.bag), vec2(BAG_PT, BAG_PT)),
+    }
+}
+
 /// The plot area inside a view rectangle.
 pub fn plot_rect(rect: Rect) -> Rect {
     Rect::from_min_max(
@@ -333,15 +345,38 @@ pub fn show(
     let clipped = painter.with_clip_rect(plot);
     let n = scene.instants.len();
     if n > 1 {
+        // Each time beside its own bag, on white, clear of every bag and of the times
+        // placed before it: the label is in its bag's colour, so over a bag it vanishes.
+        let bags: Vec<Rect> = scene.instants.iter().map(|s| bag_rect(&map, s)).collect();
+        let mut placed: Vec<Rect> = Vec::new();
         for (i, s) in scene.instants.iter().enumerate() {
-            let at = map.to_screen(s.bag) + vec2(6.0, 6.0);
-            clipped.text(
-                at,
-                Align2::LEFT_TOP,
+            let galley = clipped.layout_no_wrap(
                 format!("{:.3}", s.t_s),
                 small.clone(),
                 color32(instant_color(i, n)),
             );
+            let size = galley.size();
+            let bag = bags[i];
+            let gap = 3.0;
+            let candidates = [
+                pos2(bag.center().x - 0.5 * size.x, bag.bottom() + gap),
+                pos2(bag.center().x - 0.5 * size.x, bag.top() - gap - size.y),
+                pos2(bag.right() + gap, bag.center().y - 0.5 * size.y),
+                pos2(bag.left() - gap - size.x, bag.center().y - 0.5 * size.y),
+            ];
+            let clear = |at: &Pos2| {
+                let r = Rect::from_min_size(*at, size);
+                !bags.iter().chain(&placed).any(|b| b.intersects(r))
+            };
+            let at = candidates
+                .iter()
+                .copied()
+                .find(clear)
+                .unwrap_or(candidates[0]);
+            let r = Rect::from_min_size(at, size);
+            placed.push(r);
+            clipped.rect_filled(r.expand(1.5), 2.0, Color32::from_white_alpha(210));
+            clipped.galley(at, galley, Color32::PLACEHOLDER);
         }
     }
     for film in &scene.film {
@@ -349,7 +384,7 @@ pub fn show(
     }
     draw_title(&painter, rect, scene, text);
     draw_wind(&painter, plot, text);
-    draw_legend(&painter, plot, text, &scene.film);
+    draw_legend(&painter, plot, text, &scene.film, n);
     draw_milestones(&painter, plot, scene, text);
     response
 }
@@ -532,10 +567,10 @@ fn draw_title(painter: &egui::Painter, rect: Rect, scene: &Scene, color: Color32
     let when = match scene.instants.as_slice() {
         [one] => format!("t = {:.3} s", one.t_s),
         [first, .., last] => format!(
-            "{} instants, {:.3} to {:.3} s",
-            scene.instants.len(),
+            "t = {:.3} to {:.3} s, {} instants",
             first.t_s,
-            last.t_s
+            last.t_s,
+            scene.instants.len(),
         ),
         [] => String::new(),
     };
@@ -582,6 +617,16 @@ fn legend_glyph(painter: &egui::Painter, at: Pos2, kind: u8, ink: Color32) {
     let r = 3.5;
     match kind {
         6 => film_mark(painter, at, r),
+        7 => {
+            // The instants' colours, first to last.
+            for k in 0..4 {
+                let x = at.x - 10.0 + 5.0 * k as f32;
+                painter.line_segment(
+                    [pos2(x, at.y), pos2(x + 5.0, at.y)],
+                    Stroke::new(4.0, color32(instant_color(k, 4))),
+                );
+            }
+        }
         0 => {
             painter.line_segment([at - vec2(r, 0.0), at + vec2(r, 0.0)], s);
             painter.line_segment([at - vec2(0.0, r), at + vec2(0.0, r)], s);
@@ -621,15 +666,23 @@ fn draw_legend(
     plot: Rect,
     ink: Color32,
     film: &[super::scene::FilmShown],
+    instants: usize,
 ) {
-    let mut entries = vec![
+    let mut entries = vec![];
+    if instants > 1 {
+        entries.push((
+            7,
+            "instants, first to last; time under each bag".to_string(),
+        ));
+    }
+    entries.extend([
         (0, "suspension-line node".to_string()),
         (1, "canopy node".to_string()),
         (2, "bag (fill: material still packed)".to_string()),
         (3, "pilot parachute".to_string()),
         (4, "chord, forebody to bag".to_string()),
         (5, "forebody".to_string()),
-    ];
+    ]);
     match film {
         [] => {}
         [one] => entries.push((6, format!("film point, frame {:.3} s", one.t_s))),
@@ -637,7 +690,8 @@ fn draw_legend(
     }
     let font = FontId::proportional(11.0);
     let row = 15.0;
-    let width = 200.0;
+    // Wide enough for the instants' entry where it is there.
+    let width = if instants > 1 { 250.0 } else { 200.0 };
     let top_left = pos2(plot.right() - width - 8.0, plot.top() + 8.0);
     let frame = Rect::from_min_size(top_left, vec2(width, row * entries.len() as f32 + 8.0));
     painter.rect_filled(frame, 3.0, Color32::from_white_alpha(230));

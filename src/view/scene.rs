@@ -261,6 +261,13 @@ impl Scene {
         })
     }
 
+    /// The scene under another title (`case::title`: the case's name and what its
+    /// overrides set).
+    pub fn titled(mut self, title: impl Into<String>) -> Self {
+        self.title = title.into();
+        self
+    }
+
     /// The scene with the points of `data`'s film frame nearest to each instant (each
     /// frame once; none when `data` has no film).
     pub fn with_film(mut self, data: Option<&Measured>) -> Self {

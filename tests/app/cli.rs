@@ -93,7 +93,7 @@ fn a_failed_run_leaves_no_csv_and_exits_1() {
 
 #[test]
 fn bad_input_exits_2_with_a_clear_message() {
-    refused(&["run", "no_such_case"], "not a built-in case");
+    refused(&["run", "no_such_case"], "no built-in case of that name");
     refused(&["run", "f111", "--set", "flight.aoa=3"], "flight.aoa_deg");
     refused(
         &["run", "f111", "--set", "lines.nodes=0"],
@@ -176,7 +176,7 @@ fn converge_runs_the_levels_with_the_step_following_the_segments() {
         "finest chg",
         "order",
         "limit",
-        "line_stretch_s",
+        "line stretch (s)",
     ] {
         assert!(
             stdout(&text).contains(needle),

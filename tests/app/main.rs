@@ -7,8 +7,10 @@
 mod common;
 
 mod cli;
+mod cli_output;
 mod cli_render;
 mod hardening;
+mod labels;
 mod measured;
 mod render;
 mod studies;

@@ -685,7 +685,11 @@ fn the_view_pans_zooms_and_fits() {
     use linesail::view::paint::VIEW_LABEL;
     // Frames 50 ms apart, so that two clicks fit in egui's 0.3 s double-click delay.
     let mut h = harness_stepping(0.05);
-    assert_eq!(h.state().view().view_box, None, "fits the run at first");
+    let opened = h
+        .state()
+        .view()
+        .view_box
+        .expect("framed on the chain at first");
     let centre = h.get_by_label(VIEW_LABEL).rect().center();
     // Drag 100 points right: the picture follows the pointer, so the box moves left.
     h.event(egui::Event::PointerMoved(centre));
@@ -699,11 +703,10 @@ fn the_view_pans_zooms_and_fits() {
     }
     pointer(&h, centre + egui::vec2(100.0, 0.0), false);
     h.step();
-    let panned = h.state().view().view_box.expect("a pan sets a view box");
-    let fit = h.state().view().fit.unwrap();
+    let panned = h.state().view().view_box.expect("a pan keeps a view box");
     assert!(
-        panned.center().x < fit.center().x - 1.0,
-        "{panned:?} against {fit:?}"
+        panned.center().x < opened.center().x - 1.0,
+        "{panned:?} against {opened:?}"
     );
     // Scroll up over the view: zoom in (a smaller box).
     h.event(egui::Event::MouseWheel {
@@ -2193,28 +2196,112 @@ fn no_plot_s_legend_covers_its_data() {
         }
     }
     // The chain plot: the strength along the lines (48 x 4000 lb over the first 50 ft)
-    // runs along its top, where its legend is.
+    // runs along its top; its key is a row above the frame, over none of it.
     let memory = egui_plot::PlotMemory::load(&h.ctx, plot_id("chain")).unwrap();
     let t = memory.transform();
     let frame = *t.frame();
-    let legend = ["strength", "largest so far (sampled)", "tension now"]
-        .iter()
-        .map(|label| {
-            h.query_all_by_label(label)
-                .map(|n| n.rect())
-                .find(|r| frame.contains(r.center()))
-                .unwrap_or_else(|| panic!("chain: no legend entry `{label}`"))
-        })
-        .reduce(|a, b| a.union(b))
-        .unwrap();
+    for label in ["strength", "largest so far (sampled)", "tension now"] {
+        let r = h.get_by_label(label).rect();
+        assert!(
+            !frame.intersects(r),
+            "chain: `{label}` at {r:?} is on the plot {frame:?}"
+        );
+    }
     let c = &out.case;
     let strength = c.lines.rated_strength_lb * f64::from(c.lines.count);
-    for k in 0..=50 {
-        let x = c.lines.length_ft * f64::from(k) / 50.0;
-        let p = t.position_from_point(&egui_plot::PlotPoint::new(x, strength));
+    let top = t.position_from_point(&egui_plot::PlotPoint::new(0.0, strength));
+    assert!(
+        frame.y_range().contains(top.y),
+        "the strength is in the frame"
+    );
+}
+
+#[test]
+fn the_app_opens_framed_on_the_chain_at_line_stretch() {
+    let mut h = harness();
+    let out = h.state().live().outcome.clone().unwrap();
+    let t = out.summary.line_stretch_s.unwrap();
+    let expected = linesail::view::Scene::at_times(&out, &[t])
+        .unwrap()
+        .chain_box();
+    assert_eq!(h.state().view().view_box, Some(expected));
+    // The chain fills the view one way (against a fraction of it, Fit run's).
+    h.get_by_label("Line stretch").click();
+    h.step();
+    let fill = chain_fill(&h);
+    assert!(fill[0] > 0.8 || fill[1] > 0.8, "{fill:?}");
+    // Another case opens framed on its own chain.
+    pick_case(&mut h, "ground");
+    settle(&mut h);
+    let out = h.state().live().outcome.clone().unwrap();
+    let t = out.summary.line_stretch_s.unwrap();
+    let ground = linesail::view::Scene::at_times(&out, &[t])
+        .unwrap()
+        .chain_box();
+    assert_eq!(h.state().view().view_box, Some(ground));
+}
+
+#[test]
+fn the_toolbar_and_the_summary_fit_at_1280x720() {
+    let mut h = harness_sized(0.25, egui::vec2(1280.0, 720.0));
+    settle(&mut h);
+    settle_until(
+        &mut h,
+        |app| app.live().probe.is_some(),
+        "the rounding probe",
+    );
+    // One row of buttons: the first and the last on one line.
+    let first = h.get_by_label("built-in cases").rect();
+    let last = h.get_by_label("View").rect();
+    assert!(
+        (first.center().y - last.center().y).abs() < 4.0,
+        "{first:?} {last:?}"
+    );
+    assert!(last.right() <= 1280.0);
+    // The summary's last column ends before the view's pane begins.
+    let pane = h.get_by_label("Deployment").rect();
+    for label in ["rounding", "13 of 13"] {
+        let r = h.get_by_label(label).rect();
         assert!(
-            !(legend.x_range().contains(p.x) && p.y <= legend.bottom()),
-            "chain: the strength at {x} ft is under the legend {legend:?}"
+            r.right() <= pane.left(),
+            "{label} at {r:?}, the view from {pane:?}"
+        );
+    }
+}
+
+#[test]
+fn the_chain_plot_has_ticks_on_both_axes_and_its_key_above_it() {
+    use linesail::app::plots::plot_id;
+    let mut h = harness();
+    h.step();
+    let frame = *egui_plot::PlotMemory::load(&h.ctx, plot_id("chain"))
+        .unwrap()
+        .transform()
+        .frame();
+    let texts = linesail::render::text::texts(&h.output().shapes);
+    let numbers = |below: bool| -> Vec<f64> {
+        texts
+            .iter()
+            .filter(|(_, r)| {
+                if below {
+                    r.top() >= frame.bottom() - 1.0
+                        && r.top() < frame.bottom() + 20.0
+                        && frame.x_range().contains(r.center().x)
+                } else {
+                    r.right() <= frame.left() + 1.0 && frame.y_range().contains(r.center().y)
+                }
+            })
+            .filter_map(|(s, _)| s.parse().ok())
+            .collect()
+    };
+    let (x, y) = (numbers(true), numbers(false));
+    assert!(x.len() >= 2 && x.iter().any(|&v| v > 0.0), "x ticks {x:?}");
+    assert!(y.len() >= 2 && y.iter().any(|&v| v > 0.0), "y ticks {y:?}");
+    for key in ["strength", "largest so far (sampled)", "tension now"] {
+        let r = h.get_by_label(key).rect();
+        assert!(
+            r.bottom() <= frame.top() + 1.0,
+            "{key} at {r:?} over the plot {frame:?}"
         );
     }
 }

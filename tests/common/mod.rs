@@ -4,10 +4,12 @@
 
 use std::process::{Command, Output};
 
-/// Runs the built `linesail` binary.
+/// Runs the built `linesail` binary (its tables unwrapped, whatever `COLUMNS` the shell
+/// exports).
 pub fn linesail(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_linesail"))
         .args(args)
+        .env_remove("COLUMNS")
         .output()
         .expect("the binary runs")
 }

@@ -116,7 +116,7 @@ fn a_fixed_time_step_past_the_stability_limit_is_refused() {
 }
 
 #[test]
-fn an_unknown_path_lists_the_valid_ones() {
+fn an_unknown_path_suggests_the_nearest_and_lists_its_section() {
     let e = with_overrides(&case::builtin("f111").unwrap(), [("flight.aoa", "3")]).unwrap_err();
     match &e {
         CaseError::UnknownPath { path, valid } => {
@@ -125,7 +125,20 @@ fn an_unknown_path_lists_the_valid_ones() {
         }
         other => panic!("{other:?}"),
     }
-    assert!(e.to_string().contains("pilot.cds_scale"));
+    let text = e.to_string();
+    assert!(text.contains("did you mean `flight.aoa_deg`?"), "{text}");
+    assert!(text.contains("\n  flight.mach"), "{text}");
+    assert!(!text.contains("pilot.cds_scale"), "{text}");
+    // A path in no section: the sections, and no suggestion where none is near.
+    let text = with_overrides(&case::builtin("f111").unwrap(), [("zzz.q", "3")])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        text.contains("The sections are ") && text.contains("flight"),
+        "{text}"
+    );
+    assert!(text.contains("pilot"), "{text}");
+    assert!(!text.contains("did you mean"), "{text}");
 }
 
 #[test]

@@ -76,6 +76,9 @@ try {
     report.first_draw_ms.push(await firstDraw());
   }
   require(report.title.startsWith('linesail: first deployment drawn'), `the app did not draw: ${report.title}`);
+  // The summary's "run took ... ms": the run's wall time, which the page's clock measures.
+  report.run_ms = Number(await page.evaluate(() => document.body.dataset.runMs));
+  require(report.run_ms > 0, `the summary says the run took ${report.run_ms} ms`);
   require(report.first_draw_ms.some((ms) => ms <= FIRST_DRAW_BUDGET_MS),
     `first draw ${report.first_draw_ms.join(' then ')} ms, over the ${FIRST_DRAW_BUDGET_MS} ms budget`);
   report.wasm_bytes = await page.evaluate(() =>

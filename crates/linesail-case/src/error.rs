@@ -26,7 +26,7 @@ pub enum CaseError {
         message: String,
     },
     /// A `--set` path that names no field.
-    #[error("unknown field path `{path}`; the valid paths are:\n  {}", valid.join("\n  "))]
+    #[error("{}", unknown_path(path, valid))]
     UnknownPath {
         /// The path given.
         path: String,
@@ -44,13 +44,43 @@ pub enum CaseError {
         message: String,
     },
     /// A case name that is neither built in nor a file.
-    #[error("no case `{name}`: not a file, and not a built-in case ({})", known.join(", "))]
+    #[error(
+        "no case `{name}`: no such file, and no built-in case of that name{} (built in: {})",
+        crate::suggest::did_you_mean(name, known.iter().map(String::as_str)),
+        known.join(", ")
+    )]
     UnknownCase {
         /// The name given.
         name: String,
         /// The built-in case names.
         known: Vec<String>,
     },
+}
+
+/// An unknown path's message: the nearest path, then the fields of the section it names,
+/// or the sections where it names none (all 70-odd paths would bury the suggestion).
+fn unknown_path(path: &str, valid: &[String]) -> String {
+    let near = crate::suggest::did_you_mean(path, valid.iter().map(String::as_str));
+    let section = path.split('.').next().unwrap_or_default();
+    let in_section: Vec<&str> = valid
+        .iter()
+        .map(String::as_str)
+        .filter(|v| v.split('.').next() == Some(section))
+        .collect();
+    let listing = if in_section.is_empty() {
+        let mut sections: Vec<&str> = valid.iter().filter_map(|v| v.split('.').next()).collect();
+        sections.dedup();
+        format!(
+            "The sections are {} (`linesail case CASE` prints every field).",
+            sections.join(", ")
+        )
+    } else {
+        format!(
+            "The fields of `{section}` are:\n  {}",
+            in_section.join("\n  ")
+        )
+    };
+    format!("unknown field path `{path}`{near}\n{listing}")
 }
 
 impl CaseError {

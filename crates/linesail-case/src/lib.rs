@@ -18,6 +18,7 @@ pub mod atmosphere;
 pub mod case;
 pub mod error;
 pub mod num;
+pub mod suggest;
 pub mod table;
 pub mod units;
 

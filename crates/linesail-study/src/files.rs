@@ -16,11 +16,21 @@ pub fn load_case(name: &str, sets: &[(String, String)]) -> Result<Case> {
     let path = Path::new(name);
     let base = if path.is_file() {
         read_case(path)?
+    } else if path.exists() {
+        anyhow::bail!("{name}: not a case file (a folder, or not a regular file)");
+    } else if looks_like_a_path(name) {
+        anyhow::bail!("{name}: no such file");
     } else {
         case::builtin(name)?
     };
     let case = case::with_overrides(&base, sets.iter().map(|(p, v)| (p.as_str(), v.as_str())))?;
     Ok(case)
+}
+
+/// Whether a case name that is no file was meant as one: it has a folder or an extension,
+/// which no built-in name has.
+fn looks_like_a_path(name: &str) -> bool {
+    name.contains(['/', '\\', '.'])
 }
 
 /// The case in the RON file at `path`.

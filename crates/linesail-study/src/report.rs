@@ -16,6 +16,10 @@ use serde_json::{json, Value};
 pub struct RunReport<'a> {
     /// The case's name.
     pub case: &'a str,
+    /// The fields the overrides changed from the case as loaded, by path, with their
+    /// values (left out where none did).
+    #[serde(skip_serializing_if = "serde_json::Map::is_empty")]
+    pub overrides: serde_json::Map<String, Value>,
     /// The run's summary, its fields at the top level.
     #[serde(flatten)]
     pub summary: &'a Summary,
@@ -26,6 +30,22 @@ pub struct RunReport<'a> {
     /// step, with its changes.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub resolution: Option<&'a [crate::study::resolution::Row]>,
+}
+
+/// What overrides changed from the case as loaded (`base`): each changed field by path,
+/// with its value in `case` (`case::changes`). A document carries it beside the case's name
+/// as `overrides`.
+pub fn overrides(base: &Case, case: &Case) -> serde_json::Map<String, Value> {
+    crate::case::changes(base, case).into_iter().collect()
+}
+
+/// `doc` (a study's JSON object) with its `overrides` beside the case's name; left as it
+/// is where there are none.
+pub fn with_overrides(mut doc: Value, overrides: serde_json::Map<String, Value>) -> Value {
+    if let (Some(o), false) = (doc.as_object_mut(), overrides.is_empty()) {
+        o.insert("overrides".into(), Value::Object(overrides));
+    }
+    doc
 }
 
 /// A sweep: one object per value, the varied field under its path, then `line_sail` and

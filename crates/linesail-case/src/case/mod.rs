@@ -13,7 +13,9 @@ mod validate;
 mod named;
 pub use builtin::{builtin, builtin_names, BuiltinCase, BUILTIN};
 pub use parse::{from_ron, to_json, to_ron};
-pub use set::{leaf_paths, real_at, set_path, with_overrides, Slider, SLIDERS, SLIDER_PATHS};
+pub use set::{
+    changes, leaf_paths, real_at, set_path, title, with_overrides, Slider, SLIDERS, SLIDER_PATHS,
+};
 pub use validate::{
     allowed, limit, validate, Limit, Range, LIMITS, MAX_LINES, MAX_NODES, MAX_TIES,
 };

@@ -165,6 +165,18 @@ pub fn set_path(case: &Case, path: &str, value_text: &str) -> Result<Case, CaseE
             None => CaseError::invalid(path, format!("must be finite, got {v}")),
         });
     }
+    if let Some(number) = number_with_unit(value_text).filter(|_| super::limit(path).is_some()) {
+        let unit = super::limit(path).map_or("", |l| l.unit);
+        let takes = match unit {
+            "" | "-" => "a bare number".to_string(),
+            unit => format!("a number in {unit}, without the unit"),
+        };
+        return Err(CaseError::BadValue {
+            path: path.to_string(),
+            value: crate::num::clip(value_text),
+            message: format!("the field takes {takes}: {path}={number}"),
+        });
+    }
     *slot = parse_value(value_text);
     let bad = |message: String| CaseError::BadValue {
         path: path.to_string(),
@@ -176,7 +188,24 @@ pub fn set_path(case: &Case, path: &str, value_text: &str) -> Result<Case, CaseE
     };
     // serde's message quotes the value whole: a long one is cut (to the echo's length,
     // plus room for the words around it).
-    serde_json::from_value(root).map_err(|e| bad(crate::num::clip_to(&e.to_string(), 200)))
+    serde_json::from_value(root).map_err(|e| {
+        let message = e.to_string();
+        let near = crate::suggest::for_message(&message);
+        bad(format!("{}{near}", crate::num::clip_to(&message, 200)))
+    })
+}
+
+/// The number of a value written with a unit after it (`20deg`, `300 lb`, `1.5e3ft`): a
+/// number field takes the bare number, in the unit its path names.
+fn number_with_unit(text: &str) -> Option<&str> {
+    let t = text.trim();
+    let split = t.find(|c: char| c.is_ascii_alphabetic() && c != 'e' && c != 'E')?;
+    let (number, unit) = t.split_at(split);
+    let number = number.trim();
+    let unit_like = unit
+        .chars()
+        .all(|c| c.is_ascii_alphabetic() || c == '/' || c == '^');
+    (unit_like && number.parse::<f64>().is_ok_and(f64::is_finite)).then_some(number)
 }
 
 /// The non-finite number `text` spells (`inf`, `-inf`, `NaN`, `Some(inf)`), if it spells
@@ -202,4 +231,84 @@ pub fn with_overrides<'a>(
     }
     validate(&out)?;
     Ok(out)
+}
+
+/// Fields that change no figure of a run, left out of [`title`]: letting a long run go on.
+const NOT_IN_TITLE: [&str; 1] = ["solver.allow_long"];
+
+/// Most overrides a [`title`] names one by one; past it, it counts the rest.
+pub const TITLE_OVERRIDES: usize = 3;
+
+/// What overrides changed: each leaf field (as [`leaf_paths`] names them) whose value in
+/// `case` differs from its value in `base`, with its value in `case`, in file order.
+pub fn changes(base: &Case, case: &Case) -> Vec<(String, Value)> {
+    let leaves = |c: &Case| {
+        let mut out = Vec::new();
+        collect_values(case_value(c), String::new(), &mut out);
+        out
+    };
+    let before = leaves(base);
+    // A scan, not a map: some 70 fields, and the web module has no room for a sort.
+    leaves(case)
+        .into_iter()
+        .filter(|(path, v)| !before.iter().any(|(p, b)| p == path && b == v))
+        .collect()
+}
+
+fn collect_values(v: Value, path: String, out: &mut Vec<(String, Value)>) {
+    match v {
+        Value::Object(map) => {
+            for (key, child) in map {
+                let child_path = if path.is_empty() {
+                    key
+                } else {
+                    format!("{path}.{key}")
+                };
+                collect_values(child, child_path, out);
+            }
+        }
+        other => out.push((path, other)),
+    }
+}
+
+/// A case's title, as the run's summary, the app's view and every picture show it: the
+/// case's name, then in brackets the fields `varied` (a study's axes) and what the
+/// overrides set that differs from `base`, the case as loaded: `F-111 release, Mach 1.28,
+/// 20 deg [set flight.aoa_deg = 10 deg]`. At most [`TITLE_OVERRIDES`] are named, and the
+/// rest counted; the name alone where nothing changed.
+pub fn title(base: &Case, case: &Case, varied: &[&str]) -> String {
+    let set: Vec<(String, Value)> = changes(base, case)
+        .into_iter()
+        .filter(|(p, _)| !NOT_IN_TITLE.contains(&p.as_str()) && !varied.contains(&p.as_str()))
+        .collect();
+    let mut parts: Vec<String> = varied.iter().map(|p| format!("{p} varied")).collect();
+    for (path, v) in set.iter().take(TITLE_OVERRIDES) {
+        parts.push(format!("set {path} = {}", value_text(path, v)));
+    }
+    if set.len() > TITLE_OVERRIDES {
+        parts.push(format!("{} more set", set.len() - TITLE_OVERRIDES));
+    }
+    if parts.is_empty() {
+        case.name.clone()
+    } else {
+        format!("{} [{}]", case.name, parts.join("; "))
+    }
+}
+
+/// A field's value as a title shows it: a number short, with its unit; a name bare.
+fn value_text(path: &str, v: &Value) -> String {
+    match v {
+        Value::Number(n) => {
+            let x = crate::num::short(n.as_f64().unwrap_or(f64::NAN));
+            match super::limit(path).map(|l| l.unit) {
+                Some(unit) if !unit.is_empty() && unit != "-" => format!("{x} {unit}"),
+                _ => x,
+            }
+        }
+        Value::String(s) => s.clone(),
+        Value::Null => "None".into(),
+        Value::Bool(b) => b.to_string(),
+        // A table or a list, set whole: too long for a title.
+        _ => "(changed)".into(),
+    }
 }

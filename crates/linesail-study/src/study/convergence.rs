@@ -180,6 +180,9 @@ impl LevelStudy {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Behaviour {
+    /// No level has a value: the figure is not reached, or not computed for this case
+    /// (the filtered loads of a case that does not filter).
+    NoValue,
     /// Fewer than three levels with a value: no order can be observed.
     TooFewLevels,
     /// The two finest levels agree exactly.
@@ -197,7 +200,8 @@ impl Behaviour {
     /// A few words for tables.
     pub fn describe(self) -> &'static str {
         match self {
-            Behaviour::TooFewLevels => "fewer than 3 levels",
+            Behaviour::NoValue => "no value at any level",
+            Behaviour::TooFewLevels => "fewer than 3 levels have a value",
             Behaviour::Unchanged => "unchanged",
             Behaviour::Converging => "converging",
             Behaviour::Oscillating => "oscillating: no order",
@@ -236,6 +240,10 @@ pub fn analyse(values: &[Option<f64>]) -> Analysis {
         limit: None,
         behaviour: Behaviour::TooFewLevels,
     };
+    if n == 0 {
+        out.behaviour = Behaviour::NoValue;
+        return out;
+    }
     if n >= 2 && known[n - 1] == known[n - 2] {
         out.behaviour = Behaviour::Unchanged;
         out.limit = Some(known[n - 1]);

@@ -6,6 +6,15 @@ use serde::{Deserialize, Serialize};
 /// Most values one axis may have.
 pub const MAX_AXIS: usize = 1000;
 
+/// Decimals that resolve `step`: the fewest whose last place is no coarser than it (a
+/// bisection's resolution of 1.5e-4 takes 4), at most 12.
+pub fn decimals_for(step: f64) -> usize {
+    if !(step.is_finite() && step > 0.0) {
+        return 6;
+    }
+    (-step.log10()).ceil().clamp(0.0, 12.0) as usize
+}
+
 /// A field and the values it takes across a study.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Axis {
@@ -66,6 +75,30 @@ impl Axis {
         Ok(())
     }
 
+    /// The spacing of the values (the whole range for one value).
+    pub fn step(&self) -> f64 {
+        (self.hi - self.lo) / (self.n.max(2) - 1) as f64
+    }
+
+    /// Decimals that print every value of the axis to a hundredth of its step (at most
+    /// 9): the precision the grid has. `0:40:21` takes 0, `0.25:4:16` 2, `0:1:7` 3.
+    pub fn decimals(&self) -> usize {
+        let tolerance = self.step() * 0.01;
+        (0..=9)
+            .find(|&d| {
+                self.values().iter().all(|&v| {
+                    let shown: f64 = format!("{v:.d$}").parse().unwrap_or(f64::NAN);
+                    (shown - v).abs() <= tolerance
+                })
+            })
+            .unwrap_or(9)
+    }
+
+    /// `v` to the axis' precision ([`Axis::decimals`]).
+    pub fn text(&self, v: f64) -> String {
+        format!("{v:.*}", self.decimals())
+    }
+
     /// The i-th value.
     pub fn value(&self, i: usize) -> f64 {
         if self.n == 1 {
@@ -94,6 +127,26 @@ impl Axis {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn values_print_to_the_grid_step() {
+        let axis = |lo: f64, hi: f64, n: usize| Axis {
+            path: "flight.aoa_deg".into(),
+            lo,
+            hi,
+            n,
+        };
+        assert_eq!(axis(0.0, 40.0, 21).decimals(), 0);
+        assert_eq!(axis(0.0, 40.0, 21).text(10.0), "10");
+        assert_eq!(axis(0.25, 4.0, 16).decimals(), 2);
+        assert_eq!(axis(0.5, 8.0, 16).decimals(), 1);
+        // A step of 1/6 needs three decimals to stay within a hundredth of itself.
+        assert_eq!(axis(0.0, 1.0, 7).decimals(), 3);
+        assert_eq!(axis(0.0, 1.0, 7).text(axis(0.0, 1.0, 7).value(1)), "0.167");
+        assert_eq!(decimals_for(1.5e-4), 4);
+        assert_eq!(decimals_for(1e-3), 3);
+        assert_eq!(decimals_for(2.0), 0);
+    }
 
     #[test]
     fn parses_and_spaces_evenly() {

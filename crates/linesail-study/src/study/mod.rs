@@ -21,7 +21,7 @@ pub use convergence::{
     Refine, MAX_LEVELS, REFINEMENT_RATIO,
 };
 pub use fit::{fit, parse_range, parse_target, FitResult, FitSpec, Target};
-pub use grid::{Axis, MAX_AXIS};
+pub use grid::{decimals_for, Axis, MAX_AXIS};
 pub use item::Item;
 
 use crate::case::{with_overrides, Case};
@@ -33,6 +33,8 @@ use crate::sim::Summary;
 pub struct Figure {
     /// Key, as in the JSON summary.
     pub key: &'static str,
+    /// The words of `linesail run`'s summary for it, which the studies' tables use too.
+    pub label: &'static str,
     /// Unit for display.
     pub unit: &'static str,
     /// Reads the figure from a summary.
@@ -55,81 +57,97 @@ impl Figure {
 pub const FIGURES: [Figure; 18] = [
     Figure {
         key: "line_stretch_s",
+        label: "line stretch",
         unit: "s",
         get: |s| s.line_stretch_s,
     },
     Figure {
         key: "lines_taut_s",
+        label: "lines taut (canopy out)",
         unit: "s",
         get: |s| s.lines_taut_s,
     },
     Figure {
         key: "canopy_stretch_s",
+        label: "canopy stretch",
         unit: "s",
         get: |s| s.canopy_stretch_s,
     },
     Figure {
         key: "canopy_phase_s",
+        label: "canopy phase",
         unit: "s",
         get: |s| s.canopy_phase_s,
     },
     Figure {
         key: "peak_riser_tension_lb",
+        label: "peak riser tension",
         unit: "lb",
         get: |s| Some(s.peak_riser_tension_lb),
     },
     Figure {
         key: "max_bow",
+        label: "max bow (before l.s.)",
         unit: "s_L",
         get: |s| s.max_bow,
     },
     Figure {
         key: "max_overshoot_ft",
+        label: "max overshoot",
         unit: "ft",
         get: |s| s.max_overshoot_ft,
     },
     Figure {
         key: "bag_speed_at_line_stretch_ft_s",
+        label: "bag speed at line stretch",
         unit: "ft/s",
         get: |s| s.bag_speed_at_line_stretch_ft_s,
     },
     Figure {
         key: "bag_speed_at_canopy_stretch_ft_s",
+        label: "bag speed at canopy stretch",
         unit: "ft/s",
         get: |s| s.bag_speed_at_canopy_stretch_ft_s,
     },
     Figure {
         key: "tortuosity_at_line_stretch",
+        label: "tortuosity at line stretch",
         unit: "-",
         get: |s| s.shape_at_line_stretch.map(|x| x.tortuosity),
     },
     Figure {
         key: "zigzag_rms_deg_at_line_stretch",
+        label: "zigzag rms at line stretch",
         unit: "deg",
         get: |s| s.shape_at_line_stretch.map(|x| x.zigzag_rms_deg),
     },
     Figure {
         key: "line_stretch_snatch_lb",
+        label: "raw: snatch at l.s.",
         unit: "lb",
         get: |s| s.loads.raw.line_stretch_snatch.map(|p| p.lb),
     },
     Figure {
         key: "canopy_stretch_snatch_lb",
+        label: "raw: snatch at c.s.",
         unit: "lb",
         get: |s| s.loads.raw.canopy_stretch_snatch.map(|p| p.lb),
     },
     Figure {
         key: "smallest_margin",
+        label: "raw: smallest margin",
         unit: "-",
         get: |s| s.loads.raw.smallest_margin.map(|m| m.margin),
     },
     Figure {
         key: "filtered_peak_riser_tension_lb",
+        label: "filtered: peak riser",
         unit: "lb",
         get: |s| s.loads.filtered.as_ref().map(|f| f.peak_riser.lb),
     },
     Figure {
         key: "filtered_line_stretch_snatch_lb",
+        label: "filtered: snatch at l.s.",
         unit: "lb",
         get: |s| {
             s.loads
@@ -140,6 +158,7 @@ pub const FIGURES: [Figure; 18] = [
     },
     Figure {
         key: "filtered_canopy_stretch_snatch_lb",
+        label: "filtered: snatch at c.s.",
         unit: "lb",
         get: |s| {
             s.loads
@@ -150,6 +169,7 @@ pub const FIGURES: [Figure; 18] = [
     },
     Figure {
         key: "filtered_smallest_margin",
+        label: "filtered: smallest margin",
         unit: "-",
         get: |s| {
             s.loads

@@ -59,12 +59,15 @@ impl Change {
         }
     }
 
-    /// Its text for tables ("+1.2 %", "+0.300", "not reached", "-"), and whether it is
-    /// flagged.
+    /// Its text for tables ("+1.2 %", "-991 %", "+0.300", "not reached", "-"), and whether
+    /// it is flagged.
     pub fn text(self) -> (String, bool) {
         let text = match self {
             Change::Absent => "-".into(),
             Change::NotReached => "not reached".into(),
+            // Three significant digits are what a change says: a tenth of a percent
+            // below 100 %, whole percents above.
+            Change::Relative(r) if (r * 100.0).abs() >= 99.95 => format!("{:+.0} %", r * 100.0),
             Change::Relative(r) => format!("{:+.1} %", r * 100.0),
             Change::Absolute(d) => format!("{d:+.3}"),
         };

@@ -7,11 +7,31 @@
 //! size.
 
 use super::montecarlo::sample_case;
-use super::spread;
+use super::spread::{self, Dist, Input};
 use crate::case::Case;
 
-/// The probe's spread file, as shipped in `cases/`.
+/// The probe's spread file, as shipped in `cases/` for `linesail montecarlo --spread`: the
+/// same spread as [`probe_spread`] (a test holds them equal).
 pub const PROBE_RON: &str = include_str!("../../../../cases/rounding_probe.ron");
+
+/// The probe's spread, made in code rather than read from [`PROBE_RON`]: the app runs the
+/// probe after every run, and the web module has no room for a RON reader of spread files
+/// (docs/guide/web.md, "Size and first draw").
+pub fn probe_spread() -> spread::Spread {
+    spread::Spread {
+        inputs: vec![Input {
+            path: "solver.courant".into(),
+            // The file's numbers as written (1 - 1e-12 computed would round otherwise).
+            dist: Dist::Uniform {
+                lo: 0.999999999999,
+                hi: 1.000000000001,
+            },
+            relative: true,
+            truncate: None,
+            note: "rounding probe; the time step moved by at most 1e-12 of itself".into(),
+        }],
+    }
+}
 
 /// Reruns the app makes of every run (samples 0..PROBES of the probe, seed [`PROBE_SEED`]).
 pub const PROBES: usize = 12;
@@ -22,7 +42,7 @@ pub const PROBE_SEED: u64 = 1;
 
 /// The cases of the probe's samples 0..`n` of `case`.
 pub fn probe_cases(case: &Case, n: usize) -> Result<Vec<Case>, String> {
-    let inputs = spread::parse(PROBE_RON, "cases/rounding_probe.ron", case)?;
+    let inputs = spread::resolve_all(&probe_spread(), case)?;
     (0..n)
         .map(|i| {
             sample_case(case, &inputs, PROBE_SEED, i)
@@ -100,6 +120,19 @@ pub fn probe_sail_text(sails: &[bool]) -> (String, bool) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_probe_in_code_is_the_shipped_spread_file() {
+        assert_eq!(
+            spread::read(PROBE_RON, "cases/rounding_probe.ron").unwrap(),
+            probe_spread()
+        );
+        let case = crate::case::builtin("f111").unwrap();
+        assert_eq!(
+            spread::parse(PROBE_RON, "cases/rounding_probe.ron", &case).unwrap(),
+            spread::resolve_all(&probe_spread(), &case).unwrap()
+        );
+    }
 
     #[test]
     fn the_probe_moves_the_step_by_at_most_1e_12_and_nothing_else() {

@@ -176,7 +176,20 @@ fn locate(text: &str, index: usize, path: &str) -> (usize, usize) {
 /// Parses a spread file and resolves it against `case`: every problem is an error that
 /// starts `SOURCE:LINE:COL:` and says what is allowed.
 pub fn parse(text: &str, source: &str, case: &Case) -> Result<Vec<Resolved>, String> {
-    let spread: Spread = ron::Options::default()
+    let spread = read(text, source)?;
+    if spread.inputs.is_empty() {
+        return Err(format!("{source}:1:1: `inputs` lists no input"));
+    }
+    resolve_inputs(&spread, case, |i, input, m| {
+        let (line, col) = locate(text, i, &input.path);
+        format!("{source}:{line}:{col}: inputs[{i}] ({}): {m}", input.path)
+    })
+}
+
+/// The spread in a file's text, not yet resolved against a case (syntax errors as
+/// [`parse`]'s).
+pub fn read(text: &str, source: &str) -> Result<Spread, String> {
+    ron::Options::default()
         .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
         .from_str(text)
         .map_err(|e| {
@@ -184,18 +197,29 @@ pub fn parse(text: &str, source: &str, case: &Case) -> Result<Vec<Resolved>, Str
                 "{source}:{}:{}: {}",
                 e.span.start.line, e.span.start.col, e.code
             )
-        })?;
-    if spread.inputs.is_empty() {
-        return Err(format!("{source}:1:1: `inputs` lists no input"));
-    }
+        })
+}
+
+/// A spread made in code (the rounding probe's) resolved against `case`: each problem as
+/// `inputs[I] (PATH): what is wrong`.
+pub fn resolve_all(spread: &Spread, case: &Case) -> Result<Vec<Resolved>, String> {
+    resolve_inputs(spread, case, |i, input, m| {
+        format!("inputs[{i}] ({}): {m}", input.path)
+    })
+}
+
+/// Every input resolved in order, a field listed twice refused; `at` places a message.
+fn resolve_inputs(
+    spread: &Spread,
+    case: &Case,
+    at: impl Fn(usize, &Input, String) -> String,
+) -> Result<Vec<Resolved>, String> {
     let mut out: Vec<Resolved> = Vec::new();
     for (i, input) in spread.inputs.iter().enumerate() {
-        let (line, col) = locate(text, i, &input.path);
-        let at = |m: String| format!("{source}:{line}:{col}: inputs[{i}] ({}): {m}", input.path);
         if out.iter().any(|r| r.path == input.path) {
-            return Err(at("the field is listed twice".into()));
+            return Err(at(i, input, "the field is listed twice".into()));
         }
-        out.push(resolve(input, case).map_err(at)?);
+        out.push(resolve(input, case).map_err(|m| at(i, input, m))?);
     }
     Ok(out)
 }
@@ -204,7 +228,7 @@ fn resolve(input: &Input, case: &Case) -> Result<Resolved, String> {
     let Some(base) = real_at(case, &input.path) else {
         return Err(match with_overrides(case, [(input.path.as_str(), "0")]) {
             Err(crate::CaseError::UnknownPath { .. }) => {
-                "no such field; `linesail run CASE --set x=1` lists them".into()
+                "no such field; `linesail case CASE` prints them all".into()
             }
             _ => "not a real-valued field (only real numbers can be spread)".into(),
         });
