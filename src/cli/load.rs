@@ -2,6 +2,7 @@
 //! with the Python package).
 
 use linesail::Case;
+use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
 pub use linesail::files::{load_case, load_data};
@@ -44,5 +45,49 @@ impl Loaded {
     /// `overrides`.
     pub fn overrides(&self) -> Map<String, Value> {
         linesail::report::overrides(&self.base, &self.case)
+    }
+
+    /// A study's heading: its title with the fields in `varied`, and the overrides.
+    pub fn heading(&self, varied: &[&str]) -> Heading {
+        Heading {
+            title: self.title(varied),
+            overrides: self.overrides(),
+        }
+        .clipped()
+    }
+}
+
+/// Most characters of a title a part file carries (an edited part cannot make a chart's
+/// title pages long).
+pub const TITLE_CHARS: usize = 300;
+
+/// What a sharded study says of its case beyond the case itself, carried in its part files
+/// so that a merge heads its outputs as the unsharded study does: the title
+/// (`case::title`) and the overrides' changes, the JSON's `overrides`. Empty in the parts
+/// of an older linesail.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Heading {
+    /// The title, at most [`TITLE_CHARS`] characters.
+    #[serde(default)]
+    pub title: String,
+    /// What the overrides changed, by path.
+    #[serde(default)]
+    pub overrides: Map<String, Value>,
+}
+
+impl Heading {
+    /// The title, or the case's name where the parts carry none.
+    pub fn title<'a>(&'a self, case: &'a Case) -> &'a str {
+        if self.title.is_empty() {
+            &case.name
+        } else {
+            &self.title
+        }
+    }
+
+    /// The heading with its title cut to [`TITLE_CHARS`].
+    pub fn clipped(mut self) -> Self {
+        self.title = linesail::num::clip_to(&self.title, TITLE_CHARS);
+        self
     }
 }

@@ -73,33 +73,15 @@ fn parse_mark(s: &str) -> Result<MarkArg, String> {
     Ok(MarkArg { label, at: [x, y] })
 }
 
-/// Most characters of a title a part file carries (an edited part cannot make a chart's
-/// title pages long).
-pub const TITLE_CHARS: usize = 300;
-
 /// What fixes a map's outputs: its fingerprint's parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct Params {
     spec: MapSpec,
     marks: Vec<MarkArg>,
     size: [u32; 2],
-    /// The case's title with the axes named as varied (`case::title`).
-    #[serde(default)]
-    title: String,
-    /// What the overrides changed, by path: the JSON's `overrides`.
-    #[serde(default)]
-    overrides: serde_json::Map<String, serde_json::Value>,
-}
-
-impl Params {
-    /// The title, or the case's name where the parts carry none.
-    fn title<'a>(&'a self, case: &'a Case) -> &'a str {
-        if self.title.is_empty() {
-            &case.name
-        } else {
-            &self.title
-        }
-    }
+    /// The case's title and the overrides' changes.
+    #[serde(flatten)]
+    heading: load::Heading,
 }
 
 /// Runs `linesail map`.
@@ -129,8 +111,7 @@ pub fn map(a: &MapArgs) -> Result<(), Failure> {
         },
         marks: a.marks.clone(),
         size: a.size,
-        title: linesail::num::clip_to(&loaded.title(&[&x.path, &y.path]), TITLE_CHARS),
-        overrides: loaded.overrides(),
+        heading: loaded.heading(&[&x.path, &y.path]),
     };
     super::chart::need_renderer("--png", a.png.is_some())?;
     let shard = a.shard.resolve()?;
@@ -166,7 +147,7 @@ pub fn merged(
 ) -> Result<(), Failure> {
     let mut params: Params = shard::params(fp)?;
     // An edited part's title is cut as a fresh study's is.
-    params.title = linesail::num::clip_to(&params.title, TITLE_CHARS);
+    params.heading = params.heading.clipped();
     let case = shard::case(fp)?;
     // The parameters as a fresh `map` would check them.
     let bad = |axis: &str, e: String| Failure::input(anyhow!("the parts' {axis} axis: {e}"));
@@ -219,7 +200,7 @@ fn png(case: &Case, params: &Params, map: &Map) -> Result<Vec<u8>, Failure> {
     });
     let title = format!(
         "{}: {figure} over {} x {} runs; white: the line-sail boundary (overshoot = {:.3} ft); red: this case",
-        params.title(case),
+        params.heading.title(case),
         map.spec.x.n,
         map.spec.y.n,
         map.items
@@ -261,7 +242,7 @@ fn csv(map: &Map) -> String {
 fn json_text(case: &Case, params: &Params, map: &Map) -> String {
     let doc = linesail::report::with_overrides(
         linesail::report::map(case, map),
-        params.overrides.clone(),
+        params.heading.overrides.clone(),
     );
     serde_json::to_string_pretty(&doc).expect("json") + "\n"
 }
@@ -281,7 +262,7 @@ fn table(case: &Case, params: &Params, map: &Map) -> String {
     let s = &map.spec;
     let mut out = format!(
         "{}: {} over {} (columns) and {} (rows); * line sail, ! run failed\n",
-        params.title(case),
+        params.heading.title(case),
         s.metric,
         s.x.path,
         s.y.path

@@ -51,23 +51,9 @@ struct Params {
     n: usize,
     seed: u64,
     size: [u32; 2],
-    /// The case's title (`case::title`).
-    #[serde(default)]
-    title: String,
-    /// What the overrides changed, by path: the JSON's `overrides`.
-    #[serde(default)]
-    overrides: serde_json::Map<String, serde_json::Value>,
-}
-
-impl Params {
-    /// The title, or the case's name where the parts carry none.
-    fn title<'a>(&'a self, case: &'a Case) -> &'a str {
-        if self.title.is_empty() {
-            &case.name
-        } else {
-            &self.title
-        }
-    }
+    /// The case's title and the overrides' changes.
+    #[serde(flatten)]
+    heading: load::Heading,
 }
 
 /// Runs `linesail montecarlo`.
@@ -91,8 +77,7 @@ pub fn montecarlo(a: &MonteCarloArgs) -> Result<(), Failure> {
         n: a.n,
         seed: a.seed,
         size: a.size,
-        title: linesail::num::clip_to(&loaded.title(&[]), super::map::TITLE_CHARS),
-        overrides: loaded.overrides(),
+        heading: loaded.heading(&[]),
     };
     super::chart::need_renderer("--png", a.png.is_some())?;
     let shard = a.shard.resolve()?;
@@ -133,7 +118,7 @@ pub fn merged(
 ) -> Result<(), Failure> {
     let mut params: Params = shard::params(fp)?;
     // An edited part's title is cut as a fresh study's is.
-    params.title = linesail::num::clip_to(&params.title, super::map::TITLE_CHARS);
+    params.heading = params.heading.clipped();
     let case = shard::case(fp)?;
     spread::check_resolved(&params.inputs, &case).map_err(|e| {
         Failure::input(anyhow!(
@@ -163,7 +148,7 @@ fn write(
         OutKind::Png => {
             let title = format!(
                 "{}: {} Monte Carlo samples of {} (seed {})",
-                params.title(case),
+                params.heading.title(case),
                 params.n,
                 params.spread,
                 params.seed
@@ -218,7 +203,7 @@ fn json_text(case: &Case, params: &Params, summary: &McSummary) -> String {
     };
     let doc = linesail::report::with_overrides(
         linesail::report::montecarlo(case, &asked, summary),
-        params.overrides.clone(),
+        params.heading.overrides.clone(),
     );
     serde_json::to_string_pretty(&doc).expect("json") + "\n"
 }
@@ -226,7 +211,7 @@ fn json_text(case: &Case, params: &Params, summary: &McSummary) -> String {
 fn table(case: &Case, params: &Params, s: &McSummary) -> String {
     let mut out = format!(
         "{}: {} samples of {} (seed {}), {} failed\n",
-        params.title(case),
+        params.heading.title(case),
         s.samples,
         params.spread,
         params.seed,

@@ -2216,14 +2216,19 @@ fn no_plot_s_legend_covers_its_data() {
     );
 }
 
+/// The box Fit chain gives at the run's line stretch.
+fn chain_box_at_line_stretch(h: &Harness<'static, LinesailApp>) -> linesail::view::ViewBox {
+    let out = h.state().live().outcome.clone().unwrap();
+    let t = out.summary.line_stretch_s.unwrap();
+    linesail::view::Scene::at_times(&out, &[t])
+        .unwrap()
+        .chain_box()
+}
+
 #[test]
 fn the_app_opens_framed_on_the_chain_at_line_stretch() {
     let mut h = harness();
-    let out = h.state().live().outcome.clone().unwrap();
-    let t = out.summary.line_stretch_s.unwrap();
-    let expected = linesail::view::Scene::at_times(&out, &[t])
-        .unwrap()
-        .chain_box();
+    let expected = chain_box_at_line_stretch(&h);
     assert_eq!(h.state().view().view_box, Some(expected));
     // The chain fills the view one way (against a fraction of it, Fit run's).
     h.get_by_label("Line stretch").click();
@@ -2233,11 +2238,8 @@ fn the_app_opens_framed_on_the_chain_at_line_stretch() {
     // Another case opens framed on its own chain.
     pick_case(&mut h, "ground");
     settle(&mut h);
-    let out = h.state().live().outcome.clone().unwrap();
-    let t = out.summary.line_stretch_s.unwrap();
-    let ground = linesail::view::Scene::at_times(&out, &[t])
-        .unwrap()
-        .chain_box();
+    let ground = chain_box_at_line_stretch(&h);
+    assert_ne!(ground, expected);
     assert_eq!(h.state().view().view_box, Some(ground));
 }
 
