@@ -12,6 +12,9 @@ pub struct LiveRun {
     pub generation: u64,
     /// Its case.
     pub case: Case,
+    /// Its title: the case's name and what the app's controls changed (`case::title`),
+    /// made once per run rather than per frame; the name alone until set.
+    pub title: String,
     /// Samples and events so far.
     pub timeline: Timeline,
     /// The finished run.
@@ -44,6 +47,7 @@ impl LiveRun {
             .map(|m| m.work.seconds());
         Self {
             generation,
+            title: case.name.clone(),
             case,
             timeline: Timeline::default(),
             outcome: None,

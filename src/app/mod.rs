@@ -420,11 +420,8 @@ impl LinesailApp {
         Scene::from_timeline(&self.live.case, tl, &times)
             .ok()
             .map(|s| {
-                s.with_film(self.data.data()).titled(crate::case::title(
-                    &self.original,
-                    &self.live.case,
-                    &[],
-                ))
+                s.with_film(self.data.data())
+                    .titled(self.live.title.clone())
             })
     }
 
@@ -564,6 +561,7 @@ impl LinesailApp {
     fn rerun(&mut self) {
         self.generation += 1;
         self.live = LiveRun::new(self.generation, self.case.clone());
+        self.live.title = case::title(&self.original, &self.case, &[]);
         self.run_started = Instant::now();
         self.first_drawn = false;
         self.shown_after = None;

@@ -267,10 +267,14 @@ fn table(case: &Case, params: &Params, map: &Map) -> String {
         s.x.path,
         s.y.path
     );
-    // The axes to their grid's precision, one format along each.
+    // The axes to their grid's precision, one format along each (found once per axis: it
+    // looks at every value).
+    let (dx, dy) = (s.x.decimals(), s.y.decimals());
     let grid = super::table::Table {
         corner: String::new(),
-        headings: (0..s.x.n).map(|ix| s.x.text(s.x.value(ix))).collect(),
+        headings: (0..s.x.n)
+            .map(|ix| format!("{:.dx$}", s.x.value(ix)))
+            .collect(),
         rows: (0..s.y.n)
             .rev()
             .map(|iy| {
@@ -286,7 +290,7 @@ fn table(case: &Case, params: &Params, map: &Map) -> String {
                         }
                     })
                     .collect();
-                (s.y.text(s.y.value(iy)), cells)
+                (format!("{:.dy$}", s.y.value(iy)), cells)
             })
             .collect(),
     };
@@ -316,15 +320,19 @@ fn table(case: &Case, params: &Params, map: &Map) -> String {
         };
         // The grid value to the grid's precision; the interpolated boundary to one
         // decimal more, since it falls between grid values.
-        let fine = pilot.decimals() + 1;
+        let (coarse, along_d) = (pilot.decimals(), along.decimals());
+        let fine = coarse + 1;
         for a in answers {
             let g = a
                 .grid
-                .map_or("none up to the largest".into(), |g| pilot.text(g));
+                .map_or("none up to the largest".into(), |g| format!("{g:.coarse$}"));
             let i = a
                 .interpolated
                 .map_or(String::new(), |v| format!("  (boundary at {v:.fine$})"));
-            out.push_str(&format!("  {other} = {:>8}: {g}{i}\n", along.text(a.at)));
+            out.push_str(&format!(
+                "  {other} = {:>8}: {g}{i}\n",
+                format!("{:.along_d$}", a.at)
+            ));
         }
     }
     out

@@ -241,7 +241,7 @@ pub fn instances(
 }
 
 /// The screen box of an instant's bag as the view draws it: a body bag's capsule, its
-/// diameter across, or a point bag's marker. Its time label goes below it.
+/// diameter across, or a point bag's marker. Its time label goes beside it, clear of it.
 pub fn bag_rect(map: &Mapping, inst: &super::scene::Instant) -> Rect {
     match &inst.bag_body {
         Some(b) => {
@@ -672,7 +672,7 @@ fn draw_legend(
     if instants > 1 {
         entries.push((
             7,
-            "instants, first to last; time under each bag".to_string(),
+            "instants, first to last; time beside each bag".to_string(),
         ));
     }
     entries.extend([

@@ -35,17 +35,11 @@ fn the_json_carries_the_case_name_and_the_overrides_apart() {
     assert_eq!(v["overrides"]["solver.integrator"], "euler");
     assert_eq!(v["overrides"].as_object().unwrap().len(), 2);
     // A run as the case gives it has no overrides to carry, and a study carries its own.
-    let map = json(&[
-        "map",
-        "ground",
-        "--x",
-        "flight.aoa_deg=0:10:2",
-        "--y",
-        "ties.strength_lb=0:300:2",
+    let map = json(&common::ground_map(&[
         "--set",
         "forebody.weight_lb=3000",
         "--json",
-    ]);
+    ]));
     assert_eq!(map["case"], "Ground ejection test");
     assert_eq!(map["overrides"]["forebody.weight_lb"], 3000.0);
     let v = json(&["run", "ground", "--json"]);

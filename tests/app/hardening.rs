@@ -2,7 +2,7 @@
 //! field (or run), none a panic, an abort or a run without bound (docs/guide/limits.md).
 //! The fuzzing harness (tests/fuzz) looks for more.
 
-use crate::common::{linesail, refused, stderr};
+use crate::common::{self, linesail, refused, stderr};
 use std::path::Path;
 use std::process::Command;
 
@@ -155,18 +155,12 @@ fn merge_edited(
 ) -> std::process::Output {
     let part = dir.join("p.json");
     if !part.exists() {
-        let o = linesail(&[
-            "map",
-            "ground",
-            "--x",
-            "flight.aoa_deg=0:10:2",
-            "--y",
-            "ties.strength_lb=0:300:2",
+        let o = linesail(&common::ground_map(&[
             "--shard",
             "0/1",
             "--part",
             part.to_str().unwrap(),
-        ]);
+        ]));
         assert!(o.status.success(), "{}", stderr(&o));
     }
     let mut v: serde_json::Value =
@@ -212,15 +206,7 @@ fn a_picture_without_a_desktop_session_prints_no_wayland_error() {
     let dir = tempfile::tempdir().unwrap();
     let png = dir.path().join("map.png");
     let o = Command::new(env!("CARGO_BIN_EXE_linesail"))
-        .args([
-            "map",
-            "ground",
-            "--x",
-            "flight.aoa_deg=0:10:2",
-            "--y",
-            "ties.strength_lb=0:300:2",
-            "--png",
-        ])
+        .args(common::ground_map(&["--png"]))
         .arg(&png)
         .env_remove("XDG_RUNTIME_DIR")
         .env_remove("NODEVICE_SELECT")

@@ -139,6 +139,19 @@ fn moving_a_slider_reruns_and_changes_the_summary() {
         h.query_by_label(&shown).is_some(),
         "summary does not show {shown}"
     );
+    // The view's title names what the slider set; Reset takes it back to the name.
+    let title = h.state().scene().unwrap().title;
+    assert_eq!(
+        title,
+        "F-111 release, Mach 1.28, 20 deg [set flight.aoa_deg = 5 deg]"
+    );
+    h.get_by_label("Reset").click();
+    h.step();
+    settle(&mut h);
+    assert_eq!(
+        h.state().scene().unwrap().title,
+        "F-111 release, Mach 1.28, 20 deg"
+    );
 }
 
 #[test]

@@ -4,6 +4,26 @@
 
 use std::process::{Command, Output};
 
+/// A map of the ground test over two values of each of two inputs: the smallest study that
+/// runs, writes parts and draws (`linesail` then what a test adds).
+pub const GROUND_MAP: [&str; 6] = [
+    "map",
+    "ground",
+    "--x",
+    "flight.aoa_deg=0:10:2",
+    "--y",
+    "ties.strength_lb=0:300:2",
+];
+
+/// `GROUND_MAP` with `more` after it.
+pub fn ground_map<'a>(more: &[&'a str]) -> Vec<&'a str> {
+    GROUND_MAP
+        .iter()
+        .copied()
+        .chain(more.iter().copied())
+        .collect()
+}
+
 /// Runs the built `linesail` binary (its tables unwrapped, whatever `COLUMNS` the shell
 /// exports).
 pub fn linesail(args: &[&str]) -> Output {

@@ -94,11 +94,6 @@ impl Axis {
             .unwrap_or(9)
     }
 
-    /// `v` to the axis' precision ([`Axis::decimals`]).
-    pub fn text(&self, v: f64) -> String {
-        format!("{v:.*}", self.decimals())
-    }
-
     /// The i-th value.
     pub fn value(&self, i: usize) -> f64 {
         if self.n == 1 {
@@ -137,12 +132,11 @@ mod tests {
             n,
         };
         assert_eq!(axis(0.0, 40.0, 21).decimals(), 0);
-        assert_eq!(axis(0.0, 40.0, 21).text(10.0), "10");
         assert_eq!(axis(0.25, 4.0, 16).decimals(), 2);
         assert_eq!(axis(0.5, 8.0, 16).decimals(), 1);
         // A step of 1/6 needs three decimals to stay within a hundredth of itself.
         assert_eq!(axis(0.0, 1.0, 7).decimals(), 3);
-        assert_eq!(axis(0.0, 1.0, 7).text(axis(0.0, 1.0, 7).value(1)), "0.167");
+        assert_eq!(format!("{:.3}", axis(0.0, 1.0, 7).value(1)), "0.167");
         assert_eq!(decimals_for(1.5e-4), 4);
         assert_eq!(decimals_for(1e-3), 3);
         assert_eq!(decimals_for(2.0), 0);

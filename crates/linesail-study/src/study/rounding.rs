@@ -16,7 +16,7 @@ pub const PROBE_RON: &str = include_str!("../../../../cases/rounding_probe.ron")
 
 /// The probe's spread, made in code rather than read from [`PROBE_RON`]: the app runs the
 /// probe after every run, and the web module has no room for a RON reader of spread files
-/// (docs/guide/web.md, "Size and first draw").
+/// (docs/performance/journal.md, "The web build").
 pub fn probe_spread() -> spread::Spread {
     spread::Spread {
         inputs: vec![Input {
