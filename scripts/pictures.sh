@@ -19,3 +19,9 @@ line_stretch=$("$linesail" run f111 --json | sed -n 's/^  "line_stretch_s": \([0
 "$linesail" render ground --data tests/data/ground_test.csv --every 0.04 --size 1400x500 \
   --view-box=-32,-4,8,4 --out assets/ground_data.png
 "$linesail" render f111 --animation assets/f111_deployment.gif --size 800x450 --fps 250
+# The report guide's picture: the first A4 page of the F-111 report as Chromium lays it out
+# for print (needs tests/web's packages: npm ci there).
+report=$(mktemp -d)
+"$linesail" report f111 --out "$report/f111.html" 2>/dev/null
+node tests/web/report_print.mjs "$report/f111.html" assets/report_first_page.png > /dev/null
+rm -rf "$report"

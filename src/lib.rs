@@ -37,7 +37,7 @@ pub mod view;
 // Studies, measured data and exports: no GUI (crates/linesail-study).
 #[cfg(not(target_arch = "wasm32"))]
 pub use linesail_study::files;
-pub use linesail_study::{export, measured, report, study};
+pub use linesail_study::{document, export, measured, report, study};
 
 // The simulation core, its own crate (crates/linesail-core), under its modules' names.
 pub use linesail_core::{atmosphere, case, error, model, num, signal, sim, table, units};

@@ -342,6 +342,18 @@ class Run:
         width, height = size
         return self._data.render_png(times, int(width), int(height))
 
+    def report(self, path: Union[str, "os.PathLike[str]"], data: Union[None, str, "os.PathLike[str]"] = None) -> None:
+        """Writes the run's report to ``path`` (an .html file), the page ``linesail report``
+        writes: the case in full, the deployment's pictures, the time histories, the events
+        and loads, the resolution check and the rounding probe (run here, on every core),
+        and the provenance. ``data`` is a measured-data CSV to set the run against.
+
+        The pictures are the renderer's in the ``render`` build, else drawn as SVG. Bad
+        input raises ``CaseError`` before anything is written; the file is written whole
+        or not at all.
+        """
+        self._data.write_report(os.fspath(path), None if data is None else os.fspath(data))
+
     def _repr_png_(self) -> Optional[bytes]:
         # Jupyter shows the view at line stretch; without a renderer it falls back to text.
         if not has_renderer():

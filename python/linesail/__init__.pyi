@@ -204,6 +204,11 @@ class Run:
     ) -> bytes:
         """The view as PNG bytes, ``size`` (width, height) px, at ``t`` s (several
         overlaid; line stretch if None). Needs the ``render`` build."""
+    def report(
+        self, path: Union[str, "os.PathLike[str]"], data: Union[None, str, "os.PathLike[str]"] = None
+    ) -> None:
+        """Writes the run's report to ``path`` (.html), the page ``linesail report``
+        writes, its checks run here; ``data``: a measured-data CSV."""
     def _repr_png_(self) -> Optional[bytes]: ...
 
 def run(case: Union[Case, str], *, progress: Optional[bool] = None) -> Run:

@@ -2,18 +2,25 @@
 //! history as one column-major bytearray of float64 (NumPy views it without a copy), the
 //! chain at an instant, and, with the `render` feature, the view as PNG.
 
-use crate::{CaseError, RenderError};
+use crate::{CaseError, RenderError, RunError};
 use linesail_core::sim::Outcome;
+use linesail_study::document::{self, CheckCases, Checks, Provenance, RunDoc, Shot};
 use linesail_study::export::history_columns;
+use linesail_study::measured::Measured;
 use linesail_study::report::RunReport;
 use pyo3::prelude::*;
 use pyo3::types::{PyByteArray, PyBytes};
+use rayon::prelude::*;
+use std::path::PathBuf;
 use std::sync::Arc;
+use std::time::Instant;
 
 /// A run's outcome.
 #[pyclass(module = "linesail._native", frozen)]
 pub struct RunData {
     pub out: Arc<Outcome>,
+    /// The case as loaded, before its overrides (a report marks what they changed).
+    pub base: Arc<linesail_core::case::Case>,
     /// What the case's overrides changed, by path (the summary's `overrides`).
     pub overrides: serde_json::Map<String, serde_json::Value>,
 }
@@ -105,6 +112,74 @@ impl RunData {
         ))
     }
 
+    /// Writes the run's report to `path`, as `linesail report` does (docs/guide/report.md):
+    /// the resolution check and the rounding probe run here, on every core, without the
+    /// GIL; `data` is a measured-data CSV to set the run against. Returns the page's size in
+    /// bytes.
+    #[pyo3(signature = (path, data=None))]
+    fn write_report(
+        &self,
+        py: Python<'_>,
+        path: PathBuf,
+        data: Option<PathBuf>,
+    ) -> PyResult<usize> {
+        let started = Instant::now();
+        if !path
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case("html") || e.eq_ignore_ascii_case("htm"))
+        {
+            return Err(CaseError::new_err(format!(
+                "{}: the file must end in .html",
+                path.display()
+            )));
+        }
+        let data = data
+            .map(|d| linesail_study::files::load_data(&d))
+            .transpose()
+            .map_err(|e| CaseError::new_err(format!("{e:#}")))?;
+        let out = &self.out;
+        let checks = CheckCases::of(&out.case).map_err(|e| CaseError::new_err(e.to_string()))?;
+        let command = format!(
+            "python: linesail.run({:?}).report({:?})",
+            out.case.name,
+            path.display().to_string()
+        );
+        py.detach(|| {
+            let all = checks.all();
+            let rest = all
+                .par_iter()
+                .map(|c| linesail_core::run(c).map(|o| o.summary))
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|e| RunError::new_err(e.to_string()))?;
+            let (rows, probe) = document::checks_from(&out.summary, &rest);
+            let comparison = data
+                .as_ref()
+                .map(|d| linesail_study::measured::compare(d, &out.timeline, &out.case));
+            let title = linesail_core::case::title(&self.base, &out.case, &[]);
+            let (pictures, film_picture) = pictures(out, &title, data.as_ref());
+            let doc = RunDoc {
+                title: &title,
+                base: &self.base,
+                outcome: out,
+                checks: Some(Checks {
+                    resolution: &rows,
+                    probe: &probe,
+                }),
+                data: data.as_ref().zip(comparison.as_ref()),
+                pictures,
+                film_picture,
+            };
+            let page = document::run(
+                &doc,
+                &Provenance::here(command, started.elapsed().as_secs_f64()),
+            );
+            linesail_study::files::write_atomic(&path, page.as_bytes())
+                .map_err(|e| CaseError::new_err(format!("{e:#}")))?;
+            Ok(page.len())
+        })
+    }
+
     /// The view at `times` (overlaid), `width` x `height` px, as PNG bytes.
     fn render_png<'py>(
         &self,
@@ -124,6 +199,20 @@ impl RunData {
         let png = py.detach(|| picture(&self.out, &times, [width, height]))?;
         Ok(PyBytes::new(py, &png))
     }
+}
+
+/// The report's deployment pictures: the renderer's where the package has it and it
+/// starts, else the CPU's SVG drawing, as the command line chooses.
+#[cfg(feature = "render")]
+fn pictures(out: &Outcome, title: &str, data: Option<&Measured>) -> (Vec<Shot>, Option<Shot>) {
+    linesail::render::Headless::new()
+        .and_then(|mut gpu| linesail::render::report::pictures(&mut gpu, out, title, data))
+        .unwrap_or_else(|_| document::svg_pictures(out, title, data))
+}
+
+#[cfg(not(feature = "render"))]
+fn pictures(out: &Outcome, title: &str, data: Option<&Measured>) -> (Vec<Shot>, Option<Shot>) {
+    document::svg_pictures(out, title, data)
 }
 
 #[cfg(feature = "render")]

@@ -23,6 +23,7 @@ fn doc(v: serde_json::Value) -> Result<Done, Failed> {
 #[pyfunction]
 pub fn start_run(case: &CaseData) -> Job {
     let c: Arc<Case> = case.case.clone();
+    let base = case.base.clone();
     let overrides = case.overrides();
     Job::start(1, move |ctl| {
         let out = linesail_core::run(&c).map_err(|e| match e {
@@ -32,6 +33,7 @@ pub fn start_run(case: &CaseData) -> Job {
         ctl.done.store(1, Ordering::Relaxed);
         Ok(Done::Run(RunData {
             out: Arc::new(out),
+            base,
             overrides,
         }))
     })

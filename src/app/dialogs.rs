@@ -29,6 +29,8 @@ pub enum FileAction {
     ExportCsv,
     /// Write the whole run as an animated GIF (native: it needs the off-screen renderer).
     ExportAnimation,
+    /// Write the run's report: one self-contained HTML page (docs/guide/report.md).
+    ExportReport,
 }
 
 impl FileAction {
@@ -42,6 +44,7 @@ impl FileAction {
             FileAction::ExportPng => "Export PNG",
             FileAction::ExportCsv => "Export CSV",
             FileAction::ExportAnimation => "Export animation",
+            FileAction::ExportReport => "Export report",
         }
     }
 
@@ -55,6 +58,7 @@ impl FileAction {
             FileAction::ExportPng => "linesail_view.png",
             FileAction::ExportCsv => "linesail_history.csv",
             FileAction::ExportAnimation => "linesail_run.gif",
+            FileAction::ExportReport => "linesail_report.html",
         }
     }
 }
@@ -78,6 +82,7 @@ impl FileAction {
             FileAction::ExportCsv => ("time history (CSV)", "csv"),
             FileAction::ExportPng => ("PNG picture", "png"),
             FileAction::ExportAnimation => ("GIF animation", "gif"),
+            FileAction::ExportReport => ("report (HTML)", "html"),
         }
     }
 
@@ -193,6 +198,10 @@ pub fn perform(
                 data.cloned(),
                 title,
             )))
+        }
+        // The report reads the run's checks, which the app's panel passes: see files.rs.
+        FileAction::ExportReport => {
+            Err("the report is written from the app's run and its checks".into())
         }
         FileAction::ExportPng => {
             let scene = scene.ok_or("nothing to draw yet")?;

@@ -38,6 +38,10 @@ pub struct Shown<'a> {
     pub data: Option<&'a Measured>,
     /// The recent files, newest first (a dialog opens in the newest one's folder).
     pub recent: &'a [String],
+    /// The run shown, with its checks (the report reads them).
+    pub live: &'a super::live::LiveRun,
+    /// The case as opened, before the app's controls changed it.
+    pub original: &'a Case,
 }
 
 /// The file actions' state.
@@ -135,6 +139,9 @@ impl FilesPanel {
                 }
                 None => Err("the run has not finished yet".into()),
             },
+            // Not in the web build: its page builder would take the module past its size
+            // budget (docs/guide/report.md, "From the app and Python").
+            FileAction::ExportReport => Err("Export report is not in the web app (the module has no room for it); `linesail report` writes the same page".into()),
             FileAction::ExportAnimation => {
                 Err("Export animation needs the desktop app's off-screen renderer (or `linesail render --animation`)".into())
             }
@@ -161,15 +168,19 @@ impl FilesPanel {
     /// picked from the recent files; a file opened is put first among the recent ones.
     #[cfg(not(target_arch = "wasm32"))]
     pub fn perform(&mut self, action: FileAction, path: &str, shown: &Shown) -> Vec<Action> {
-        let result = dialogs::perform(
-            action,
-            path,
-            shown.case,
-            shown.outcome,
-            shown.scene,
-            shown.view,
-            shown.data,
-        );
+        let result = if action == FileAction::ExportReport {
+            export_report(path, shown)
+        } else {
+            dialogs::perform(
+                action,
+                path,
+                shown.case,
+                shown.outcome,
+                shown.scene,
+                shown.view,
+                shown.data,
+            )
+        };
         let mut out = Vec::new();
         if result.is_ok() && action.opens() {
             out.push(Action::Remember(path.to_string()));
@@ -337,4 +348,19 @@ pub fn dropped(ui: &egui::Ui) -> Vec<Action> {
         }
     }
     out
+}
+
+/// Writes the shown run's report to `path` (whole or not at all).
+#[cfg(not(target_arch = "wasm32"))]
+fn export_report(path: &str, shown: &Shown) -> Result<Done, String> {
+    let started = std::time::Instant::now();
+    let page = super::report::page(shown.live, shown.original, shown.data, || {
+        crate::document::Provenance::here(
+            super::report::COMMAND.into(),
+            started.elapsed().as_secs_f64(),
+        )
+    })?;
+    crate::files::write_atomic(std::path::Path::new(path), page.as_bytes())
+        .map_err(|e| format!("{e:#}"))?;
+    Ok(Done::Wrote(format!("wrote the report to {path}")))
 }

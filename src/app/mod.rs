@@ -22,6 +22,8 @@ pub mod picker;
 pub use map_panel::MAP_ID;
 mod platform;
 pub mod plots;
+#[cfg(not(target_arch = "wasm32"))]
+mod report;
 pub mod runner;
 pub mod settings;
 pub mod summary;
@@ -109,6 +111,8 @@ macro_rules! shown {
             view: $app.view,
             data: $app.data.data(),
             recent: &$app.settings.recent_files,
+            live: &$app.live,
+            original: &$app.original,
         }
     };
 }

@@ -54,17 +54,34 @@ pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<
             FileAction::OpenCase,
             FileAction::OpenData,
             FileAction::SaveCase,
+            // The web's exports are buttons of their own; the desktop's four share a menu,
+            // which keeps the toolbar one row at 1280 px.
+            #[cfg(target_arch = "wasm32")]
             FileAction::ExportPng,
+            #[cfg(target_arch = "wasm32")]
             FileAction::ExportCsv,
-            // The animation needs the off-screen renderer: native only.
-            #[cfg(not(target_arch = "wasm32"))]
-            FileAction::ExportAnimation,
         ];
         for &action in actions {
             if ui.button(format!("{}...", action.title())).clicked() {
                 asked.push(Action::Begin(action));
             }
         }
+        // The report and the animation are desktop only: the report's page builder has no
+        // room in the web module, the animation needs the off-screen renderer.
+        #[cfg(not(target_arch = "wasm32"))]
+        ui.menu_button("Export", |ui| {
+            for action in [
+                FileAction::ExportPng,
+                FileAction::ExportCsv,
+                FileAction::ExportReport,
+                FileAction::ExportAnimation,
+            ] {
+                if ui.button(format!("{}...", action.title())).clicked() {
+                    asked.push(Action::Begin(action));
+                    ui.close();
+                }
+            }
+        });
         #[cfg(not(target_arch = "wasm32"))]
         recent_menu(ui, &settings.recent_files, &mut asked);
         #[cfg(target_arch = "wasm32")]

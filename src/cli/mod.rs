@@ -20,6 +20,7 @@ macro_rules! outln {
 }
 
 mod chart;
+mod document;
 mod load;
 mod long;
 mod map;
@@ -144,6 +145,11 @@ pub enum Command {
     /// canopy stretch and loads, and the probability of line sail with its interval.
     #[command(name = "montecarlo")]
     MonteCarlo(montecarlo::MonteCarloArgs),
+    /// Write a report an engineer can hand on: one self-contained HTML file with the case
+    /// in full, the deployment's pictures, its time histories, the events and loads, the
+    /// resolution check and the rounding probe, and its provenance. Given the JSON of
+    /// `converge`, `map` or `montecarlo` (a .json file), the study's tables and charts.
+    Report(document::ReportArgs),
     /// Reassemble the part files of a sharded sweep, map or Monte Carlo study into exactly
     /// the output of the unsharded study.
     Merge(shard::MergeArgs),
@@ -285,6 +291,7 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
         Command::Map(args) => map::map(&args),
         Command::MonteCarlo(args) => montecarlo::montecarlo(&args),
         Command::Merge(args) => merge(&args),
+        Command::Report(args) => document::report(&args),
         Command::Link { case, url, compare } => {
             let c = load::load_case(&case.case, &case.overrides()).map_err(Failure::input)?;
             let other = compare

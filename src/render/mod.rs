@@ -4,6 +4,7 @@
 
 pub mod animation;
 mod headless;
+pub mod report;
 pub mod text;
 
 pub use crate::export::{encode_png, parse_size, SIZE_RANGE};

@@ -13,5 +13,6 @@ mod hardening;
 mod labels;
 mod measured;
 mod render;
+mod report;
 mod studies;
 mod ui;

@@ -282,14 +282,22 @@ fn the_keys_drive_the_timeline() {
 /// Clicks a toolbar file button and chooses `path` in the file browser that opens: typed
 /// into its file-name field, then Enter.
 fn file_dialog(h: &mut Harness<'static, LinesailApp>, button: &str, path: &str) {
+    // The exports are in the toolbar's Export menu, which closes on the click.
+    let in_menu = button.starts_with("Export ");
+    if in_menu {
+        h.get_by_label("Export").click();
+        h.step();
+        h.step();
+    }
     h.get_by_label(button).click();
     // A new window takes a frame or two to size itself.
     h.step();
     h.step();
     h.step();
     let title = button.trim_end_matches("...");
+    let button_left = usize::from(!in_menu);
     assert!(
-        h.query_all_by_label_contains(title).count() >= 2,
+        h.query_all_by_label_contains(title).count() > button_left,
         "the browser's window is titled {title}, like the button"
     );
     fill_file_browser(h, path);
@@ -395,6 +403,50 @@ fn exports_write_png_and_csv() {
     file_dialog(&mut h, "Export CSV...", csv.to_str().unwrap());
     let text = std::fs::read_to_string(&csv).unwrap();
     assert_eq!(text.lines().count(), h.state().live().times.len() + 1);
+}
+
+#[test]
+fn export_report_writes_the_page_the_command_line_writes() {
+    let mut h = harness();
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "tie strength")
+        .set_value_accesskit(750.0);
+    h.step();
+    settle(&mut h);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("report.html");
+    file_dialog(&mut h, "Export report...", path.to_str().unwrap());
+    let status = h.state().status().unwrap();
+    assert!(!status.error, "{status:?}");
+    let html = std::fs::read_to_string(&path).unwrap();
+    let p = crate::common::page::parse(&html);
+    crate::common::page::check_figures(&p);
+    assert_eq!(p.data["run"]["overrides"]["ties.strength_lb"], 750.0);
+    assert_eq!(p.pngs.len(), 3, "the renderer's pictures");
+    // The same page as `linesail report` of the same case and override, but for the lines
+    // that say when, how long and by which command.
+    let cli = dir.path().join("cli.html");
+    let o = crate::common::linesail(&[
+        "report",
+        "f111",
+        "--set",
+        "ties.strength_lb=750",
+        "--out",
+        cli.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", crate::common::stderr(&o));
+    let strip = |t: &str| {
+        crate::common::page::without_date(t)
+            .lines()
+            .filter(|l| !l.starts_with("<tr><th>command</th>"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let (a, b) = (strip(&html), strip(&std::fs::read_to_string(&cli).unwrap()));
+    let differ = a.lines().zip(b.lines()).position(|(x, y)| x != y);
+    assert!(
+        a == b,
+        "the app's and the command line's reports differ first at line {differ:?}"
+    );
 }
 
 #[test]

@@ -2,6 +2,8 @@
 //! pictures, and the F-111 test's line-stretch fit.
 #![allow(dead_code)]
 
+pub mod page;
+
 use std::process::{Command, Output};
 
 /// A map of the ground test over two values of each of two inputs: the smallest study that

@@ -123,3 +123,21 @@ fn a_shard_runs_and_its_merge_refuses_only_a_picture() {
         Some(&png),
     );
 }
+
+#[test]
+fn the_headless_report_draws_its_pictures_as_svg_and_shows_run_json() {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("r.html");
+    let o = linesail(&["report", "f111", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let html = std::fs::read_to_string(&out).unwrap();
+    let p = crate::common::page::parse(&html);
+    let run = linesail(&["run", "f111", "--json", "--check"]);
+    let run: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+    assert_eq!(p.data["run"], run);
+    crate::common::page::check_figures(&p);
+    // Three deployment pictures and six charts, all drawn on the CPU.
+    assert!(p.pngs.is_empty());
+    assert_eq!(p.svgs, 9);
+    crate::common::page::assert_self_contained(&html);
+}

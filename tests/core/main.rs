@@ -13,6 +13,7 @@ mod bag;
 mod bits;
 mod cases;
 mod deployment;
+mod document;
 mod formulas;
 mod headless;
 mod inspect;

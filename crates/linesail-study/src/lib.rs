@@ -7,6 +7,7 @@
 
 #![warn(missing_docs)]
 
+pub mod document;
 pub mod export;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod files;

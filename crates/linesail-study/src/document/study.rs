@@ -1,0 +1,466 @@
+//! A study's report: the JSON of `converge`, `map` or `montecarlo` laid out as tables and
+//! charts, every figure a cell that names its place in the JSON, as a run's report does.
+
+use super::chart::{Chart, Series};
+use super::html::{self, escape, figure_cell, td, td_class, th};
+use super::Provenance;
+use crate::study::FIGURES;
+use serde_json::{json, Value};
+use std::fmt::Write;
+
+/// Which study a JSON document is, by its fields.
+fn kind(doc: &Value) -> Option<&'static str> {
+    let o = doc.as_object()?;
+    if o.contains_key("variants") && o.contains_key("refine") {
+        Some("converge")
+    } else if o.contains_key("cells") && o.contains_key("x") && o.contains_key("y") {
+        Some("map")
+    } else if o.contains_key("spread") && o.contains_key("figures") {
+        Some("montecarlo")
+    } else {
+        None
+    }
+}
+
+fn unit_of(key: &str) -> &'static str {
+    FIGURES.iter().find(|f| f.key == key).map_or("", |f| f.unit)
+}
+
+fn label_of(key: &str) -> String {
+    FIGURES
+        .iter()
+        .find(|f| f.key == key)
+        .map_or_else(|| key.to_string(), |f| f.label.to_string())
+}
+
+fn cell(doc: &Value, pointer: &str, unit: &str) -> String {
+    figure_cell(
+        pointer,
+        doc.pointer(pointer).and_then(Value::as_f64),
+        unit,
+        "-",
+    )
+}
+
+/// A study's report as one HTML page: `doc` is the study's JSON as its command printed
+/// it, `source` the file's name. An error says what the document is not.
+pub fn study(doc: &Value, source: &str, prov: &Provenance) -> Result<String, String> {
+    let Some(k) = kind(doc) else {
+        return Err(format!(
+            "{source}: not the JSON of a run, `converge`, `map` or `montecarlo` (it has none of their fields: variants, cells, spread)"
+        ));
+    };
+    let case = doc.get("case").and_then(Value::as_str).unwrap_or("?");
+    let title = format!("{k} study of {case}");
+    let mut o = String::new();
+    super::page::open_page(&mut o, &title);
+    let _ = writeln!(o, "<h1>{}</h1>", escape(&title));
+    if let Some(ov) = doc.get("overrides").and_then(Value::as_object) {
+        let sets: Vec<String> = ov.iter().map(|(p, v)| format!("{p} = {v}")).collect();
+        let _ = writeln!(
+            o,
+            "<p>Overrides: <code>{}</code></p>",
+            escape(&sets.join(", "))
+        );
+    }
+    match k {
+        "converge" => converge(&mut o, doc),
+        "map" => map(&mut o, doc),
+        _ => montecarlo(&mut o, doc),
+    }
+    let data = json!({ k: doc });
+    let fix = |s: String| s.replace("data-json=\"/", &format!("data-json=\"/{k}/"));
+    let mut page = fix(o);
+    super::page::close_page(
+        &mut page,
+        prov,
+        &[("study file", source.to_string())],
+        &data,
+    );
+    Ok(page)
+}
+
+fn converge(o: &mut String, doc: &Value) {
+    let refine = doc.get("refine").and_then(Value::as_str).unwrap_or("");
+    let _ = writeln!(
+        o,
+        "<p>Refinement: <b>{}</b>. Each variant's levels, then each figure's change between the two finest levels, its observed order and Richardson's estimate of its limit.</p>",
+        escape(refine)
+    );
+    let empty = Vec::new();
+    let variants = doc
+        .get("variants")
+        .and_then(Value::as_array)
+        .unwrap_or(&empty);
+    for (vi, v) in variants.iter().enumerate() {
+        let name = v.get("variant").and_then(Value::as_str).unwrap_or("");
+        let _ = writeln!(o, "<h2>{}</h2>", escape(name));
+        let levels = v.get("levels").and_then(Value::as_array).unwrap_or(&empty);
+        let shown = [
+            "line_stretch_s",
+            "canopy_stretch_s",
+            "max_overshoot_ft",
+            "canopy_stretch_snatch_lb",
+            "smallest_margin",
+        ];
+        let mut head = vec!["factor".to_string(), "nodes".into(), "dt, s".into()];
+        head.extend(
+            shown
+                .iter()
+                .map(|k| format!("{} ({})", label_of(k), unit_of(k))),
+        );
+        let rows: Vec<Vec<String>> = levels
+            .iter()
+            .enumerate()
+            .map(|(li, l)| {
+                let p = |f: &str| format!("/variants/{vi}/levels/{li}/{f}");
+                let n = |f: &str| l.get(f).and_then(Value::as_u64).unwrap_or(0);
+                let mut r = vec![
+                    td_class("num", &format!("{}", n("factor"))),
+                    td_class(
+                        "num",
+                        &format!("{} + {}", n("line_nodes"), n("canopy_nodes")),
+                    ),
+                    format!(
+                        "<td class=\"num\" data-json=\"{}\" data-value=\"{}\">{:.3e}</td>",
+                        p("dt_s"),
+                        l.get("dt_s")
+                            .and_then(Value::as_f64)
+                            .map_or("null".into(), html::exact),
+                        l.get("dt_s").and_then(Value::as_f64).unwrap_or(f64::NAN)
+                    ),
+                ];
+                r.extend(shown.iter().map(|k| cell(doc, &p(k), unit_of(k))));
+                r
+            })
+            .collect();
+        let heads: Vec<&str> = head.iter().map(String::as_str).collect();
+        html::table(o, "levels", "levels", &heads, &rows);
+        let rows: Vec<Vec<String>> = FIGURES
+            .iter()
+            .filter_map(|f| {
+                let a = v.get("analysis")?.get(f.key)?;
+                let p = |x: &str| format!("/variants/{vi}/analysis/{}/{x}", f.key);
+                let change = a.get("finest_change").and_then(Value::as_f64);
+                let flagged = change.is_some_and(|c| c.abs() > crate::study::rounding::FLAG_CHANGE);
+                Some(vec![
+                    th(&format!("{} ({})", f.label, f.unit)),
+                    format!(
+                        "<td class=\"{}\" data-json=\"{}\" data-value=\"{}\">{}</td>",
+                        if flagged { "num warn" } else { "num" },
+                        p("finest_change"),
+                        change.map_or("null".into(), html::exact),
+                        change.map_or("-".into(), |c| format!("{:.2} %", c * 100.0))
+                    ),
+                    cell(doc, &p("order"), ""),
+                    cell(doc, &p("limit"), f.unit),
+                    td(a.get("behaviour").and_then(Value::as_str).unwrap_or("")),
+                ])
+            })
+            .collect();
+        html::table(
+            o,
+            "analysis",
+            "analysis",
+            &["figure", "finest change", "order", "limit", "behaviour"],
+            &rows,
+        );
+        for key in ["line_stretch_s", "max_overshoot_ft"] {
+            let pts: Vec<Option<(f64, f64)>> = levels
+                .iter()
+                .map(|l| Some((l.get("factor")?.as_f64()?, l.get(key)?.as_f64()?)))
+                .collect();
+            let c = Chart {
+                title: format!("{} by level", label_of(key)),
+                x_label: "refinement factor".into(),
+                y_label: format!("{}, {}", label_of(key), unit_of(key)),
+                series: vec![Series {
+                    name: name.into(),
+                    points: pts,
+                    dashed: false,
+                    steps: false,
+                }],
+                marks: vec![],
+                from_zero: false,
+            };
+            super::page::figure(
+                o,
+                &c,
+                &format!("{} at each level of the refinement.", label_of(key)),
+            );
+        }
+    }
+}
+
+/// The colour of a map's cell: white (0) to dark blue (1).
+fn shade(f: f64) -> String {
+    let f = if f.is_finite() {
+        f.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let c = |a: f64, b: f64| (a + (b - a) * f).round() as u8;
+    format!(
+        "#{:02x}{:02x}{:02x}",
+        c(247.0, 8.0),
+        c(251.0, 48.0),
+        c(255.0, 107.0)
+    )
+}
+
+fn map(o: &mut String, doc: &Value) {
+    let axis = |k: &str| {
+        let a = doc.get(k)?;
+        Some((
+            a.get("path")?.as_str()?.to_string(),
+            a.get("lo")?.as_f64()?,
+            a.get("hi")?.as_f64()?,
+            a.get("n")?.as_u64()? as usize,
+        ))
+    };
+    let (Some(x), Some(y)) = (axis("x"), axis("y")) else {
+        let _ = writeln!(o, "<p class=\"warn\">The map's axes could not be read.</p>");
+        return;
+    };
+    let metric = doc
+        .get("metric")
+        .and_then(Value::as_str)
+        .unwrap_or("max_overshoot_ft")
+        .to_string();
+    let _ = writeln!(
+        o,
+        "<p>{} over <code>{}</code> ({} to {}, {} values) and <code>{}</code> ({} to {}, {} values); shaded from the smallest value (white) to the largest (blue), the cells that sail outlined in red, the line-sail boundary drawn.</p>",
+        escape(&label_of(&metric)),
+        escape(&x.0), x.1, x.2, x.3,
+        escape(&y.0), y.1, y.2, y.3
+    );
+    let empty = Vec::new();
+    let cells = doc.get("cells").and_then(Value::as_array).unwrap_or(&empty);
+    let vals: Vec<f64> = cells
+        .iter()
+        .filter_map(|c| c.get(&metric)?.as_f64())
+        .collect();
+    let (lo, hi) = vals
+        .iter()
+        .fold((f64::MAX, f64::MIN), |a, &v| (a.0.min(v), a.1.max(v)));
+    let (w, h) = (720.0, 420.0);
+    let (l, t, pw, ph) = (80.0, 20.0, 600.0, 340.0);
+    let (cw, chh) = (pw / x.3.max(1) as f64, ph / y.3.max(1) as f64);
+    let step = |a: &(String, f64, f64, usize)| {
+        if a.3 > 1 {
+            (a.2 - a.1) / (a.3 - 1) as f64
+        } else {
+            1.0
+        }
+    };
+    let (sxs, sys) = (step(&x), step(&y));
+    let px = |v: f64| l + ((v - x.1) / sxs + 0.5) * cw;
+    let py = |v: f64| t + ph - ((v - y.1) / sys + 0.5) * chh;
+    let mut svg = format!(
+        "<svg viewBox=\"0 0 {w} {h}\" width=\"{w}\" height=\"{h}\" role=\"img\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"11\"><title>map</title>\n"
+    );
+    for c in cells {
+        let (Some(ix), Some(iy)) = (
+            c.get("ix").and_then(Value::as_u64),
+            c.get("iy").and_then(Value::as_u64),
+        ) else {
+            continue;
+        };
+        let v = c.get(&metric).and_then(Value::as_f64);
+        let f = v.map_or(
+            f64::NAN,
+            |v| if hi > lo { (v - lo) / (hi - lo) } else { 0.0 },
+        );
+        let sail = c.get("line_sail").and_then(Value::as_bool) == Some(true);
+        let _ = writeln!(
+            svg,
+            "<rect x=\"{:.2}\" y=\"{:.2}\" width=\"{cw:.2}\" height=\"{chh:.2}\" fill=\"{}\" stroke=\"{}\" stroke-width=\"{}\"/>",
+            l + ix as f64 * cw,
+            t + ph - (iy as f64 + 1.0) * chh,
+            if v.is_some() { shade(f) } else { "#bbbbbb".into() },
+            if sail { "#d1495b" } else { "#ffffff" },
+            if sail { 2 } else { 1 }
+        );
+    }
+    if let Some(segs) = doc.get("boundary").and_then(Value::as_array) {
+        for s in segs {
+            let p = |i: usize, j: usize| s.get(i)?.get(j)?.as_f64();
+            if let (Some(a), Some(b), Some(c), Some(d)) = (p(0, 0), p(0, 1), p(1, 0), p(1, 1)) {
+                let _ = writeln!(
+                    svg,
+                    "<line x1=\"{:.2}\" y1=\"{:.2}\" x2=\"{:.2}\" y2=\"{:.2}\" stroke=\"#111\" stroke-width=\"2.5\"/>",
+                    px(a), py(b), px(c), py(d)
+                );
+            }
+        }
+    }
+    for i in 0..x.3 {
+        let v = x.1 + i as f64 * sxs;
+        let _ = writeln!(
+            svg,
+            "<text x=\"{:.2}\" y=\"{:.2}\" text-anchor=\"middle\">{}</text>",
+            px(v),
+            t + ph + 14.0,
+            trim(v)
+        );
+    }
+    for j in 0..y.3 {
+        let v = y.1 + j as f64 * sys;
+        let _ = writeln!(
+            svg,
+            "<text x=\"{:.2}\" y=\"{:.2}\" text-anchor=\"end\">{}</text>",
+            l - 6.0,
+            py(v) + 4.0,
+            trim(v)
+        );
+    }
+    let _ = writeln!(
+        svg,
+        "<text x=\"{:.2}\" y=\"{:.2}\" text-anchor=\"middle\">{}</text><text transform=\"translate(14 {:.2}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n</svg>",
+        l + pw / 2.0, h - 18.0, escape(&x.0), t + ph / 2.0, escape(&y.0)
+    );
+    let _ = writeln!(
+        o,
+        "<figure>\n{svg}<figcaption>{} from {} to {} over the grid; the cells that sail outlined in red.</figcaption>\n</figure>",
+        escape(&label_of(&metric)),
+        html::number(lo, unit_of(&metric)),
+        html::number(hi, unit_of(&metric))
+    );
+    if let Some(ans) = doc
+        .get("smallest_pilot_factor_without_sail")
+        .and_then(Value::as_array)
+    {
+        let rows: Vec<Vec<String>> = ans
+            .iter()
+            .enumerate()
+            .map(|(i, _)| {
+                let p = |f: &str| format!("/smallest_pilot_factor_without_sail/{i}/{f}");
+                vec![
+                    cell(doc, &p("at"), ""),
+                    cell(doc, &p("grid"), ""),
+                    cell(doc, &p("interpolated"), ""),
+                ]
+            })
+            .collect();
+        let other = if x.0 == "pilot.cds_scale" { &y.0 } else { &x.0 };
+        html::table(
+            o,
+            "answers",
+            "the smallest pilot factor without sail",
+            &[other.as_str(), "on the grid", "interpolated"],
+            &rows,
+        );
+    }
+    let mut rows = Vec::new();
+    for (i, c) in cells.iter().enumerate() {
+        let p = |f: &str| format!("/cells/{i}/{f}");
+        let sail = c.get("line_sail").and_then(Value::as_bool) == Some(true);
+        rows.push(vec![
+            cell(doc, &p("x"), ""),
+            cell(doc, &p("y"), ""),
+            if sail {
+                td_class("warn", "yes")
+            } else {
+                td("no")
+            },
+            cell(doc, &p(&metric), unit_of(&metric)),
+            cell(doc, &p("line_stretch_s"), "s"),
+            cell(doc, &p("canopy_stretch_snatch_lb"), "lb"),
+            td(c.get("error").and_then(Value::as_str).unwrap_or("")),
+        ]);
+    }
+    let m = label_of(&metric);
+    html::table(
+        o,
+        "long",
+        "every cell",
+        &[
+            x.0.as_str(),
+            y.0.as_str(),
+            "line sail",
+            m.as_str(),
+            "line stretch",
+            "canopy-stretch snatch",
+            "error",
+        ],
+        &rows,
+    );
+}
+
+fn trim(v: f64) -> String {
+    let s = format!("{v:.3}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
+fn montecarlo(o: &mut String, doc: &Value) {
+    let n = doc.get("samples").and_then(Value::as_u64).unwrap_or(0);
+    let _ = writeln!(
+        o,
+        "<p>{} samples of <code>{}</code> (seed {}), {} failed.</p>",
+        n,
+        escape(doc.get("spread").and_then(Value::as_str).unwrap_or("")),
+        doc.get("seed").and_then(Value::as_u64).unwrap_or(0),
+        doc.get("failed").and_then(Value::as_u64).unwrap_or(0)
+    );
+    let rows: Vec<Vec<String>> = doc
+        .get("inputs")
+        .and_then(Value::as_array)
+        .map(|ins| {
+            ins.iter()
+                .enumerate()
+                .map(|(i, x)| {
+                    vec![
+                        td(x.get("path").and_then(Value::as_str).unwrap_or("")),
+                        cell(doc, &format!("/inputs/{i}/lo"), ""),
+                        cell(doc, &format!("/inputs/{i}/hi"), ""),
+                    ]
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    html::table(
+        o,
+        "inputs",
+        "the uncertain inputs",
+        &["input", "from", "to"],
+        &rows,
+    );
+    if doc.get("line_sail").is_some() {
+        let p = |f: &str| format!("/line_sail/{f}");
+        html::table(
+            o,
+            "sail",
+            "probability of line sail, with its interval (Clopper-Pearson)",
+            &["sailed", "of", "P(sail)", "from", "to"],
+            &[vec![
+                cell(doc, &p("k"), ""),
+                cell(doc, &p("n"), ""),
+                cell(doc, &p("p"), ""),
+                cell(doc, &p("lo"), ""),
+                cell(doc, &p("hi"), ""),
+            ]],
+        );
+    }
+    let rows: Vec<Vec<String>> = FIGURES
+        .iter()
+        .filter(|f| doc.pointer(&format!("/figures/{}", f.key)).is_some())
+        .map(|f| {
+            let p = |x: &str| format!("/figures/{}/{x}", f.key);
+            vec![
+                th(&format!("{} ({})", f.label, f.unit)),
+                cell(doc, &p("mean"), f.unit),
+                cell(doc, &p("sd"), f.unit),
+                cell(doc, &p("p5"), f.unit),
+                cell(doc, &p("p50"), f.unit),
+                cell(doc, &p("p95"), f.unit),
+            ]
+        })
+        .collect();
+    html::table(
+        o,
+        "figures",
+        "each figure's spread",
+        &["figure", "mean", "sd", "5 %", "median", "95 %"],
+        &rows,
+    );
+}
