@@ -3,7 +3,7 @@
 //! shrink) and at half the step (the nodes as given, so only the time error does), and
 //! each figure's change under each. The Courant rule ties the step to the segment length,
 //! so the node check alone cannot tell time error from space error; the two side by side
-//! can (docs/validation/convergence.md, "The resolution check").
+//! can (docs/validation/convergence.md, "The app's resolution check").
 
 use super::rounding::FLAG_CHANGE;
 use super::{refined, refined_step, FIGURES};

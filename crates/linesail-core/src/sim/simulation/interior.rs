@@ -10,7 +10,7 @@
 //! forces, accelerations, integration) and the state check. Three, not one: a node's whole
 //! chain of dependent square roots, divisions and loads is too long for the CPU to overlap
 //! one lane with the next, and one pass ran slower than the plain step
-//! (docs/performance/speed.md, "The packed passes"). Every operation is the plain step's, on the same operands in the
+//! (docs/performance/speed.md, "What bounds the step now"). Every operation is the plain step's, on the same operands in the
 //! same order (packed IEEE arithmetic rounds each lane as the scalar operation does, and
 //! Rust contracts nothing into fused multiply-adds), so the same bits: `tests/core/bits.rs` and
 //! `tests/web/wasm_bits.mjs` hold both against the same record.
