@@ -5,6 +5,9 @@ use eframe::egui::{pos2, Pos2, Rect};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
+/// The margin of a fitted box: a fraction of its larger side on each side.
+pub const FIT_MARGIN: f64 = 0.06;
+
 /// A rectangle of the forebody frame, ft.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ViewBox {

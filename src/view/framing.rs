@@ -8,8 +8,9 @@ use super::scene::Scene;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
-/// The margin of a fitted box: a fraction of its larger side on each side.
-pub const FIT_MARGIN: f64 = 0.06;
+// The fitted boxes' margin lives with the box (`frame.rs`), so that the scene fits itself
+// without reaching into the framing rules, which read the scene: the layers run one way.
+pub use super::frame::FIT_MARGIN;
 
 /// The bag region's side as a fraction of the stretched chain (`lines.length_ft` +
 /// `canopy.length_ft`): 0.4 shows 29 ft about the F-111's bag, room for its 11 ft

@@ -316,8 +316,7 @@ impl Scene {
 
     /// The view box that fits everything drawn, with a margin.
     pub fn fit(&self) -> ViewBox {
-        ViewBox::fit(self.points(), super::framing::FIT_MARGIN)
-            .expect("the forebody is always drawn")
+        ViewBox::fit(self.points(), super::frame::FIT_MARGIN).expect("the forebody is always drawn")
     }
 }
 
