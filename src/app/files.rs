@@ -139,9 +139,19 @@ impl FilesPanel {
                 }
                 None => Err("the run has not finished yet".into()),
             },
-            // Not in the web build: its page builder would take the module past its size
-            // budget (docs/guide/report.md, "From the app and Python").
-            FileAction::ExportReport => Err("Export report is not in the web app (the module has no room for it); `linesail report` writes the same page".into()),
+            // The page is built in a Web Worker of its own module (index.html): the main
+            // module has no room for the page builder (docs/guide/report.md).
+            FileAction::ExportReport => {
+                return match shown.outcome {
+                    None => vec![error("the run has not finished yet".into())],
+                    Some(_) => match web::report(shown.case, shown.original, shown.data) {
+                        Ok(()) => vec![note(
+                            "writing the report in a worker: the case and its checks rerun there, and it downloads when done".into(),
+                        )],
+                        Err(e) => vec![error(e)],
+                    },
+                };
+            }
             FileAction::ExportAnimation => {
                 Err("Export animation needs the desktop app's off-screen renderer (or `linesail render --animation`)".into())
             }
@@ -303,7 +313,12 @@ pub fn open_text(name: &str, text: &str) -> Vec<Action> {
         Some(FileAction::OpenData) => {
             let got = measured::from_csv(text, name).map_err(|e| e.to_string());
             #[cfg(target_arch = "wasm32")]
-            web::report_data(got.as_ref().map(|_| name).map_err(String::as_str));
+            {
+                web::report_data(got.as_ref().map(|_| name).map_err(String::as_str));
+                if got.is_ok() {
+                    web::keep_data_text(name, text);
+                }
+            }
             match got {
                 Ok(m) => vec![Action::ShowData(Box::new(m))],
                 Err(e) => vec![error(e)],

@@ -60,14 +60,15 @@ pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<
             FileAction::ExportPng,
             #[cfg(target_arch = "wasm32")]
             FileAction::ExportCsv,
+            #[cfg(target_arch = "wasm32")]
+            FileAction::ExportReport,
         ];
         for &action in actions {
             if ui.button(format!("{}...", action.title())).clicked() {
                 asked.push(Action::Begin(action));
             }
         }
-        // The report and the animation are desktop only: the report's page builder has no
-        // room in the web module, the animation needs the off-screen renderer.
+        // The animation is desktop only: it needs the off-screen renderer.
         #[cfg(not(target_arch = "wasm32"))]
         ui.menu_button("Export", |ui| {
             for action in [

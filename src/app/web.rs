@@ -253,3 +253,45 @@ pub fn pick_file(ctx: egui::Context, accept: &str) -> Result<(), String> {
 pub fn take_opened() -> Option<Result<(String, String), String>> {
     OPENED.with(|o| o.borrow_mut().take())
 }
+
+thread_local! {
+    /// The measured-data file opened last, by name, with its text: the report worker reads
+    /// the CSV itself (the main module has no writer for it).
+    static DATA_TEXT: RefCell<Option<(String, String)>> = const { RefCell::new(None) };
+}
+
+/// Keeps the text of the data file just opened, for a report.
+pub fn keep_data_text(name: &str, text: &str) {
+    DATA_TEXT.with(|d| *d.borrow_mut() = Some((name.to_string(), text.to_string())));
+}
+
+/// Asks the page's report worker (index.html, `linesailReport`) for the report of `case`,
+/// opened as `original`, with the measured data shown: the worker reruns the case and its
+/// checks and the page downloads when it is done (docs/guide/report.md).
+pub fn report(
+    case: &crate::case::Case,
+    original: &crate::case::Case,
+    data: Option<&crate::measured::Measured>,
+) -> Result<(), String> {
+    let window = web_sys::window().ok_or("no window")?;
+    let start: js_sys::Function = js_sys::Reflect::get(&window, &"linesailReport".into())
+        .map_err(js)?
+        .dyn_into()
+        .map_err(|_| "this page has no report worker (index.html)".to_string())?;
+    let msg = js_sys::Object::new();
+    let set = |k: &str, v: &str| js_sys::Reflect::set(&msg, &k.into(), &v.into()).map(|_| ());
+    set("case", &crate::case::to_ron(case)).map_err(js)?;
+    set("original", &crate::case::to_ron(original)).map_err(js)?;
+    if let Some(d) = data {
+        DATA_TEXT
+            .with(|t| match &*t.borrow() {
+                Some((name, text)) if *name == d.name => {
+                    set("data_name", name).and_then(|_| set("data", text))
+                }
+                _ => Ok(()),
+            })
+            .map_err(js)?;
+    }
+    start.call1(&JsValue::NULL, &msg).map_err(js)?;
+    Ok(())
+}

@@ -3,6 +3,7 @@
 // that the deployment view is drawn: the chain's dark markers inside the view's rectangle,
 // one on every pixel where the app says a node is; then that saving the case and exporting
 // the CSV and PNG download their files (the PNG: the view, with the same markers), that
+// Export report... downloads the page its worker builds, with every figure its JSON's, that
 // Open... takes a case through the browser's file picker, that a link opens its case and
 // one carrying a second case opens Compare with both drawn, that nothing on the page logged
 // an error, and that the first draw and the module's size keep their budgets.
@@ -37,7 +38,8 @@ const OPEN_DATA_X = 336;
 const SAVE_CASE_X = 435;
 const EXPORT_PNG_X = 536;
 const EXPORT_CSV_X = 635;
-const COPY_LINK_X = 723;
+const EXPORT_REPORT_X = 708;
+const COPY_LINK_X = 802;
 const report = { url, failed: [] };
 const require = (ok, what) => { if (!ok) report.failed.push(what); };
 // The markers and chain of a single instant: dark navy (13, 26, 102).
@@ -82,12 +84,12 @@ try {
   require(report.first_draw_ms.some((ms) => ms <= FIRST_DRAW_BUDGET_MS),
     `first draw ${report.first_draw_ms.join(' then ')} ms, over the ${FIRST_DRAW_BUDGET_MS} ms budget`);
   report.wasm_bytes = await page.evaluate(() =>
-    performance.getEntriesByType('resource').filter((e) => e.name.endsWith('.wasm')).map((e) => e.encodedBodySize || e.decodedBodySize)[0]);
+    performance.getEntriesByType('resource').filter((e) => e.name.endsWith('/linesail_bg.wasm')).map((e) => e.encodedBodySize || e.decodedBodySize)[0]);
   require(report.wasm_bytes > 0 && report.wasm_bytes <= WASM_BUDGET_BYTES,
     `wasm ${report.wasm_bytes} bytes, over the ${WASM_BUDGET_BYTES} budget`);
   // What a server that compresses sends: the module gzipped at level 9.
   const wasmUrl = await page.evaluate(() =>
-    performance.getEntriesByType('resource').map((e) => e.name).find((n) => n.endsWith('.wasm')));
+    performance.getEntriesByType('resource').map((e) => e.name).find((n) => n.endsWith('/linesail_bg.wasm')));
   report.wasm_gzip_bytes = zlib.gzipSync(Buffer.from(await (await fetch(wasmUrl)).arrayBuffer()), { level: 9 }).length;
   // Where the app says its view is and its nodes are drawn, CSS px (= screenshot px here).
   const where = await page.evaluate(() => ({
@@ -144,15 +146,6 @@ try {
   require(report.png_nodes_on_their_pixels === nodes.length,
     `${report.png_nodes_on_their_pixels} of ${nodes.length} nodes on their pixels in the PNG`);
 
-  // Open... takes a case through the browser's file picker: the saved case, renamed.
-  const renamed = ron.text.replace(/name: "[^"]*"/, 'name: "opened through the picker"');
-  const picked = `${out}.case.ron`;
-  fs.writeFileSync(picked, renamed);
-  const [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 20000 }), page.mouse.click(OPEN_CASE_X, 12, { delay: 120 })]);
-  await chooser.setFiles(picked);
-  await page.waitForFunction(() => document.title === 'linesail: opened through the picker', null, { timeout: 20000 });
-  report.opened = await page.title();
-
   // Open data... takes the ground-test data file through the picker.
   const [dataChooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 20000 }), page.mouse.click(OPEN_DATA_X, 12, { delay: 120 })]);
   await dataChooser.setFiles(new URL('../data/ground_test.csv', import.meta.url).pathname);
@@ -169,6 +162,49 @@ try {
   });
   await page.waitForFunction(() => (document.body.dataset.dataError ?? '').startsWith('bad.csv:3: column `y_ft`'), null, { timeout: 20000 });
   report.dropped_bad_data = await page.evaluate(() => document.body.dataset.dataError);
+
+  // Export report... builds the page in the report worker (a second module) and downloads
+  // it: the case shown, its checks rerun in the worker, the data file opened above; every
+  // figure cell carries exactly the value its pointer names in the page's embedded JSON.
+  const started = Date.now();
+  const [reportDownload] = await Promise.all([
+    page.waitForEvent('download', { timeout: 180000 }),
+    page.mouse.click(EXPORT_REPORT_X, 12, { delay: 120 }),
+  ]);
+  report.report_ms = Date.now() - started;
+  const html = fs.readFileSync(await reportDownload.path(), 'utf8');
+  // Kept beside the screenshot, for CI to hold against the command line's.
+  fs.writeFileSync(`${out}.report.html`, html);
+  report.report_download = `${reportDownload.suggestedFilename()} ${html.length} bytes`;
+  require(reportDownload.suggestedFilename() === 'linesail_report.html', `report download ${reportDownload.suggestedFilename()}`);
+  const embedded = html.match(/<script type="application\/json" id="linesail-data">(.*?)<\/script>/s);
+  require(embedded, 'the report embeds its JSON');
+  if (embedded) {
+    const data = JSON.parse(embedded[1]);
+    const at = (pointer) => pointer.split('/').slice(1).reduce((v, k) => (v == null ? undefined : v[k]), data);
+    const cells = [...html.matchAll(/data-json="([^"]+)" data-value="([^"]+)"/g)];
+    const wrong = cells.filter(([, pointer, value]) => {
+      const v = at(pointer);
+      return v === undefined || (v === null ? value !== 'null' : String(v) !== value && Number(value) !== v);
+    });
+    report.report_cells = cells.length;
+    require(cells.length > 150 && wrong.length === 0,
+      `report: ${cells.length} figure cells, ${wrong.length} wrong (${wrong.slice(0, 3).map((w) => w[1]).join(', ')})`);
+    require(data.run && data.run.case === 'F-111 release, Mach 1.28, 20 deg' && data.run.measured && data.rounding_probe,
+      'the report is of the case shown, with its data and its checks');
+    require(html.includes('<h2 id="measured">Against measured data: ground_test.csv</h2>'), 'the report sets the run against the data');
+    // The worker's module, beside the main one's.
+    report.worker_wasm_bytes = (await (await fetch(new URL('linesail_report_bg.wasm', url))).arrayBuffer()).byteLength;
+  }
+
+  // Open... takes a case through the browser's file picker: the saved case, renamed.
+  const renamed = ron.text.replace(/name: "[^"]*"/, 'name: "opened through the picker"');
+  const picked = `${out}.case.ron`;
+  fs.writeFileSync(picked, renamed);
+  const [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 20000 }), page.mouse.click(OPEN_CASE_X, 12, { delay: 120 })]);
+  await chooser.setFiles(picked);
+  await page.waitForFunction(() => document.title === 'linesail: opened through the picker', null, { timeout: 20000 });
+  report.opened = await page.title();
 
   // A link opens its case: the case in the address's fragment (RON, raw deflate, base64url;
   // a partial case takes the defaults). A fresh page, since a new fragment alone does not
