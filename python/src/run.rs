@@ -4,7 +4,7 @@
 
 use crate::{CaseError, RenderError, RunError};
 use linesail_core::sim::Outcome;
-use linesail_study::document::{self, CheckCases, Checks, Provenance, RunDoc, Shot};
+use linesail_study::document::{self, CheckCases, Provenance, Shot};
 use linesail_study::export::history_columns;
 use linesail_study::measured::Measured;
 use linesail_study::report::RunReport;
@@ -152,26 +152,14 @@ impl RunData {
                 .map(|c| linesail_core::run(c).map(|o| o.summary))
                 .collect::<Result<Vec<_>, _>>()
                 .map_err(|e| RunError::new_err(e.to_string()))?;
-            let (rows, probe) = document::checks_from(&out.summary, &rest);
-            let comparison = data
-                .as_ref()
-                .map(|d| linesail_study::measured::compare(d, &out.timeline, &out.case));
             let title = linesail_core::case::title(&self.base, &out.case, &[]);
-            let (pictures, film_picture) = pictures(out, &title, data.as_ref());
-            let doc = RunDoc {
-                title: &title,
-                base: &self.base,
-                outcome: out,
-                checks: Some(Checks {
-                    resolution: &rows,
-                    probe: &probe,
-                }),
-                data: data.as_ref().zip(comparison.as_ref()),
-                pictures,
-                film_picture,
-            };
-            let page = document::run(
-                &doc,
+            let page = document::checked_run(
+                &title,
+                &self.base,
+                out,
+                &rest,
+                data.as_ref(),
+                pictures(out, &title, data.as_ref()),
                 &Provenance::here(command, started.elapsed().as_secs_f64()),
             );
             linesail_study::files::write_atomic(&path, page.as_bytes())

@@ -4,7 +4,7 @@
 use super::{check_writable, load, long, CaseArgs, Failure};
 use anyhow::anyhow;
 use clap::Args;
-use linesail::document::{self, CheckCases, Checks, Provenance, RunDoc};
+use linesail::document::{self, CheckCases, Provenance};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -59,12 +59,7 @@ pub fn report(a: &ReportArgs) -> Result<(), Failure> {
     let loaded = load::Loaded::new(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
     let case = loaded.case.clone();
     let checks = CheckCases::of(&case).map_err(Failure::input)?;
-    let data = a
-        .data
-        .as_deref()
-        .map(load::load_data)
-        .transpose()
-        .map_err(Failure::input)?;
+    let data = load::data_arg(a.data.as_deref())?;
     let all = checks.all();
     let (out, rest) = rayon::join(
         || long::run(&case, "run"),
@@ -83,26 +78,14 @@ pub fn report(a: &ReportArgs) -> Result<(), Failure> {
         },
     );
     let (out, rest) = (out?, rest?);
-    let (rows, probe) = document::checks_from(&out.summary, &rest);
-    let comparison = data
-        .as_ref()
-        .map(|d| linesail::measured::compare(d, &out.timeline, &out.case));
     let title = loaded.title(&[]);
-    let (pictures, film_picture) = pictures(&out, &title, data.as_ref());
-    let doc = RunDoc {
-        title: &title,
-        base: &loaded.base,
-        outcome: &out,
-        checks: Some(Checks {
-            resolution: &rows,
-            probe: &probe,
-        }),
-        data: data.as_ref().zip(comparison.as_ref()),
-        pictures,
-        film_picture,
-    };
-    let page = document::run(
-        &doc,
+    let page = document::checked_run(
+        &title,
+        &loaded.base,
+        &out,
+        &rest,
+        data.as_ref(),
+        pictures(&out, &title, data.as_ref()),
         &Provenance::here(command, started.elapsed().as_secs_f64()),
     );
     linesail::files::write_atomic(&a.out, page.as_bytes()).map_err(Failure::Input)?;

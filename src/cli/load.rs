@@ -7,6 +7,15 @@ use serde_json::{Map, Value};
 
 pub use linesail::files::{load_case, load_data};
 
+/// The measured data of `--data`, where given, refused as bad input when it does not read.
+pub fn data_arg(
+    path: Option<&std::path::Path>,
+) -> Result<Option<linesail::measured::Measured>, super::Failure> {
+    path.map(load_data)
+        .transpose()
+        .map_err(super::Failure::input)
+}
+
 /// Parses `PATH=VALUE`.
 pub fn parse_set(s: &str) -> Result<(String, String), String> {
     let (p, v) = s

@@ -347,10 +347,7 @@ fn open_app(case: Option<&str>, data: Option<&std::path::Path>) -> Result<(), Fa
             .map(|c| load::load_case(c, &[]).map(|k| (k, c.to_string())))
             .transpose()
             .map_err(Failure::input)?;
-        let data = data
-            .map(load::load_data)
-            .transpose()
-            .map_err(Failure::input)?;
+        let data = load::data_arg(data)?;
         linesail::app::run_native(linesail::app::Startup { case, data })
             .map_err(|e| Failure::Run(anyhow::anyhow!("the window could not open: {e}")))
     }
@@ -376,10 +373,7 @@ fn run(
         })
         .transpose()
         .map_err(Failure::input)?;
-    let data = data
-        .map(load::load_data)
-        .transpose()
-        .map_err(Failure::input)?;
+    let data = load::data_arg(data)?;
     // Check the CSV's folder before spending the run.
     if let Some(path) = &csv {
         check_writable(path).map_err(Failure::Input)?;

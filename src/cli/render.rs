@@ -85,12 +85,7 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
     let loaded = load::Loaded::new(&a.case.case, &a.case.overrides()).map_err(Failure::input)?;
     let case = loaded.case.clone();
     let title = loaded.title(&[]);
-    let data = a
-        .data
-        .as_deref()
-        .map(load::load_data)
-        .transpose()
-        .map_err(Failure::input)?;
+    let data = load::data_arg(a.data.as_deref())?;
     let data = data.as_ref();
     if let Some(path) = &a.out {
         if a.times.is_empty() && a.every.is_none() {

@@ -4,19 +4,7 @@
 /// The tick step, ft, for a span of `span_ft` shown over `span_pt` points, aiming at ticks
 /// about `target_pt` points apart.
 pub fn tick_step(span_ft: f64, span_pt: f64, target_pt: f64) -> f64 {
-    let raw = span_ft * target_pt / span_pt.max(1.0);
-    let decade = 10f64.powf(raw.log10().floor());
-    let m = raw / decade;
-    let nice = if m <= 1.0 {
-        1.0
-    } else if m <= 2.0 {
-        2.0
-    } else if m <= 5.0 {
-        5.0
-    } else {
-        10.0
-    };
-    nice * decade
+    crate::document::chart::round_step(span_ft * target_pt / span_pt.max(1.0))
 }
 
 /// The multiples of `step` within [lo, hi].

@@ -3,7 +3,7 @@
 //! bytes twice; and each study's page from its JSON.
 
 use crate::common::page;
-use linesail::document::{self, CheckCases, Checks, Provenance, RunDoc};
+use linesail::document::{self, CheckCases, Provenance, RunDoc};
 use linesail::{case, report, study};
 
 fn provenance() -> Provenance {
@@ -29,21 +29,17 @@ fn ground_page(prov: &Provenance) -> (String, serde_json::Value) {
         .iter()
         .map(|k| linesail::run(k).unwrap().summary)
         .collect();
-    let (rows, probe) = document::checks_from(&out.summary, &rest);
     let title = case::title(&base, &c, &[]);
-    let (pictures, film_picture) = document::svg_pictures(&out, &title, None);
-    let doc = RunDoc {
-        title: &title,
-        base: &base,
-        outcome: &out,
-        checks: Some(Checks {
-            resolution: &rows,
-            probe: &probe,
-        }),
-        data: None,
-        pictures,
-        film_picture,
-    };
+    let html = document::checked_run(
+        &title,
+        &base,
+        &out,
+        &rest,
+        None,
+        document::svg_pictures(&out, &title, None),
+        prov,
+    );
+    let (rows, _) = document::checks_from(&out.summary, &rest);
     // What `linesail run --json --check` prints for the same case.
     let json = serde_json::to_value(report::RunReport {
         case: &c.name,
@@ -53,7 +49,7 @@ fn ground_page(prov: &Provenance) -> (String, serde_json::Value) {
         resolution: Some(&rows),
     })
     .unwrap();
-    (document::run(&doc, prov), json)
+    (html, json)
 }
 
 #[test]

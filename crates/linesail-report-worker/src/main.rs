@@ -8,7 +8,7 @@
 #[cfg(target_arch = "wasm32")]
 mod worker {
     use linesail_core::case;
-    use linesail_study::document::{self, CheckCases, Checks, Provenance, RunDoc};
+    use linesail_study::document::{self, CheckCases, Provenance};
     use linesail_study::measured;
     use wasm_bindgen::prelude::*;
     use wasm_bindgen::JsCast;
@@ -44,24 +44,6 @@ mod worker {
             .map(|k| linesail_core::run(k).map(|o| o.summary))
             .collect::<Result<Vec<_>, _>>()
             .map_err(|e| e.to_string())?;
-        let (rows, probe) = document::checks_from(&out.summary, &rest);
-        let comparison = data
-            .as_ref()
-            .map(|d| measured::compare(d, &out.timeline, &out.case));
-        let title = case::title(&base, &c, &[]);
-        let (pictures, film_picture) = document::svg_pictures(&out, &title, data.as_ref());
-        let doc = RunDoc {
-            title: &title,
-            base: &base,
-            outcome: &out,
-            checks: Some(Checks {
-                resolution: &rows,
-                probe: &probe,
-            }),
-            data: data.as_ref().zip(comparison.as_ref()),
-            pictures,
-            film_picture,
-        };
         let provenance = Provenance {
             version: env!("CARGO_PKG_VERSION").to_string(),
             revision: document::REVISION.map(str::to_string),
@@ -70,7 +52,16 @@ mod worker {
             date: String::from(js_sys::Date::new_0().to_iso_string()),
             wall_s: (js_sys::Date::now() - started) / 1000.0,
         };
-        Ok(document::run(&doc, &provenance))
+        let title = case::title(&base, &c, &[]);
+        Ok(document::checked_run(
+            &title,
+            &base,
+            &out,
+            &rest,
+            data.as_ref(),
+            document::svg_pictures(&out, &title, data.as_ref()),
+            &provenance,
+        ))
     }
 
     /// Answers every message with `{html}` or `{error}`.

@@ -53,7 +53,12 @@ pub fn nice_step(span: f64, parts: f64) -> f64 {
     if !(span.is_finite() && span > 0.0) {
         return 1.0;
     }
-    let raw = span / parts;
+    round_step(span / parts)
+}
+
+/// The smallest round number (1, 2 or 5 times a power of ten) at or above `raw` (> 0): the
+/// view's axes take their ticks from it too.
+pub fn round_step(raw: f64) -> f64 {
     let p = 10f64.powf(raw.log10().floor());
     let m = raw / p;
     let k = if m <= 1.0 {

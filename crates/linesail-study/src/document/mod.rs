@@ -27,5 +27,5 @@ pub use pictures::{
 #[cfg(not(target_arch = "wasm32"))]
 pub use provenance::machine;
 pub use provenance::{command_line, Provenance, REVISION};
-pub use run::{case_digest, data_json, field_unit, run, RunDoc};
+pub use run::{case_digest, checked_run, data_json, field_unit, run, RunDoc};
 pub use study::study;

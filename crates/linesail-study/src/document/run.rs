@@ -70,6 +70,37 @@ pub fn data_json(doc: &RunDoc<'_>) -> Value {
     o
 }
 
+/// The page of a run and its checks as every face but the app makes it: `checks` are the
+/// summaries of [`super::CheckCases::all`]'s runs in its order, `data` the measured data
+/// to set the run against, `pictures` the deployment's (the renderer's, or
+/// [`super::svg_pictures`]'s) with the film's.
+#[allow(clippy::too_many_arguments)]
+pub fn checked_run(
+    title: &str,
+    base: &Case,
+    outcome: &Outcome,
+    checks: &[Summary],
+    data: Option<&Measured>,
+    pictures: (Vec<Shot>, Option<Shot>),
+    prov: &Provenance,
+) -> String {
+    let (rows, probe) = super::checks_from(&outcome.summary, checks);
+    let comparison = data.map(|d| crate::measured::compare(d, &outcome.timeline, &outcome.case));
+    let doc = RunDoc {
+        title,
+        base,
+        outcome,
+        checks: Some(Checks {
+            resolution: &rows,
+            probe: &probe,
+        }),
+        data: data.zip(comparison.as_ref()),
+        pictures: pictures.0,
+        film_picture: pictures.1,
+    };
+    run(&doc, prov)
+}
+
 /// A run's report as one HTML page.
 pub fn run(doc: &RunDoc<'_>, prov: &Provenance) -> String {
     let out = doc.outcome;
