@@ -75,12 +75,14 @@ fn a_report_with_overrides_and_data_marks_them_and_shows_the_comparison() {
     );
     assert!(html.contains("<tr class=\"set\"><th><code>ties.strength_lb</code></th><td>200.0</td><td>lb</td><td class=\"warn\">set (was 150.0)</td></tr>"));
     assert!(html.contains("<h2 id=\"measured\">Against measured data"));
-    if expected["measured"]["rms_all_ft"].is_number() {
-        assert!(p
-            .cells
-            .iter()
-            .any(|c| c.pointer == "/run/measured/rms_all_ft"));
-    }
+    assert!(
+        expected["measured"]["rms_all_ft"].is_number(),
+        "the ground test's film is compared"
+    );
+    assert!(p
+        .cells
+        .iter()
+        .any(|c| c.pointer == "/run/measured/rms_all_ft"));
     // The film's frames drawn with the model at their instants: a fourth picture.
     assert_eq!(p.pngs.len(), 4);
 }
@@ -159,7 +161,7 @@ fn bad_input_is_refused_before_anything_is_written() {
     std::fs::write(&bad, "{\"x\": 1}").unwrap();
     refused(
         &["report", bad.to_str().unwrap(), "--out", o],
-        "not the JSON of a run, `converge`, `map` or `montecarlo`",
+        "not the JSON of `converge`, `map` or `montecarlo`",
     );
     refused(
         &[

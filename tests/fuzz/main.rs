@@ -9,6 +9,8 @@
 //! runs the same inputs each time on the same machine). CONTRIBUTING.md ("Fuzzing") says how
 //! to run it longer.
 
+#[path = "../common/mod.rs"]
+mod common;
 mod corpus;
 mod targets;
 

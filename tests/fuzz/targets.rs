@@ -192,14 +192,7 @@ fn bin() -> &'static str {
 /// Monte Carlo and a two-value sweep of the ground case, each in one shard of one.
 fn parts(dir: &Path) -> Vec<serde_json::Value> {
     let studies: [&[&str]; 3] = [
-        &[
-            "map",
-            "ground",
-            "--x",
-            "flight.aoa_deg=0:10:2",
-            "--y",
-            "ties.strength_lb=0:300:2",
-        ],
+        &crate::common::GROUND_MAP,
         &[
             "montecarlo",
             "ground",

@@ -56,6 +56,10 @@ impl CheckCases {
 /// The resolution rows and the probe's summaries from the summaries of
 /// [`CheckCases::all`]'s runs, in its order.
 pub fn checks_from(run: &Summary, all: &[Summary]) -> (Vec<Row>, Vec<Summary>) {
+    assert!(
+        all.len() >= 2,
+        "checks_from takes the summaries of CheckCases::all's runs, twice the nodes and half the step first"
+    );
     let rows = crate::study::resolution::rows(run, &all[0], &all[1]);
     (rows, all[2..].to_vec())
 }

@@ -63,22 +63,24 @@ pub fn number(v: f64, unit: &str) -> String {
     }
 }
 
-/// A figure's cell: `<td>` with the JSON pointer it shows (`data-json`, into the report's
-/// embedded document) and the exact value there (`data-value`), then the value as shown,
-/// or `absent` where the figure is `None`.
+/// A cell that shows a figure of the embedded JSON: its class, the JSON pointer
+/// (`data-json`), the exact value there as text (`data-value`: the number, `true`/`false`,
+/// or `null`), and what the page shows.
+pub fn data_cell(class: &str, pointer: &str, value: &str, shown: &str) -> String {
+    format!(
+        "<td class=\"{class}\" data-json=\"{}\" data-value=\"{}\">{}</td>",
+        escape(pointer),
+        escape(value),
+        escape(shown)
+    )
+}
+
+/// A figure's cell ([`data_cell`]): the value as shown ([`number`]), or `absent` where the
+/// figure is `None`.
 pub fn figure_cell(pointer: &str, v: Option<f64>, unit: &str, absent: &str) -> String {
     match v {
-        Some(x) => format!(
-            "<td class=\"num\" data-json=\"{}\" data-value=\"{}\">{}</td>",
-            escape(pointer),
-            exact(x),
-            escape(&number(x, unit))
-        ),
-        None => format!(
-            "<td class=\"num\" data-json=\"{}\" data-value=\"null\">{}</td>",
-            escape(pointer),
-            escape(absent)
-        ),
+        Some(x) => data_cell("num", pointer, &exact(x), &number(x, unit)),
+        None => data_cell("num", pointer, "null", absent),
     }
 }
 
@@ -90,6 +92,18 @@ pub fn exact(v: f64) -> String {
 /// A plain table: a caption, headings, and rows of ready cells (each a whole `<td>` or
 /// `<th>`).
 pub fn table(o: &mut String, class: &str, caption: &str, headings: &[&str], rows: &[Vec<String>]) {
+    let rows: Vec<(&str, &[String])> = rows.iter().map(|r| ("", r.as_slice())).collect();
+    table_classed(o, class, caption, headings, &rows);
+}
+
+/// [`table`] with a class for each row (`""`: none).
+pub fn table_classed(
+    o: &mut String,
+    class: &str,
+    caption: &str,
+    headings: &[&str],
+    rows: &[(&str, &[String])],
+) {
     let _ = writeln!(o, "<table class=\"{class}\">");
     if !caption.is_empty() {
         let _ = writeln!(o, "<caption>{}</caption>", escape(caption));
@@ -102,9 +116,13 @@ pub fn table(o: &mut String, class: &str, caption: &str, headings: &[&str], rows
         o.push_str("</tr></thead>\n");
     }
     o.push_str("<tbody>\n");
-    for r in rows {
-        o.push_str("<tr>");
-        for c in r {
+    for (row_class, cells) in rows {
+        if row_class.is_empty() {
+            o.push_str("<tr>");
+        } else {
+            let _ = write!(o, "<tr class=\"{row_class}\">");
+        }
+        for c in *cells {
             o.push_str(c);
         }
         o.push_str("</tr>\n");

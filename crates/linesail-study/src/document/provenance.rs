@@ -74,3 +74,25 @@ pub fn command_line(args: impl IntoIterator<Item = String>) -> String {
         .collect::<Vec<_>>()
         .join(" ")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_command_line_names_the_program_alone_and_quotes_what_a_shell_would_split() {
+        let args = [
+            "/opt/bin/linesail",
+            "report",
+            "f111",
+            "--set",
+            "pilot.cds_ft2_vs_mach=[[0, 9]]",
+            "--out",
+            "it's.html",
+        ];
+        assert_eq!(
+            command_line(args.map(String::from)),
+            "linesail report f111 --set 'pilot.cds_ft2_vs_mach=[[0, 9]]' --out 'it'\\''s.html'"
+        );
+    }
+}

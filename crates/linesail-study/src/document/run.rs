@@ -31,6 +31,14 @@ pub struct RunDoc<'a> {
     pub film_picture: Option<Shot>,
 }
 
+/// A named option as a case file writes it (`symplectic`, `body`).
+fn option_name(v: &impl serde::Serialize) -> String {
+    match serde_json::to_value(v) {
+        Ok(Value::String(s)) => s,
+        other => format!("{other:?}"),
+    }
+}
+
 /// The digest of a case: SHA-256 of its JSON with every default filled in
 /// (`linesail case`), as 64 hex digits.
 pub fn case_digest(c: &Case) -> String {
@@ -112,16 +120,16 @@ pub fn run(doc: &RunDoc<'_>, prov: &Provenance) -> String {
     let _ = writeln!(o, "<h1>{}</h1>", escape(doc.title));
     let _ = writeln!(
         o,
-        "<p>A lines-first deployment of <b>{}</b> computed by linesail {}: {} line and {} canopy nodes, time step {:.3e} s, {} steps, {:?} integration, {} node load, {} bag.</p>",
+        "<p>A lines-first deployment of <b>{}</b> computed by linesail {}: {} line and {} canopy nodes, time step {:.3e} s, {} steps, {} integration, {} node load, {} bag.</p>",
         escape(&c.name),
         escape(&prov.version),
         s.line_nodes,
         s.canopy_nodes,
         s.dt_s,
         s.steps,
-        c.solver.integrator,
+        option_name(&c.solver.integrator),
         c.aero.node_load.name(),
-        escape(&format!("{:?}", c.bag.model).to_lowercase())
+        option_name(&c.bag.model)
     );
     warnings(&mut o, doc);
     summary_section(&mut o, s);
@@ -293,11 +301,11 @@ fn summary_section(o: &mut String, s: &Summary) {
         t("canopy stretch", "canopy_stretch_s", s.canopy_stretch_s),
         vec![
             th("line sail"),
-            format!(
-                "<td class=\"{}\" data-json=\"/run/line_sail\" data-value=\"{}\">{}</td>",
+            html::data_cell(
                 if s.line_sail { "warn" } else { "num" },
-                s.line_sail,
-                if s.line_sail { "yes" } else { "no" }
+                "/run/line_sail",
+                &s.line_sail.to_string(),
+                if s.line_sail { "yes" } else { "no" },
             ),
             td(&format!(
                 "overshoot past the bag above {:.2} ft is sail",
@@ -360,9 +368,11 @@ fn summary_section(o: &mut String, s: &Summary) {
     }
     rows.push(vec![
         th("tie breaks"),
-        format!(
-            "<td class=\"num\" data-json=\"/run/tie_breaks\" data-value=\"{}\">{}</td>",
-            s.tie_breaks, s.tie_breaks
+        html::data_cell(
+            "num",
+            "/run/tie_breaks",
+            &s.tie_breaks.to_string(),
+            &s.tie_breaks.to_string(),
         ),
         td(""),
     ]);
@@ -405,17 +415,18 @@ fn trust_section(o: &mut String, doc: &RunDoc<'_>) {
         .filter(|(_, r)| r.value.is_some() || r.nodes.is_some() || r.step.is_some())
         .map(|(i, r)| {
             let label = crate::study::Figure::by_key(r.figure).map_or(r.figure, |f| f.label);
-            let change = |refined: Option<f64>, field: &str, v: Option<f64>| {
+            // The refined value and its change from the run's.
+            let change = |refined: Option<f64>, field: &str| {
                 let (text, flagged) = Change::of(r.value, refined).text();
                 let shown = match refined {
                     Some(x) => format!("{} ({text})", number(x, r.unit)),
                     None => text,
                 };
-                format!(
-                    "<td class=\"{}\" data-json=\"/run/resolution/{i}/{field}\" data-value=\"{}\">{}</td>",
+                html::data_cell(
                     if flagged { "num warn" } else { "num" },
-                    v.map_or_else(|| "null".into(), html::exact),
-                    escape(&shown)
+                    &format!("/run/resolution/{i}/{field}"),
+                    &refined.map_or_else(|| "null".into(), html::exact),
+                    &shown,
                 )
             };
             let values: Vec<Option<f64>> = crate::study::FIGURES
@@ -427,8 +438,8 @@ fn trust_section(o: &mut String, doc: &RunDoc<'_>) {
             vec![
                 th(&format!("{label} ({})", r.unit)),
                 figure_cell(&format!("/run/resolution/{i}/value"), r.value, r.unit, "-"),
-                change(r.nodes, "nodes", r.nodes),
-                change(r.step, "step", r.step),
+                change(r.nodes, "nodes"),
+                change(r.step, "step"),
                 td_class(if band_flag { "num warn" } else { "num" }, &band),
             ]
         })
@@ -691,29 +702,41 @@ fn case_section(o: &mut String, base: &Case, c: &Case) {
             Value::Null => "none".into(),
             other => other.to_string(),
         };
-        let mut row = vec![
+        let cells = vec![
             format!("<th><code>{}</code></th>", escape(&path)),
             td(&text(&v)),
             td(field_unit(&path)),
+            if set {
+                td_class("warn", &format!("set (was {})", text(&b)))
+            } else {
+                td("")
+            },
         ];
-        row.push(if set {
-            td_class("warn", &format!("set (was {})", text(&b)))
-        } else {
-            td("")
-        });
-        if set {
-            row[0] = row[0].replacen("<th>", "<th class=\"set\">", 1);
-        }
-        rows.push(row);
+        rows.push((if set { "set" } else { "" }, cells));
     }
-    // Marked rows carry their class on the row (the table helper writes bare rows).
-    let mut t = String::new();
-    html::table(
-        &mut t,
-        "long case",
-        "",
-        &["field", "value", "unit", ""],
-        &rows,
-    );
-    o.push_str(&t.replace("<tr><th class=\"set\">", "<tr class=\"set\"><th>"));
+    let rows: Vec<(&str, &[String])> = rows.iter().map(|(c, r)| (*c, r.as_slice())).collect();
+    html::table_classed(o, "long case", "", &["field", "value", "unit", ""], &rows);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_fields_unit_is_its_limits_else_its_names() {
+        assert_eq!(field_unit("flight.aoa_deg"), "deg");
+        assert_eq!(field_unit("ties.strength_lb"), "lb");
+        // Not in the limits table: by the name's suffix, the longest first.
+        assert!(case::limit("ties.positions_ft").is_none());
+        assert_eq!(field_unit("ties.positions_ft"), "ft");
+        assert_eq!(field_unit("x.speed_ft_s"), "ft/s");
+        assert_eq!(field_unit("flight.mach"), "");
+    }
+
+    #[test]
+    fn options_are_named_as_a_case_file_writes_them() {
+        let c = Case::default();
+        assert_eq!(option_name(&c.bag.model), "body");
+        assert_eq!(option_name(&c.solver.integrator), "symplectic");
+    }
 }

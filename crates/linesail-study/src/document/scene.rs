@@ -162,18 +162,20 @@ pub fn svg(out: &Outcome, times: &[f64], title: &str, data: Option<&Measured>) -
     let mut labels: Vec<(f64, f64, f64)> = Vec::new();
     for (i, d) in shown.iter().enumerate() {
         let c = ramp(i, n);
-        let pts: Vec<String> = d
-            .chain
-            .iter()
-            .map(|&p| {
-                let (x, y) = px(p);
-                format!("{x:.2},{y:.2}")
-            })
-            .collect();
+        // An SVG points list of `ps` on the drawing.
+        let points = |ps: &[DVec2]| {
+            ps.iter()
+                .map(|&p| {
+                    let (x, y) = px(p);
+                    format!("{x:.2},{y:.2}")
+                })
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
         let _ = writeln!(
             o,
             "<g stroke=\"{c}\" fill=\"none\"><polyline points=\"{}\" stroke-width=\"1\"/>",
-            pts.join(" ")
+            points(&d.chain)
         );
         // Nodes 1..=k (the chain's first point is the attach point, its last the bag).
         for (j, &p) in d.chain[1..d.chain.len() - 1].iter().enumerate() {
@@ -194,18 +196,10 @@ pub fn svg(out: &Outcome, times: &[f64], title: &str, data: Option<&Measured>) -
                 );
             }
         }
-        let bag: Vec<String> = d
-            .bag
-            .iter()
-            .map(|&p| {
-                let (x, y) = px(p);
-                format!("{x:.2},{y:.2}")
-            })
-            .collect();
         let _ = write!(
             o,
             "\n<polygon points=\"{}\" stroke-width=\"1.6\" fill=\"{c}\" fill-opacity=\"0.15\"/>",
-            bag.join(" ")
+            points(&d.bag)
         );
         if let Some(p) = d.pilot {
             let (x, y) = px(p);

@@ -33,13 +33,28 @@ fn label_of(key: &str) -> String {
         .map_or_else(|| key.to_string(), |f| f.label.to_string())
 }
 
-fn cell(doc: &Value, pointer: &str, unit: &str) -> String {
-    figure_cell(
-        pointer,
-        doc.pointer(pointer).and_then(Value::as_f64),
-        unit,
-        "-",
-    )
+/// A study's JSON and the key the page embeds it under: a cell names its figure by the
+/// pointer into the study's document, under that key.
+struct Doc<'a> {
+    v: &'a Value,
+    kind: &'static str,
+}
+
+impl Doc<'_> {
+    /// The page's pointer of a place in the study's document.
+    fn at(&self, pointer: &str) -> String {
+        format!("/{}{pointer}", self.kind)
+    }
+
+    /// The figure at `pointer` in the study's document, as a cell.
+    fn cell(&self, pointer: &str, unit: &str) -> String {
+        figure_cell(
+            &self.at(pointer),
+            self.v.pointer(pointer).and_then(Value::as_f64),
+            unit,
+            "-",
+        )
+    }
 }
 
 /// A study's report as one HTML page: `doc` is the study's JSON as its command printed
@@ -47,7 +62,7 @@ fn cell(doc: &Value, pointer: &str, unit: &str) -> String {
 pub fn study(doc: &Value, source: &str, prov: &Provenance) -> Result<String, String> {
     let Some(k) = kind(doc) else {
         return Err(format!(
-            "{source}: not the JSON of a run, `converge`, `map` or `montecarlo` (it has none of their fields: variants, cells, spread)"
+            "{source}: not the JSON of `converge`, `map` or `montecarlo` (it has none of their fields: variants, cells, spread); a run's report is made from its case: linesail report CASE"
         ));
     };
     let case = doc.get("case").and_then(Value::as_str).unwrap_or("?");
@@ -63,24 +78,23 @@ pub fn study(doc: &Value, source: &str, prov: &Provenance) -> Result<String, Str
             escape(&sets.join(", "))
         );
     }
+    let d = Doc { v: doc, kind: k };
     match k {
-        "converge" => converge(&mut o, doc),
-        "map" => map(&mut o, doc),
-        _ => montecarlo(&mut o, doc),
+        "converge" => converge(&mut o, &d),
+        "map" => map(&mut o, &d),
+        _ => montecarlo(&mut o, &d),
     }
-    let data = json!({ k: doc });
-    let fix = |s: String| s.replace("data-json=\"/", &format!("data-json=\"/{k}/"));
-    let mut page = fix(o);
     super::page::close_page(
-        &mut page,
+        &mut o,
         prov,
         &[("study file", source.to_string())],
-        &data,
+        &json!({ k: doc }),
     );
-    Ok(page)
+    Ok(o)
 }
 
-fn converge(o: &mut String, doc: &Value) {
+fn converge(o: &mut String, d: &Doc) {
+    let doc = d.v;
     let refine = doc.get("refine").and_then(Value::as_str).unwrap_or("");
     let _ = writeln!(
         o,
@@ -121,16 +135,17 @@ fn converge(o: &mut String, doc: &Value) {
                         "num",
                         &format!("{} + {}", n("line_nodes"), n("canopy_nodes")),
                     ),
-                    format!(
-                        "<td class=\"num\" data-json=\"{}\" data-value=\"{}\">{:.3e}</td>",
-                        p("dt_s"),
-                        l.get("dt_s")
-                            .and_then(Value::as_f64)
-                            .map_or("null".into(), html::exact),
-                        l.get("dt_s").and_then(Value::as_f64).unwrap_or(f64::NAN)
-                    ),
+                    {
+                        let dt = l.get("dt_s").and_then(Value::as_f64);
+                        html::data_cell(
+                            "num",
+                            &d.at(&p("dt_s")),
+                            &dt.map_or("null".into(), html::exact),
+                            &dt.map_or("-".into(), |x| format!("{x:.3e}")),
+                        )
+                    },
                 ];
-                r.extend(shown.iter().map(|k| cell(doc, &p(k), unit_of(k))));
+                r.extend(shown.iter().map(|k| d.cell(&p(k), unit_of(k))));
                 r
             })
             .collect();
@@ -145,15 +160,14 @@ fn converge(o: &mut String, doc: &Value) {
                 let flagged = change.is_some_and(|c| c.abs() > crate::study::rounding::FLAG_CHANGE);
                 Some(vec![
                     th(&format!("{} ({})", f.label, f.unit)),
-                    format!(
-                        "<td class=\"{}\" data-json=\"{}\" data-value=\"{}\">{}</td>",
+                    html::data_cell(
                         if flagged { "num warn" } else { "num" },
-                        p("finest_change"),
-                        change.map_or("null".into(), html::exact),
-                        change.map_or("-".into(), |c| format!("{:.2} %", c * 100.0))
+                        &d.at(&p("finest_change")),
+                        &change.map_or("null".into(), html::exact),
+                        &change.map_or("-".into(), |c| format!("{:.2} %", c * 100.0)),
                     ),
-                    cell(doc, &p("order"), ""),
-                    cell(doc, &p("limit"), f.unit),
+                    d.cell(&p("order"), ""),
+                    d.cell(&p("limit"), f.unit),
                     td(a.get("behaviour").and_then(Value::as_str).unwrap_or("")),
                 ])
             })
@@ -208,7 +222,8 @@ fn shade(f: f64) -> String {
     )
 }
 
-fn map(o: &mut String, doc: &Value) {
+fn map(o: &mut String, d: &Doc) {
+    let doc = d.v;
     let axis = |k: &str| {
         let a = doc.get(k)?;
         Some((
@@ -336,9 +351,9 @@ fn map(o: &mut String, doc: &Value) {
             .map(|(i, _)| {
                 let p = |f: &str| format!("/smallest_pilot_factor_without_sail/{i}/{f}");
                 vec![
-                    cell(doc, &p("at"), ""),
-                    cell(doc, &p("grid"), ""),
-                    cell(doc, &p("interpolated"), ""),
+                    d.cell(&p("at"), ""),
+                    d.cell(&p("grid"), ""),
+                    d.cell(&p("interpolated"), ""),
                 ]
             })
             .collect();
@@ -356,16 +371,16 @@ fn map(o: &mut String, doc: &Value) {
         let p = |f: &str| format!("/cells/{i}/{f}");
         let sail = c.get("line_sail").and_then(Value::as_bool) == Some(true);
         rows.push(vec![
-            cell(doc, &p("x"), ""),
-            cell(doc, &p("y"), ""),
+            d.cell(&p("x"), ""),
+            d.cell(&p("y"), ""),
             if sail {
                 td_class("warn", "yes")
             } else {
                 td("no")
             },
-            cell(doc, &p(&metric), unit_of(&metric)),
-            cell(doc, &p("line_stretch_s"), "s"),
-            cell(doc, &p("canopy_stretch_snatch_lb"), "lb"),
+            d.cell(&p(&metric), unit_of(&metric)),
+            d.cell(&p("line_stretch_s"), "s"),
+            d.cell(&p("canopy_stretch_snatch_lb"), "lb"),
             td(c.get("error").and_then(Value::as_str).unwrap_or("")),
         ]);
     }
@@ -392,7 +407,8 @@ fn trim(v: f64) -> String {
     s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
-fn montecarlo(o: &mut String, doc: &Value) {
+fn montecarlo(o: &mut String, d: &Doc) {
+    let doc = d.v;
     let n = doc.get("samples").and_then(Value::as_u64).unwrap_or(0);
     let _ = writeln!(
         o,
@@ -411,8 +427,8 @@ fn montecarlo(o: &mut String, doc: &Value) {
                 .map(|(i, x)| {
                     vec![
                         td(x.get("path").and_then(Value::as_str).unwrap_or("")),
-                        cell(doc, &format!("/inputs/{i}/lo"), ""),
-                        cell(doc, &format!("/inputs/{i}/hi"), ""),
+                        d.cell(&format!("/inputs/{i}/lo"), ""),
+                        d.cell(&format!("/inputs/{i}/hi"), ""),
                     ]
                 })
                 .collect()
@@ -433,11 +449,11 @@ fn montecarlo(o: &mut String, doc: &Value) {
             "probability of line sail, with its interval (Clopper-Pearson)",
             &["sailed", "of", "P(sail)", "from", "to"],
             &[vec![
-                cell(doc, &p("k"), ""),
-                cell(doc, &p("n"), ""),
-                cell(doc, &p("p"), ""),
-                cell(doc, &p("lo"), ""),
-                cell(doc, &p("hi"), ""),
+                d.cell(&p("k"), ""),
+                d.cell(&p("n"), ""),
+                d.cell(&p("p"), ""),
+                d.cell(&p("lo"), ""),
+                d.cell(&p("hi"), ""),
             ]],
         );
     }
@@ -448,11 +464,11 @@ fn montecarlo(o: &mut String, doc: &Value) {
             let p = |x: &str| format!("/figures/{}/{x}", f.key);
             vec![
                 th(&format!("{} ({})", f.label, f.unit)),
-                cell(doc, &p("mean"), f.unit),
-                cell(doc, &p("sd"), f.unit),
-                cell(doc, &p("p5"), f.unit),
-                cell(doc, &p("p50"), f.unit),
-                cell(doc, &p("p95"), f.unit),
+                d.cell(&p("mean"), f.unit),
+                d.cell(&p("sd"), f.unit),
+                d.cell(&p("p5"), f.unit),
+                d.cell(&p("p50"), f.unit),
+                d.cell(&p("p95"), f.unit),
             ]
         })
         .collect();
