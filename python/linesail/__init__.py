@@ -41,6 +41,7 @@ __all__ = [
     "map",
     "montecarlo",
     "run",
+    "size",
     "sweep",
 ]
 
@@ -454,6 +455,66 @@ def montecarlo(
         raise CaseError(f"seed must be a whole number from 0 to 2**64 - 1, got {seed!r}")
     job = _native.start_montecarlo(_as_case(case)._data, text, name, n, seed)
     return json.loads(_wait(job, "sampling", progress))
+
+
+def size(
+    case: Union[Case, str],
+    vary: Union[str, Tuple[str, float, float]],
+    require: Union[str, Sequence[str]],
+    *,
+    better: str = "smallest",
+    over: Sequence[Union[str, Tuple[str, float, float, int]]] = (),
+    tol: Optional[float] = None,
+    spread: Optional[Union[str, "os.PathLike[str]"]] = None,
+    n: int = 300,
+    p: float = 0.01,
+    confidence: float = 0.9,
+    seed: int = 1,
+    probes: int = 12,
+    progress: Optional[bool] = None,
+) -> Dict[str, Any]:
+    """The best value of one design input that meets every requirement at every envelope
+    point, as ``linesail size CASE --vary VARY --smallest|--largest --over ... --require ...
+    --json`` (docs/guide/sizing.md).
+
+    ``vary`` is ``(path, lo, hi)`` or ``"PATH=LO:HI"``; ``better`` is ``"smallest"`` or
+    ``"largest"``; each ``over`` axis is ``(path, lo, hi, n)`` or ``"PATH=LO:HI:N"``; each
+    requirement is ``"no_sail"`` or ``"FIGURE<=X"``. With ``spread`` (a spread file), a
+    requirement holds where its probability of failing over ``n`` draws is under ``p`` at
+    ``confidence``. An infeasible sizing raises CaseError with the command line's message.
+    """
+    if not isinstance(vary, str):
+        path, lo, hi = vary
+        vary = f"{path}={_text(lo)}:{_text(hi)}"
+    reqs = [require] if isinstance(require, str) else list(require)
+    text = None
+    if spread is not None:
+        name = os.fspath(spread)
+        try:
+            with open(name, encoding="utf-8") as f:
+                text = (f.read(), name)
+        except OSError as e:
+            raise CaseError(f"--spread: cannot read {name}: {e.strerror}") from None
+    for label, v in (("n", n), ("probes", probes)):
+        if not isinstance(v, int) or isinstance(v, bool) or v < 0:
+            raise CaseError(f"{label} must be a whole number from 0, got {v!r}")
+    if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed < 2**64:
+        raise CaseError(f"seed must be a whole number from 0 to 2**64 - 1, got {seed!r}")
+    job = _native.start_size(
+        _as_case(case)._data,
+        vary,
+        better,
+        None if tol is None else float(tol),
+        [_axis(a) for a in over],
+        reqs,
+        text,
+        n,
+        float(p),
+        float(confidence),
+        seed,
+        probes,
+    )
+    return json.loads(_wait(job, "sizing", progress, unit="point"))
 
 
 def converge(

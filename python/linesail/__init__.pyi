@@ -244,6 +244,24 @@ def montecarlo(
 ) -> Dict[str, Any]:
     """Random draws of the spread file's inputs, as ``linesail montecarlo --json``."""
 
+def size(
+    case: Union[Case, str],
+    vary: Union[str, Tuple[Path, float, float]],
+    require: Union[str, Sequence[str]],
+    *,
+    better: Literal["smallest", "largest"] = "smallest",
+    over: Sequence[Union[str, Tuple[Path, float, float, int]]] = (),
+    tol: Optional[float] = None,
+    spread: Optional[Union[str, "os.PathLike[str]"]] = None,
+    n: int = 300,
+    p: float = 0.01,
+    confidence: float = 0.9,
+    seed: int = 1,
+    probes: int = 12,
+    progress: Optional[bool] = None,
+) -> Dict[str, Any]:
+    """The best design value meeting every requirement over an envelope, as ``linesail size --json``."""
+
 def converge(
     case: Union[Case, str],
     levels: int = 4,

@@ -94,6 +94,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(studies::start_sweep, m)?)?;
     m.add_function(wrap_pyfunction!(studies::start_map, m)?)?;
     m.add_function(wrap_pyfunction!(studies::start_montecarlo, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::start_size, m)?)?;
     m.add_function(wrap_pyfunction!(studies::start_converge, m)?)?;
     Ok(())
 }

@@ -210,3 +210,80 @@ fn run_levels(
         .map(|s| s.expect("every level ran"))
         .collect())
 }
+
+/// Starts a sizing, as `linesail size CASE --vary VARY --smallest|--largest --over ...
+/// --require ... [--spread NAME ...] --json`: `spread` is the spread file's text and name.
+#[pyfunction]
+#[pyo3(signature = (case, vary, better, tol, over, require, spread, n, p, confidence, seed, probes))]
+#[allow(clippy::too_many_arguments)]
+pub fn start_size(
+    case: &CaseData,
+    vary: &str,
+    better: &str,
+    tol: Option<f64>,
+    over: Vec<String>,
+    require: Vec<String>,
+    spread: Option<(String, String)>,
+    n: usize,
+    p: f64,
+    confidence: f64,
+    seed: u64,
+    probes: usize,
+) -> PyResult<Job> {
+    use linesail_study::study::size::{search_line, Better, SizeAsk, Sizing};
+    let c: Arc<Case> = case.case.clone();
+    let overrides = case.overrides();
+    let better = match better {
+        "smallest" => Better::Smallest,
+        "largest" => Better::Largest,
+        other => {
+            return Err(CaseError::new_err(format!(
+                "better must be \"smallest\" or \"largest\", got {other:?}"
+            )))
+        }
+    };
+    let spec = SizeAsk {
+        vary,
+        better,
+        tol,
+        over: &over,
+        require: &require,
+        spread: spread.as_ref().map(|(t, n)| (t.as_str(), n.as_str())),
+        n,
+        p,
+        confidence,
+        seed,
+        probes,
+    }
+    .spec(&c)
+    .map_err(CaseError::new_err)?;
+    Ok(Job::start(spec.points() as u64, move |ctl| {
+        use rayon::prelude::*;
+        // The command line's runner: a verdict's runs on every core, the lines side by side.
+        let run = |cases: &[Case]| {
+            if ctl.cancelled() {
+                return None;
+            }
+            Some(cases.par_iter().map(Item::run).collect::<Vec<_>>())
+        };
+        let lines: Option<Vec<_>> = (0..spec.lines())
+            .into_par_iter()
+            .map(|l| {
+                search_line(&spec, &c, l, &run, || {
+                    ctl.done.fetch_add(1, Ordering::Relaxed);
+                })
+            })
+            .collect();
+        let lines = lines.ok_or(Failed::Cancelled)?;
+        let sizing = Sizing {
+            points: lines.into_iter().flatten().map(|(_, a)| a).collect(),
+            spec,
+        };
+        if !sizing.infeasible().is_empty() {
+            return Err(Failed::Case(linesail_study::study::size::infeasible_text(
+                &sizing,
+            )));
+        }
+        doc(report::with_overrides(report::size(&c, &sizing), overrides))
+    }))
+}

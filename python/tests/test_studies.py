@@ -71,3 +71,42 @@ def test_converge_refuses_too_many_levels(cli):
     with pytest.raises(linesail.CaseError) as e:
         linesail.converge("ground", levels=9)
     assert str(e.value) == cli.error("converge", "ground", "--levels", "9")
+
+
+def test_size_equals_the_command_line(cli):
+    over = "flight.aoa_deg=0:30:4"
+    expected = cli.json(
+        "size", "f111", "--vary", "pilot.cds_scale=0.25:8", "--smallest",
+        "--over", over, "--over", "flight.mach=1.0:1.4:2", "--require", "no_sail", "--json",
+    )
+    got = linesail.size(
+        "f111", ("pilot.cds_scale", 0.25, 8), "no_sail",
+        over=[over, ("flight.mach", 1.0, 1.4, 2)],
+    )
+    assert got == expected
+    assert got["answer"]["binding"] == ["no_sail"]
+
+
+def test_size_with_a_spread_equals_the_command_line(cli):
+    spread = "cases/f111_dispersions.ron"
+    expected = cli.json(
+        "size", "f111", "--vary", "pilot.cds_scale=0.25:8", "--largest",
+        "--require", "line_stretch_s>=0.11", "--spread", spread, "--n", "30",
+        "--p", "0.2", "--seed", "5", "--json",
+    )
+    got = linesail.size(
+        "f111", "pilot.cds_scale=0.25:8", ["line_stretch_s>=0.11"], better="largest",
+        spread=spread, n=30, p=0.2, seed=5,
+    )
+    assert got == expected
+
+
+def test_size_refuses_what_the_command_line_refuses():
+    with pytest.raises(linesail.CaseError, match="names the design input itself"):
+        linesail.size("f111", "pilot.cds_scale=0.25:8", "no_sail", over=["pilot.cds_scale=1:2:3"])
+    with pytest.raises(linesail.CaseError, match="strictly between 0 and 1"):
+        linesail.size("f111", "pilot.cds_scale=0.25:8", "no_sail", spread="cases/f111_dispersions.ron", p=0)
+    with pytest.raises(linesail.CaseError, match="better must be"):
+        linesail.size("f111", "pilot.cds_scale=0.25:8", "no_sail", better="biggest")
+    with pytest.raises(linesail.CaseError, match="infeasible"):
+        linesail.size("f111", "pilot.cds_scale=0.25:8", "canopy_stretch_snatch_lb<=120000")

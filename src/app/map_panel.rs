@@ -136,6 +136,18 @@ impl MapPanel {
                 }
             }
         }
+        // The sizing answer over the map's angles, its governing point ringed on the chart.
+        let mut marks = Vec::new();
+        if let Some(sizing) = map.sizing_answer().filter(|_| done == all) {
+            ui.label(sizing_text(map.spec.x.lo, &sizing));
+            if let Some(a) = sizing.answer {
+                let g = a.grid.expect("a sizing answer has a grid value");
+                marks.push(charts::map::Mark {
+                    label: format!("governing: {g:.2} at {:.0} deg", a.at),
+                    at: [a.at, g],
+                });
+            }
+        }
         let height = (ui.available_width() * 1.1).min(ui.available_height());
         let mut clicked = None;
         ui.allocate_ui(egui::vec2(ui.available_width(), height), |ui| {
@@ -144,10 +156,37 @@ impl MapPanel {
                 MAP_ID,
                 "max overshoot (ft); white: the line-sail boundary; red: this case",
                 &map,
-                &[],
+                &marks,
             );
         });
         clicked.and_then(|i| map.spec.case(case, i).ok())
+    }
+}
+
+/// What the panel says of the map's sizing, its angles starting at `lo` deg.
+pub fn sizing_text(lo: f64, s: &map::MapSizing) -> String {
+    let sails = s
+        .every_factor_sails
+        .iter()
+        .map(|a| format!("{a:.0}"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    match (&s.answer, s.up_to) {
+        (Some(a), Some(up_to)) => {
+            let g = a.grid.expect("a sizing answer has a grid value");
+            let beyond = if sails.is_empty() {
+                String::new()
+            } else {
+                format!("; at {sails} deg every pilot factor on the map sails")
+            };
+            format!(
+                "Sizing for no line sail over {lo:.0} to {up_to:.0} deg: pilot factor {g:.2}, governed by {:.0} deg{beyond} (linesail size for a finer answer).",
+                a.at
+            )
+        }
+        _ => format!(
+            "Sizing for no line sail: none on the map (at {sails} deg every pilot factor sails)."
+        ),
     }
 }
 

@@ -49,11 +49,13 @@ pub fn show(ui: &mut Ui, id: &str, title: &str, map: &Map, marks: &[Mark]) -> Op
     let width = (ui.available_width() - bar - ui.spacing().item_spacing.x).max(100.0);
     let mut clicked = None;
     ui.horizontal(|ui| {
-        // A legend only where marks need naming: in a small chart it would hide cells.
+        // A legend only where marks need naming: in a small chart it would hide cells. At
+        // the top left (small angles, large pilots) the lines never sail, and the marks a
+        // sizing or a user sets sit right of it.
         let legend = if marks.is_empty() {
             None
         } else {
-            Some(Legend::default().position(egui_plot::Corner::RightTop))
+            Some(Legend::default().position(egui_plot::Corner::LeftTop))
         };
         let mut plot = Plot::new(("linesail map", id));
         if let Some(l) = legend {

@@ -5,6 +5,7 @@ pub mod colormap;
 pub mod convergence;
 pub mod histogram;
 pub mod map;
+pub mod size;
 
 use eframe::egui;
 

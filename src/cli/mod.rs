@@ -29,6 +29,7 @@ mod montecarlo;
 mod render;
 mod report;
 mod shard;
+mod size;
 mod study;
 mod sweep;
 mod table;
@@ -145,12 +146,17 @@ pub enum Command {
     /// canopy stretch and loads, and the probability of line sail with its interval.
     #[command(name = "montecarlo")]
     MonteCarlo(montecarlo::MonteCarloArgs),
+    /// Size a design input: the smallest (or largest) value that meets every requirement
+    /// (no line sail, a snatch under a rating, line stretch before a time) at every point
+    /// of a flight envelope, by bisection at each point, optionally under dispersions;
+    /// which point and requirement govern, and the runs it took against the map's.
+    Size(size::SizeArgs),
     /// Write a report an engineer can hand on: one self-contained HTML file with the case
     /// in full, the deployment's pictures, its time histories, the events and loads, the
     /// resolution check and the rounding probe, and its provenance. Given the JSON of
-    /// `converge`, `map` or `montecarlo` (a .json file), the study's tables and charts.
+    /// `converge`, `map`, `montecarlo` or `size` (a .json file), the study's tables and charts.
     Report(document::ReportArgs),
-    /// Reassemble the part files of a sharded sweep, map or Monte Carlo study into exactly
+    /// Reassemble the part files of a sharded sweep, map, Monte Carlo study or sizing into exactly
     /// the output of the unsharded study.
     Merge(shard::MergeArgs),
     /// Print a link that opens the case in the web app (the case, compressed, in the URL's
@@ -290,6 +296,7 @@ fn dispatch(cmd: Command) -> Result<(), Failure> {
         Command::Sweep(args) => sweep::sweep(&args),
         Command::Map(args) => map::map(&args),
         Command::MonteCarlo(args) => montecarlo::montecarlo(&args),
+        Command::Size(args) => size::size(&args),
         Command::Merge(args) => merge(&args),
         Command::Report(args) => document::report(&args),
         Command::Link { case, url, compare } => {
@@ -317,6 +324,7 @@ fn merge(a: &shard::MergeArgs) -> Result<(), Failure> {
         "map" => map::merged(&fp, items, kind, &a.out)?,
         "montecarlo" => montecarlo::merged(&fp, items, kind, &a.out)?,
         "sweep" => sweep::merged(&fp, items, kind, &a.out)?,
+        "size" => size::merged(&fp, items, kind, &a.out)?,
         other => {
             return Err(Failure::input(anyhow::anyhow!(
                 "the parts are of a `{other}` study, which this linesail cannot merge"

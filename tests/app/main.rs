@@ -14,5 +14,6 @@ mod labels;
 mod measured;
 mod render;
 mod report;
+mod sizing;
 mod studies;
 mod ui;

@@ -90,8 +90,24 @@ fn a_report_with_overrides_and_data_marks_them_and_shows_the_comparison() {
 #[test]
 fn each_studys_report_shows_its_json() {
     let d = tempfile::tempdir().unwrap();
-    let studies: [(&str, Vec<&str>); 3] = [
+    let studies: [(&str, Vec<&str>); 4] = [
         ("map", GROUND_MAP.to_vec()),
+        (
+            "size",
+            vec![
+                "size",
+                "f111",
+                "--vary",
+                "pilot.cds_scale=0.25:8",
+                "--smallest",
+                "--over",
+                "flight.aoa_deg=0:30:4",
+                "--over",
+                "flight.mach=1.1:1.3:2",
+                "--require",
+                "no_sail",
+            ],
+        ),
         ("converge", vec!["converge", "ground", "--levels", "2"]),
         (
             "montecarlo",
@@ -161,7 +177,7 @@ fn bad_input_is_refused_before_anything_is_written() {
     std::fs::write(&bad, "{\"x\": 1}").unwrap();
     refused(
         &["report", bad.to_str().unwrap(), "--out", o],
-        "not the JSON of `converge`, `map` or `montecarlo`",
+        "not the JSON of `converge`, `map`, `montecarlo` or `size`",
     );
     refused(
         &[

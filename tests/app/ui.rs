@@ -1280,6 +1280,32 @@ fn the_map_panel_maps_the_case_and_a_click_loads_a_cell() {
             .is_some(),
         "the panel gives the pilot factor without sail at the case's angle"
     );
+    // The sizing answer over the map's angles: the largest per-angle smallest factor up to
+    // the first angle at which every factor sails, said and its angle named.
+    let sizing = map.sizing_answer().unwrap();
+    let answers = map.pilot_answers().unwrap();
+    let first_bad = answers
+        .iter()
+        .position(|a| a.grid.is_none())
+        .unwrap_or(answers.len());
+    assert!(first_bad > 0, "the F-111 at 0 deg does not sail");
+    let worst = answers[..first_bad]
+        .iter()
+        .map(|a| a.grid.unwrap())
+        .fold(f64::MIN, f64::max);
+    let governing = sizing.answer.unwrap();
+    assert_eq!(governing.grid, Some(worst));
+    assert_eq!(sizing.up_to, Some(answers[first_bad - 1].at));
+    let said = linesail::app::map_panel::sizing_text(0.0, &sizing);
+    assert!(said.starts_with(&format!(
+        "Sizing for no line sail over 0 to {:.0} deg: pilot factor {worst:.2}, governed by {:.0} deg",
+        answers[first_bad - 1].at,
+        governing.at
+    )), "{said}");
+    assert!(
+        h.query_by_label_contains(&said).is_some(),
+        "the panel says {said}"
+    );
     // Click the cell at 30 deg and pilot factor 3.25 on the chart's own axes.
     let memory = egui_plot::PlotMemory::load(
         &h.ctx,

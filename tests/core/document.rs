@@ -180,7 +180,7 @@ fn a_study_report_shows_its_json_figure_for_figure() {
     }
     let err = document::study(&serde_json::json!({"a": 1}), "x.json", &provenance()).unwrap_err();
     assert!(
-        err.contains("x.json: not the JSON of `converge`, `map` or `montecarlo`"),
+        err.contains("x.json: not the JSON of `converge`, `map`, `montecarlo` or `size`"),
         "{err}"
     );
 }

@@ -73,6 +73,42 @@ fn picture_outputs_of_studies_are_refused() {
     refused_without_renderer(&mc, "--png", Some(&png));
     let conv = ["converge", "f111", "--levels", "5", "--plot", p];
     refused_without_renderer(&conv, "--plot", Some(&png));
+    let size = [
+        "size",
+        "f111",
+        "--vary",
+        "pilot.cds_scale=0.25:8",
+        "--smallest",
+        "--over",
+        "flight.aoa_deg=0:30:7",
+        "--require",
+        "no_sail",
+        "--png",
+        p,
+    ];
+    refused_without_renderer(&size, "--png", Some(&png));
+}
+
+/// The headless build sizes as the full one does: the same JSON (the full build's tests
+/// hold it against the map).
+#[test]
+fn the_headless_build_sizes() {
+    let o = linesail(&[
+        "size",
+        "f111",
+        "--vary",
+        "pilot.cds_scale=0.25:8",
+        "--smallest",
+        "--require",
+        "no_sail",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let answer = v["answer"]["value"].as_f64().unwrap();
+    // The F-111 at 20 deg: the map's boundary lies near 3.9 (docs/validation/results.md).
+    assert!((3.5..4.5).contains(&answer), "{answer}");
+    assert_eq!(v["answer"]["binding"], serde_json::json!(["no_sail"]));
 }
 
 #[test]

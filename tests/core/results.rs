@@ -65,7 +65,7 @@ fn prefetch(runs: &[Job]) {
 pub(crate) const RESULTS: &str = "docs/validation/results.md";
 
 /// The file's sections in order: each test's title.
-const ORDER: [&str; 14] = [
+const ORDER: [&str; 15] = [
     "The built-in cases",
     "linesail beside the paper",
     "The resolved model against the test",
@@ -77,6 +77,7 @@ const ORDER: [&str; 14] = [
     "The payout and the step",
     "The bag as a body",
     "Design studies",
+    "Sizing",
     "Measured data",
     "The rounding floor",
     "The rounding probe is a lower bound",
@@ -1712,6 +1713,168 @@ fn the_design_study_figures() {
     for r in &mc_rows {
         claims.says(r);
     }
+    claims.check();
+}
+
+/// A sizing of `case` as `linesail size` makes it (the lines side by side, each verdict's
+/// runs on every core).
+fn sizing_of(
+    case: &linesail::Case,
+    ask: linesail::study::size::SizeAsk<'_>,
+) -> linesail::study::size::Sizing {
+    use linesail::study::size::{search_line, Sizing};
+    use linesail::study::Item;
+    let spec = ask.spec(case).unwrap();
+    let run = |cs: &[linesail::Case]| Some(cs.par_iter().map(Item::run).collect::<Vec<_>>());
+    let points = (0..spec.lines())
+        .into_par_iter()
+        .map(|l| search_line(&spec, case, l, &run, || ()).unwrap())
+        .collect::<Vec<_>>()
+        .into_iter()
+        .flatten()
+        .map(|(_, a)| a)
+        .collect();
+    Sizing { spec, points }
+}
+
+#[test]
+fn the_sizing_figures() {
+    use linesail::study::size::{Better, SizeAsk};
+    let f111 = case::builtin("f111").unwrap();
+    let spread = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/cases/f111_dispersions.ron"
+    ))
+    .unwrap();
+    fn ask<'a>(
+        better: Better,
+        tol: Option<f64>,
+        over: &'a [String],
+        require: &'a [String],
+    ) -> SizeAsk<'a> {
+        SizeAsk {
+            vary: "pilot.cds_scale=0.25:8",
+            better,
+            tol,
+            over,
+            require,
+            spread: None,
+            n: 300,
+            p: 0.01,
+            confidence: 0.9,
+            seed: 1,
+            probes: linesail::study::rounding::PROBES,
+        }
+    }
+    let no_sail = ["no_sail".to_string()];
+    let snatch = ["canopy_stretch_snatch_lb<=120000".to_string()];
+    let aoa = ["flight.aoa_deg=0:30:7".to_string()];
+    let paper = case::builtin("f111_paper").unwrap();
+    let rows = [
+        (
+            "no sail at 20 deg",
+            ask(Better::Smallest, Some(0.05), &[], &no_sail),
+        ),
+        (
+            "no sail at 20 deg, the paper's model (`f111_paper`)",
+            ask(Better::Smallest, Some(0.05), &[], &no_sail),
+        ),
+        (
+            "no sail at 0 to 30 deg by 5",
+            ask(Better::Smallest, None, &aoa, &no_sail),
+        ),
+        (
+            "no sail at 20 deg, P < 0.01 at 90 % over 300 draws",
+            SizeAsk {
+                spread: Some((&spread, "cases/f111_dispersions.ron")),
+                ..ask(Better::Smallest, None, &[], &no_sail)
+            },
+        ),
+        (
+            "raw canopy-stretch snatch at most 120 000 lb at 20 deg (the largest)",
+            ask(Better::Largest, Some(0.05), &[], &snatch),
+        ),
+    ];
+    let mut claims = Section::new(
+        "Sizing",
+        &[
+            "linesail size f111 --vary pilot.cds_scale=0.25:8 --smallest --require no_sail --tol 0.05   # and f111_paper",
+            "linesail size f111 --vary pilot.cds_scale=0.25:8 --smallest --over flight.aoa_deg=0:30:7 --require no_sail",
+            "linesail size f111 --vary pilot.cds_scale=0.25:8 --smallest --require no_sail --spread cases/f111_dispersions.ron --n 300 --p 0.01 --confidence 0.9",
+            "linesail size f111 --vary pilot.cds_scale=0.25:8 --largest --require 'canopy_stretch_snatch_lb<=120000' --tol 0.05",
+        ],
+    );
+    claims.table(&[
+        "sizing of the F-111 pilot factor",
+        "answer",
+        "tolerance",
+        "governed by",
+        "bracket (fails, holds)",
+        "monotone",
+        "runs",
+        "the map's runs",
+    ]);
+    let mut notes = Vec::new();
+    for (label, a) in rows {
+        let sized = sizing_of(
+            if label.contains("paper") {
+                &paper
+            } else {
+                &f111
+            },
+            a,
+        );
+        for p in &sized.points {
+            notes.extend(p.notes.iter().map(|n| format!("{label}: {n}")));
+        }
+        let answer = sized.answer().expect("the F-111 sizings have answers");
+        let s = &sized.spec;
+        let p = &sized.points[answer.point];
+        let d = linesail::study::decimals_for(s.design.tolerance() / 10.0);
+        claims.says(format!(
+            "| {label} | {:.d$} | {:.d$} | {} | {} | {} | {} | {} |",
+            answer.value,
+            s.design.tolerance(),
+            linesail::study::size::point_text(s, &answer.at),
+            p.bracket
+                .map_or("-".into(), |[f, h]| format!("{f:.d$}, {h:.d$}")),
+            if sized.points.iter().all(|p| p.monotone) {
+                "yes"
+            } else {
+                "no"
+            },
+            sized.runs(),
+            s.map_runs()
+        ));
+    }
+    for n in notes {
+        claims.says(n);
+    }
+    // The paper's model near its boundary at 20 deg, by 0.05: which factors sail.
+    let values = linesail::study::sweep_values("3.8:4.5:15").unwrap();
+    let sails: Vec<(String, bool)> = values
+        .par_iter()
+        .map(|v| {
+            let c = with_overrides(&paper, [("pilot.cds_scale", v.as_str())]).unwrap();
+            (
+                format!("{:.2}", v.parse::<f64>().unwrap()),
+                run(&c).unwrap().summary.line_sail,
+            )
+        })
+        .collect();
+    let list = |sail: bool| {
+        sails
+            .iter()
+            .filter(|(_, s)| *s == sail)
+            .map(|(v, _)| v.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    claims.says(format!(
+        "`f111_paper` at 20 deg, pilot factor 3.80 to 4.50 by 0.05: the lines sail at {}; they clear the threshold at {}",
+        list(true),
+        list(false)
+    ));
     claims.check();
 }
 

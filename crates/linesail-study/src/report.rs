@@ -180,3 +180,38 @@ pub fn converge_base_label(case: &Case, sets: &[(String, String)]) -> String {
         .collect::<Vec<_>>()
         .join(", ")
 }
+
+/// What `linesail size --json` prints: what was asked, every envelope point's answer with
+/// the verdicts that found it, the design answer and what governs it, and the runs spent
+/// against the map on the same lattice.
+pub fn size(case: &Case, sizing: &crate::study::size::Sizing) -> Value {
+    let s = &sizing.spec;
+    json!({
+        "case": case.name,
+        "design": {
+            "path": s.design.path,
+            "lo": s.design.lo,
+            "hi": s.design.hi,
+            "better": s.design.better,
+            "steps": s.design.steps,
+            "tolerance": s.design.tolerance(),
+        },
+        "over": s.over,
+        "require": s.require.iter().map(|r| r.text()).collect::<Vec<_>>(),
+        "dispersion": s.dispersion.as_ref().map(|d| json!({
+            "spread": d.source,
+            "inputs": d.spread.inputs.iter().map(|i| &i.path).collect::<Vec<_>>(),
+            "n": d.n,
+            "p": d.p,
+            "confidence": d.confidence,
+            "seed": d.seed,
+        })),
+        "probes": if s.dispersion.is_some() { 0 } else { s.probes },
+        "answer": sizing.answer(),
+        "infeasible": sizing.infeasible(),
+        "monotone": sizing.points.iter().all(|p| p.monotone),
+        "runs": sizing.runs(),
+        "map_runs": s.map_runs(),
+        "points": sizing.points,
+    })
+}

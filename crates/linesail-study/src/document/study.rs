@@ -1,4 +1,4 @@
-//! A study's report: the JSON of `converge`, `map` or `montecarlo` laid out as tables and
+//! A study's report: the JSON of `converge`, `map`, `montecarlo` or `size` laid out as tables and
 //! charts, every figure a cell that names its place in the JSON, as a run's report does.
 
 use super::chart::{Chart, Series};
@@ -17,6 +17,8 @@ fn kind(doc: &Value) -> Option<&'static str> {
         Some("map")
     } else if o.contains_key("spread") && o.contains_key("figures") {
         Some("montecarlo")
+    } else if o.contains_key("design") && o.contains_key("points") {
+        Some("size")
     } else {
         None
     }
@@ -46,6 +48,20 @@ impl Doc<'_> {
         format!("/{}{pointer}", self.kind)
     }
 
+    /// A count (runs, samples) at `pointer` in the study's document, as a whole-number
+    /// cell.
+    fn count(&self, pointer: &str) -> String {
+        match self.v.pointer(pointer).and_then(Value::as_f64) {
+            Some(x) => html::data_cell(
+                "num",
+                &self.at(pointer),
+                &html::exact(x),
+                &format!("{x:.0}"),
+            ),
+            None => html::figure_cell(&self.at(pointer), None, "", "-"),
+        }
+    }
+
     /// The figure at `pointer` in the study's document, as a cell.
     fn cell(&self, pointer: &str, unit: &str) -> String {
         figure_cell(
@@ -62,7 +78,7 @@ impl Doc<'_> {
 pub fn study(doc: &Value, source: &str, prov: &Provenance) -> Result<String, String> {
     let Some(k) = kind(doc) else {
         return Err(format!(
-            "{source}: not the JSON of `converge`, `map` or `montecarlo` (it has none of their fields: variants, cells, spread); a run's report is made from its case: linesail report CASE"
+            "{source}: not the JSON of `converge`, `map`, `montecarlo` or `size` (it has none of their fields: variants, cells, spread, design); a run's report is made from its case: linesail report CASE"
         ));
     };
     let case = doc.get("case").and_then(Value::as_str).unwrap_or("?");
@@ -82,6 +98,7 @@ pub fn study(doc: &Value, source: &str, prov: &Provenance) -> Result<String, Str
     match k {
         "converge" => converge(&mut o, &d),
         "map" => map(&mut o, &d),
+        "size" => size(&mut o, &d),
         _ => montecarlo(&mut o, &d),
     }
     super::page::close_page(
@@ -446,11 +463,11 @@ fn montecarlo(o: &mut String, d: &Doc) {
         html::table(
             o,
             "sail",
-            "probability of line sail, with its interval (Clopper-Pearson)",
+            "probability of line sail, with its 95 % interval (Wilson)",
             &["sailed", "of", "P(sail)", "from", "to"],
             &[vec![
-                d.cell(&p("k"), ""),
-                d.cell(&p("n"), ""),
+                d.count(&p("k")),
+                d.count(&p("n")),
                 d.cell(&p("p"), ""),
                 d.cell(&p("lo"), ""),
                 d.cell(&p("hi"), ""),
@@ -479,4 +496,239 @@ fn montecarlo(o: &mut String, d: &Doc) {
         &["figure", "mean", "sd", "5 %", "median", "95 %"],
         &rows,
     );
+}
+
+fn size(o: &mut String, d: &Doc) {
+    let doc = d.v;
+    let text = |p: &str| {
+        doc.pointer(p)
+            .and_then(Value::as_str)
+            .unwrap_or("")
+            .to_string()
+    };
+    let path = text("/design/path");
+    let reqs: Vec<String> = doc
+        .get("require")
+        .and_then(Value::as_array)
+        .map(|r| {
+            r.iter()
+                .filter_map(|v| v.as_str().map(String::from))
+                .collect()
+        })
+        .unwrap_or_default();
+    let how = match doc.get("dispersion").filter(|v| !v.is_null()) {
+        Some(disp) => format!(
+            "a requirement holds where the one-sided Clopper-Pearson bound on its probability of failing, over {} draws of <code>{}</code> (seed {}), is under {} at {} confidence",
+            disp.get("n").and_then(Value::as_u64).unwrap_or(0),
+            escape(disp.get("spread").and_then(Value::as_str).unwrap_or("")),
+            disp.get("seed").and_then(Value::as_u64).unwrap_or(0),
+            disp.get("p").and_then(Value::as_f64).unwrap_or(f64::NAN),
+            disp.get("confidence").and_then(Value::as_f64).unwrap_or(f64::NAN),
+        ),
+        None => format!(
+            "one run per value, each answer confirmed by {} rounding-probe reruns",
+            doc.get("probes").and_then(Value::as_u64).unwrap_or(0)
+        ),
+    };
+    let _ = writeln!(
+        o,
+        "<p>The {} <code>{}</code> from {} to {} that meets <code>{}</code> at every point of the envelope, by bisection on a lattice of {} steps; {how} (docs/guide/sizing.md gives the rules).</p>",
+        escape(&text("/design/better")),
+        escape(&path),
+        doc.pointer("/design/lo").and_then(Value::as_f64).unwrap_or(f64::NAN),
+        doc.pointer("/design/hi").and_then(Value::as_f64).unwrap_or(f64::NAN),
+        escape(&reqs.join(", ")),
+        doc.pointer("/design/steps").and_then(Value::as_u64).unwrap_or(0),
+    );
+    let over: Vec<String> = doc
+        .get("over")
+        .and_then(Value::as_array)
+        .map(|a| {
+            a.iter()
+                .filter_map(|x| x.get("path")?.as_str().map(String::from))
+                .collect()
+        })
+        .unwrap_or_default();
+    let answer = doc.get("answer").filter(|a| !a.is_null());
+    let governing = |ans: &Value| {
+        let at = ans
+            .get("at")
+            .and_then(Value::as_array)
+            .cloned()
+            .unwrap_or_default();
+        if over.is_empty() {
+            "the case's conditions".to_string()
+        } else {
+            over.iter()
+                .zip(&at)
+                .map(|(p, v)| format!("{p} = {v}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        }
+    };
+    let words = |ans: &Value| {
+        ans.get("binding")
+            .and_then(Value::as_array)
+            .map(|b| {
+                b.iter()
+                    .filter_map(Value::as_str)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            })
+            .filter(|s| !s.is_empty())
+            .unwrap_or_else(|| "none (the better end holds)".into())
+    };
+    match answer {
+        Some(a) => html::table(
+            o,
+            "answer",
+            "the design answer: the worst point's value",
+            &[
+                path.as_str(),
+                "governed by",
+                "binds",
+                "runs",
+                "the map's runs",
+            ],
+            &[vec![
+                d.cell("/answer/value", ""),
+                td(&governing(a)),
+                td(&words(a)),
+                d.count("/runs"),
+                d.count("/map_runs"),
+            ]],
+        ),
+        None => {
+            let _ = writeln!(
+                o,
+                "<p class=\"warn\">No answer: at some point no value meets every requirement.</p>"
+            );
+        }
+    }
+    let empty = Vec::new();
+    let points = doc
+        .get("points")
+        .and_then(Value::as_array)
+        .unwrap_or(&empty);
+    let mut headings: Vec<&str> = over.iter().map(String::as_str).collect();
+    headings.extend([
+        path.as_str(),
+        "binds",
+        "fails at",
+        "holds at",
+        "monotone",
+        "runs",
+    ]);
+    let rows: Vec<Vec<String>> = points
+        .iter()
+        .enumerate()
+        .map(|(i, pt)| {
+            let p = |f: &str| format!("/points/{i}/{f}");
+            let mut row: Vec<String> = (0..over.len())
+                .map(|k| d.cell(&p(&format!("at/{k}")), ""))
+                .collect();
+            let monotone = pt.get("monotone").and_then(Value::as_bool) == Some(true);
+            // A point with no answer, or none below it, has no such place to point to.
+            let maybe = |f: &str| {
+                if doc.pointer(&p(f)).is_some_and(|v| !v.is_null()) {
+                    d.cell(&p(f), "")
+                } else {
+                    td("-")
+                }
+            };
+            row.extend([
+                maybe("value"),
+                td(&words(pt)),
+                maybe("bracket/0"),
+                maybe("bracket/1"),
+                if monotone {
+                    td("yes")
+                } else {
+                    td_class("warn", "no")
+                },
+                d.count(&p("runs")),
+            ]);
+            row
+        })
+        .collect();
+    let refs: Vec<&str> = headings.to_vec();
+    html::table(
+        o,
+        "points",
+        "each envelope point's limiting value",
+        &refs,
+        &rows,
+    );
+    let notes: Vec<String> = points
+        .iter()
+        .enumerate()
+        .flat_map(|(i, pt)| {
+            pt.get("notes")
+                .and_then(Value::as_array)
+                .cloned()
+                .unwrap_or_default()
+                .into_iter()
+                .filter_map(move |n| n.as_str().map(|n| format!("point {i}: {n}")))
+        })
+        .collect();
+    if !notes.is_empty() {
+        let _ = writeln!(o, "<ul class=\"warn\">");
+        for n in notes {
+            let _ = writeln!(o, "<li>{}</li>", escape(&n));
+        }
+        let _ = writeln!(o, "</ul>");
+    }
+    // The limiting value along the first axis, one line per value of the others.
+    if let Some(first) = over.first() {
+        let n = doc
+            .pointer("/over/0/n")
+            .and_then(Value::as_u64)
+            .unwrap_or(1)
+            .max(1) as usize;
+        let series: Vec<Series> = points
+            .chunks(n)
+            .map(|line| Series {
+                name: if over.len() > 1 {
+                    over[1..]
+                        .iter()
+                        .zip(
+                            line[0]
+                                .get("at")
+                                .and_then(Value::as_array)
+                                .into_iter()
+                                .flatten()
+                                .skip(1),
+                        )
+                        .map(|(p, v)| format!("{p} = {v}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                } else {
+                    "limiting value".into()
+                },
+                points: line
+                    .iter()
+                    .map(|pt| Some((pt.pointer("/at/0")?.as_f64()?, pt.get("value")?.as_f64()?)))
+                    .collect(),
+                dashed: false,
+                steps: false,
+            })
+            .collect();
+        let chart = Chart {
+            title: format!("the limiting {path} over {first}"),
+            x_label: first.clone(),
+            y_label: path.clone(),
+            series,
+            marks: answer
+                .and_then(|a| a.pointer("/at/0")?.as_f64())
+                .map(|x| (x, "governing".to_string()))
+                .into_iter()
+                .collect(),
+            from_zero: false,
+        };
+        let _ = writeln!(
+            o,
+            "<figure>\n{}<figcaption>The limiting value at each envelope point; the mark is the governing point's {first}.</figcaption>\n</figure>",
+            chart.svg()
+        );
+    }
 }

@@ -117,6 +117,18 @@ pub struct Map {
     pub items: Vec<Item>,
 }
 
+/// The sizing a map gives (see [`Map::sizing_answer`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MapSizing {
+    /// The governing value's answer over the other axis from its lowest value to
+    /// `up_to`; `None` where every factor sails even at the lowest.
+    pub answer: Option<PilotAnswer>,
+    /// The last value of the other axis the answer covers.
+    pub up_to: Option<f64>,
+    /// The values of the other axis at which every pilot factor on the map sails.
+    pub every_factor_sails: Vec<f64>,
+}
+
 /// One straight piece of a contour, from one point to another in axis units.
 pub type Segment = [[f64; 2]; 2];
 
@@ -257,6 +269,36 @@ impl Map {
                 .collect(),
         )
     }
+
+    /// The sizing answer the map gives for no line sail over its other axis, as `linesail
+    /// size --require no_sail` gives it on the map's grid (docs/guide/sizing.md): the
+    /// largest of the per-value smallest pilot factors (grid values) over the values from
+    /// the lowest up to the first where every pilot factor sails, with the value it belongs
+    /// to (the governing point), and the values where every factor sails. `None` where
+    /// neither axis is the pilot factor.
+    pub fn sizing_answer(&self) -> Option<MapSizing> {
+        let answers = self.pilot_answers()?;
+        let first_bad = answers
+            .iter()
+            .position(|a| a.grid.is_none())
+            .unwrap_or(answers.len());
+        // The first of equal values governs, as in a sizing.
+        let answer = answers[..first_bad]
+            .iter()
+            .fold(None, |best: Option<PilotAnswer>, a| match best {
+                Some(b) if b.grid >= a.grid => Some(b),
+                _ => Some(*a),
+            });
+        Some(MapSizing {
+            answer,
+            up_to: first_bad.checked_sub(1).map(|i| answers[i].at),
+            every_factor_sails: answers
+                .iter()
+                .filter(|a| a.grid.is_none())
+                .map(|a| a.at)
+                .collect(),
+        })
+    }
 }
 
 #[cfg(test)]
@@ -292,6 +334,32 @@ mod tests {
             },
             metric: DEFAULT_METRIC.into(),
         }
+    }
+
+    #[test]
+    fn the_maps_sizing_is_the_worst_column_up_to_the_first_that_always_sails() {
+        // 4 angles x 4 pilot factors (0 to 3): angle a sails below factor a, so angle 3 is
+        // clear only at 3 and a fifth angle would never be; here angle 2 sails everywhere.
+        let s = spec(4, 4);
+        let sails = |ix: usize, iy: usize| match ix {
+            2 => true,
+            _ => iy < ix,
+        };
+        let items = (0..16)
+            .map(|i| {
+                let (ix, iy) = s.cell(i);
+                item(if sails(ix, iy) { 1.0 } else { -1.0 })
+            })
+            .collect();
+        let f111 = crate::case::builtin("f111").unwrap();
+        let m = Map::new(s, &f111, items);
+        let sized = m.sizing_answer().unwrap();
+        // Angles 0 and 1 are covered (factors 0 and 1), angle 2 always sails, angle 3 (3)
+        // lies beyond it.
+        let a = sized.answer.unwrap();
+        assert_eq!((a.at, a.grid), (1.0, Some(1.0)));
+        assert_eq!(sized.up_to, Some(1.0));
+        assert_eq!(sized.every_factor_sails, vec![2.0]);
     }
 
     #[test]

@@ -13,6 +13,7 @@ pub mod payout;
 pub mod resolution;
 pub mod rounding;
 pub mod shard;
+pub mod size;
 pub mod spread;
 pub mod stats;
 
