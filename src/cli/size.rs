@@ -371,7 +371,7 @@ fn table(case: &Case, params: &Params, sizing: &Sizing) -> String {
             out.push_str(&format!("  ? point {i} ({}): {n}\n", point_text(s, p)));
         }
     }
-    if let Some(a) = answer {
+    if let Some(a) = &answer {
         let p = &sizing.points[a.point];
         out.push_str(&format!(
             "answer: {} = {:.dv$} (<), governed by {} ({})\n",
@@ -382,6 +382,18 @@ fn table(case: &Case, params: &Params, sizing: &Sizing) -> String {
                 "no requirement binds: the better end meets all".into()
             } else {
                 a.binding.join(", ")
+            }
+        ));
+    }
+    if let (Some(a), Some(own)) = (&answer, linesail::case::real_at(case, &d.path)) {
+        let meets = linesail::study::size::case_meets(sizing, case) == Some(true);
+        out.push_str(&format!(
+            "this case: {} = {own}, {}\n",
+            d.path,
+            if meets {
+                "which meets the answer".to_string()
+            } else {
+                format!("short of the answer {:.dv$}", a.value)
             }
         ));
     }

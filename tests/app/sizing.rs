@@ -70,6 +70,8 @@ fn the_sizing_finds_the_maps_boundary_in_fewer_runs() {
     assert_eq!(answer["value"].as_f64().unwrap(), worst.0);
     assert_eq!(answer["point"].as_u64().unwrap() as usize, worst.1);
     assert_eq!(answer["binding"], serde_json::json!(["no_sail"]));
+    assert_eq!(sized["case_value"], 1.0);
+    assert_eq!(sized["case_meets"], false);
 }
 
 #[test]
@@ -243,6 +245,11 @@ fn the_chart_marks_the_governing_point_and_colours_what_binds() {
         "{text}"
     );
     assert!(text.contains("runs: "), "{text}");
+    // The F-111's own pilot (x1) is short of the envelope's answer.
+    assert!(
+        text.contains("this case: pilot.cds_scale = 1, short of the answer "),
+        "{text}"
+    );
 }
 
 #[test]

@@ -208,6 +208,8 @@ pub fn size(case: &Case, sizing: &crate::study::size::Sizing) -> Value {
         })),
         "probes": if s.dispersion.is_some() { 0 } else { s.probes },
         "answer": sizing.answer(),
+        "case_value": crate::case::real_at(case, &s.design.path),
+        "case_meets": crate::study::size::case_meets(sizing, case),
         "infeasible": sizing.infeasible(),
         "monotone": sizing.points.iter().all(|p| p.monotone),
         "runs": sizing.runs(),

@@ -587,6 +587,7 @@ fn size(o: &mut String, d: &Doc) {
                 path.as_str(),
                 "governed by",
                 "binds",
+                "this case's value",
                 "runs",
                 "the map's runs",
             ],
@@ -594,6 +595,11 @@ fn size(o: &mut String, d: &Doc) {
                 d.cell("/answer/value", ""),
                 td(&governing(a)),
                 td(&words(a)),
+                if doc.get("case_value").is_some_and(|v| !v.is_null()) {
+                    d.cell("/case_value", "")
+                } else {
+                    td("-")
+                },
                 d.count("/runs"),
                 d.count("/map_runs"),
             ]],

@@ -123,7 +123,12 @@ impl Design {
                 self.steps
             ));
         }
-        self.axis().check(case)
+        // The field and both ends as a map's axis checks them; the count is the lattice's.
+        Axis {
+            n: 2,
+            ..self.axis()
+        }
+        .check(case)
     }
 }
 
@@ -1047,10 +1052,15 @@ pub fn infeasible_text(sizing: &Sizing) -> String {
     )
 }
 
-/// The case's own values of the envelope's fields and the design input's, where real.
-pub fn own_point(spec: &SizeSpec, case: &Case) -> Option<(Vec<f64>, f64)> {
-    let at: Option<Vec<f64>> = spec.over.iter().map(|a| real_at(case, &a.path)).collect();
-    Some((at?, real_at(case, &spec.design.path)?))
+/// Whether the case's own value of the design input meets the answer: at or past it on
+/// the worse side. `None` where the sizing has no answer.
+pub fn case_meets(sizing: &Sizing, case: &Case) -> Option<bool> {
+    let a = sizing.answer()?;
+    let own = real_at(case, &sizing.spec.design.path)?;
+    Some(match sizing.spec.design.better {
+        Better::Smallest => own >= a.value,
+        Better::Largest => own <= a.value,
+    })
 }
 
 #[cfg(test)]
@@ -1236,6 +1246,12 @@ mod tests {
         assert_eq!(Design::steps_for(0.0, 1.0, 5.0).unwrap(), 2);
         assert!(Design::steps_for(0.0, 1.0, 0.0).is_err());
         assert!(Design::steps_for(0.0, 1.0, 1e-9).is_err());
+        // A lattice finer than a map's axis may have (1000 values) is still a lattice.
+        let f111 = crate::case::builtin("f111").unwrap();
+        let fine = Design::steps_for(0.25, 8.0, 0.001).unwrap();
+        assert_eq!(fine, 8192);
+        let d = Design::parse("pilot.cds_scale=0.25:8", Better::Smallest, fine, &f111).unwrap();
+        assert_eq!(d.value_at(fine), 8.0);
         let d = Design {
             path: "pilot.cds_scale".into(),
             lo: 0.25,
