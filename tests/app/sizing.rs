@@ -93,46 +93,37 @@ fn under_dispersions_the_answer_passes_montecarlo_at_its_value() {
         "--json",
     ]));
     let answer = sized["answer"]["value"].as_f64().unwrap();
-    let set = format!("pilot.cds_scale={answer}");
-    let mc = json(&[
-        "montecarlo",
-        "f111",
-        "--set",
-        &set,
-        "--spread",
-        "cases/f111_dispersions.ron",
-        "--n",
-        n,
-        "--seed",
-        seed,
-        "--json",
-    ]);
-    let k = mc["line_sail"]["k"].as_u64().unwrap() as usize;
-    let runs = mc["line_sail"]["n"].as_u64().unwrap() as usize;
+    // `montecarlo` with the same draws at a pilot factor: (sailed, samples, P).
+    let sails_at = |pilot: f64| {
+        let set = format!("pilot.cds_scale={pilot}");
+        let mc = json(&[
+            "montecarlo",
+            "f111",
+            "--set",
+            &set,
+            "--spread",
+            "cases/f111_dispersions.ron",
+            "--n",
+            n,
+            "--seed",
+            seed,
+            "--json",
+        ]);
+        let s = &mc["line_sail"];
+        (
+            s["k"].as_u64().unwrap() as usize,
+            s["n"].as_u64().unwrap() as usize,
+            s["p"].as_f64().unwrap(),
+        )
+    };
+    let (k, runs, share) = sails_at(answer);
     assert_eq!(runs, 40);
-    assert!(mc["line_sail"]["p"].as_f64().unwrap() < p);
+    assert!(share < p);
     assert!(clopper_pearson_upper(k, runs, c) < p, "{k} of {runs}");
     // One step below, the same draws fail the bound: the answer is the boundary.
     let points = sized["points"].as_array().unwrap();
-    let [below, _] = points[0]["bracket"]
-        .as_array()
-        .map(|b| [b[0].as_f64().unwrap(), b[1].as_f64().unwrap()])
-        .unwrap();
-    let set = format!("pilot.cds_scale={below}");
-    let mc = json(&[
-        "montecarlo",
-        "f111",
-        "--set",
-        &set,
-        "--spread",
-        "cases/f111_dispersions.ron",
-        "--n",
-        n,
-        "--seed",
-        seed,
-        "--json",
-    ]);
-    let k = mc["line_sail"]["k"].as_u64().unwrap() as usize;
+    let below = points[0]["bracket"][0].as_f64().unwrap();
+    let (k, runs, _) = sails_at(below);
     assert!(
         clopper_pearson_upper(k, runs, c) >= p,
         "{k} of {runs} at {below}"
@@ -347,12 +338,7 @@ fn bad_sizing_input_is_refused_before_any_run_and_writes_nothing() {
     )
     .unwrap();
     refused(
-        &[
-            "size",
-            "f111",
-            "--vary",
-            VARY,
-            "--smallest",
+        &size_args(&[
             "--require",
             "no_sail",
             "--over",
@@ -363,23 +349,13 @@ fn bad_sizing_input_is_refused_before_any_run_and_writes_nothing() {
             "300",
             "--png",
             p,
-        ],
+        ]),
         "inputs[0] (flight.aoa_deg) would replace the value the sizing sets",
     );
     assert!(!png.exists());
     // --p without --spread, and neither --smallest nor --largest: usage errors.
     refused(
-        &[
-            "size",
-            "f111",
-            "--vary",
-            VARY,
-            "--smallest",
-            "--require",
-            "no_sail",
-            "--p",
-            "0.1",
-        ],
+        &size_args(&["--require", "no_sail", "--p", "0.1"]),
         "--spread",
     );
     refused(

@@ -790,6 +790,30 @@ fn bisect<'a>(
     }
 }
 
+/// From a failing position `lo`, steps of 1, 2, 4, ... towards the worse end (each from
+/// the last one tried) until `holds`: the bracket `(lo, hi)` of the last failing and the
+/// first holding position, or `None` where even the worse end fails. The outer `None`:
+/// the runner stopped.
+fn step_up<'a>(
+    s: &mut PointSearch<'a>,
+    mut lo: usize,
+    holds: fn(&mut PointSearch<'a>, usize) -> Option<bool>,
+) -> Option<Option<(usize, usize)>> {
+    let m = s.spec.design.steps;
+    let mut step = 1;
+    loop {
+        if lo == m {
+            return Some(None);
+        }
+        let c = (lo + step).min(m);
+        if holds(s, c)? {
+            return Some(Some((lo, c)));
+        }
+        lo = c;
+        step *= 2;
+    }
+}
+
 /// The answer at point `p`, starting from `seed` (the previous point's position on its
 /// line; `None` for a line's first point). `None`: the runner stopped.
 pub fn search_point(
@@ -837,19 +861,7 @@ pub fn search_point(
                 }
                 Some((lo, hi))
             } else {
-                // Up from the seed until one holds.
-                let (mut lo, mut step) = (t0, 1);
-                loop {
-                    if lo == m {
-                        break None;
-                    }
-                    let c = (lo + step).min(m);
-                    if s.holds(c)? {
-                        break Some((Some(lo), c));
-                    }
-                    lo = c;
-                    step *= 2;
-                }
+                step_up(&mut s, t0, PointSearch::holds)?.map(|(lo, hi)| (Some(lo), hi))
             }
         }
     };
@@ -862,17 +874,11 @@ pub fn search_point(
             if s.holds_confirmed(hi)? {
                 Some((lo, hi))
             } else {
-                let (mut lo, mut step) = (hi, 1);
-                loop {
-                    if lo == m {
-                        break None;
+                match step_up(&mut s, hi, PointSearch::holds_confirmed)? {
+                    None => None,
+                    Some((lo, hi)) => {
+                        Some(bisect(&mut s, Some(lo), hi, PointSearch::holds_confirmed)?)
                     }
-                    let c = (lo + step).min(m);
-                    if s.holds_confirmed(c)? {
-                        break Some(bisect(&mut s, Some(lo), c, PointSearch::holds_confirmed)?);
-                    }
-                    lo = c;
-                    step *= 2;
                 }
             }
         }
