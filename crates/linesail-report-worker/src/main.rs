@@ -64,7 +64,9 @@ mod worker {
         ))
     }
 
-    /// Answers every message with `{html}` or `{error}`.
+    /// Answers every message with `{html}` or `{error}`, once it has said `{ready}`: a
+    /// message posted before the module is up would find no handler and be lost, so the
+    /// page posts the case only when the worker says it listens.
     pub fn start() {
         let scope: web_sys::DedicatedWorkerGlobalScope = js_sys::global().unchecked_into();
         let reply_to = scope.clone();
@@ -80,6 +82,9 @@ mod worker {
             });
         scope.set_onmessage(Some(on_message.as_ref().unchecked_ref()));
         on_message.forget();
+        let ready = js_sys::Object::new();
+        let _ = js_sys::Reflect::set(&ready, &"ready".into(), &true.into());
+        let _ = scope.post_message(&ready);
     }
 }
 
