@@ -16,6 +16,8 @@ line_stretch=$("$linesail" run f111 --json | sed -n 's/^  "line_stretch_s": \([0
 "$linesail" map f111 --x flight.aoa_deg=0:40:21 --y pilot.cds_scale=0.25:8:32 \
   --mark "20,1,the paper's F-111 run (pilot x1)" --mark "20,4,the paper's pilot x4 run" \
   --size 1400x900 --png assets/f111_map.png > /dev/null
+"$linesail" size f111 --vary pilot.cds_scale=0.25:8 --smallest --over flight.aoa_deg=0:30:7 \
+  --over flight.mach=1.0:1.4:3 --require no_sail --size 1400x800 --png assets/f111_size.png > /dev/null
 "$linesail" render ground --data tests/data/ground_test.csv --every 0.04 --size 1400x500 \
   --view-box=-32,-4,8,4 --out assets/ground_data.png
 "$linesail" render f111 --animation assets/f111_deployment.gif --size 800x450 --fps 250

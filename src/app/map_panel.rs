@@ -142,8 +142,10 @@ impl MapPanel {
             ui.label(sizing_text(map.spec.x.lo, &sizing));
             if let Some(a) = sizing.answer {
                 let g = a.grid.expect("a sizing answer has a grid value");
+                // No label: in the panel a legend would cover the cells, and the ring is
+                // named in the line above and the chart's title.
                 marks.push(charts::map::Mark {
-                    label: format!("governing: {g:.2} at {:.0} deg", a.at),
+                    label: String::new(),
                     at: [a.at, g],
                 });
             }
@@ -154,7 +156,7 @@ impl MapPanel {
             clicked = charts::map::show(
                 ui,
                 MAP_ID,
-                "max overshoot (ft); white: the line-sail boundary; red: this case",
+                "max overshoot (ft); white: the line-sail boundary; red: this case; orange ring: the sizing's governing point",
                 &map,
                 &marks,
             );

@@ -31,7 +31,8 @@ pub fn plot_id(name: &str) -> egui::Id {
 
 /// Draws `map` filling `ui` (title line, heat map, colour bar); returns the index of a cell
 /// the user clicked. The case's point is a red diamond; marks are orange rings, named in a
-/// legend.
+/// legend where any has a label (a panel too narrow for a legend passes none and says
+/// what its ring is in words).
 pub fn show(ui: &mut Ui, id: &str, title: &str, map: &Map, marks: &[Mark]) -> Option<usize> {
     let spec = &map.spec;
     let figure = spec.figure();
@@ -52,7 +53,7 @@ pub fn show(ui: &mut Ui, id: &str, title: &str, map: &Map, marks: &[Mark]) -> Op
         // A legend only where marks need naming: in a small chart it would hide cells. At
         // the top left (small angles, large pilots) the lines never sail, and the marks a
         // sizing or a user sets sit right of it.
-        let legend = if marks.is_empty() {
+        let legend = if marks.iter().all(|m| m.label.is_empty()) {
             None
         } else {
             Some(Legend::default().position(egui_plot::Corner::LeftTop))

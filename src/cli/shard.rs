@@ -84,11 +84,18 @@ pub fn check_outputs(
 
 /// A progress bar on stderr counting runs (hidden when stderr is not a terminal).
 pub fn progress(total: usize, what: &str) -> ProgressBar {
+    progress_in(total, what, "runs")
+}
+
+/// A progress bar on stderr counting `unit` (hidden when stderr is not a terminal).
+pub fn progress_in(total: usize, what: &str, unit: &str) -> ProgressBar {
     let bar = ProgressBar::new(total as u64);
     bar.set_style(
-        ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} runs {elapsed} (eta {eta})")
-            .expect("a valid template")
-            .progress_chars("=> "),
+        ProgressStyle::with_template(&format!(
+            "{{msg}} [{{bar:30}}] {{pos}}/{{len}} {unit} {{elapsed}} (eta {{eta}})"
+        ))
+        .expect("a valid template")
+        .progress_chars("=> "),
     );
     bar.set_message(what.to_string());
     bar

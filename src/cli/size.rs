@@ -169,14 +169,7 @@ fn run_lines(
     let shard = shard.unwrap_or(linesail::study::shard::Shard::WHOLE);
     let mine: Vec<usize> = (0..spec.lines()).filter(|&l| shard.owns(l)).collect();
     // The bar counts envelope points: the runs each takes are not known ahead.
-    let bar = shard::progress(mine.len() * spec.line_len(), "sizing");
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{msg} [{bar:30}] {pos}/{len} points {elapsed} (eta {eta})",
-        )
-        .expect("a valid template")
-        .progress_chars("=> "),
-    );
+    let bar = shard::progress_in(mine.len() * spec.line_len(), "sizing", "points");
     let run = |cases: &[Case]| Some(cases.par_iter().map(Item::run).collect::<Vec<_>>());
     let out = mine
         .par_iter()
