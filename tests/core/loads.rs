@@ -398,3 +398,39 @@ fn the_sailing_f111s_smallest_raw_margin_is_marked_a_lone_peak_and_the_filtered_
     let f = filtered.smallest_margin.unwrap();
     assert!(!f.lone_peak && f.margin > 0.4, "{f:?} against {m:?}");
 }
+
+#[test]
+fn the_zigzag_control_takes_the_sailing_f111s_riser_peaks_away() {
+    // The riser peaks are the chain's odd-even mode (docs/model/loads.md, "Their cause"):
+    // with the mode damped, no segment within 15 ft of the forebody peaks alone, at the
+    // paper's nodes and at twice them, and the smallest raw margin is the canopy's, with
+    // its neighbours; without the control the same runs have them.
+    for nodes in [("30", "20"), ("60", "40")] {
+        let near = |zigzag: &str| {
+            let c = with_overrides(
+                &case::builtin("f111").unwrap(),
+                [
+                    ("lines.nodes", nodes.0),
+                    ("canopy.nodes", nodes.1),
+                    ("lines.zigzag_damping", zigzag),
+                ],
+            )
+            .unwrap();
+            let s = run(&c).unwrap().summary;
+            let within: Vec<usize> = s
+                .loads
+                .raw
+                .lone_peaks
+                .iter()
+                .copied()
+                .filter(|&j| (j as f64 + 0.5) * s.line_segment_ft <= 15.0)
+                .collect();
+            (within, s.loads.raw.smallest_margin.unwrap())
+        };
+        let (off, _) = near("0");
+        assert!(off.iter().any(|j| (5..=7).contains(j)), "{nodes:?}: {off:?}");
+        let (on, m) = near("0.3");
+        assert!(on.is_empty(), "{nodes:?}: {on:?}");
+        assert!(!m.lone_peak && m.margin > 0.5, "{nodes:?}: {m:?}");
+    }
+}

@@ -25,7 +25,7 @@ study f111_paper f111_paper
   --plot f111_discrete.png > f111_discrete.txt
 # Lone peaks (docs/model/loads.md, "Lone peaks"): the largest raw peak near the riser of the
 # sailing F-111 (the body bag, the default) in the nodes and in the step, the point bag's,
-# and F-111 at 0 deg, which has none.
+# F-111 at 0 deg, which has none, and the sailing F-111 with the zigzag control on.
 {
   for sets in "" "lines.nodes=60 canopy.nodes=40" "lines.nodes=120 canopy.nodes=80" \
     "solver.courant=0.125" "solver.courant=0.0625" "bag.model=point"; do
@@ -33,5 +33,14 @@ study f111_paper f111_paper
     cargo run -q --release -p linesail-core --example lone_peaks -- f111 --near 15 $sets
   done
   cargo run -q --release -p linesail-core --example lone_peaks -- f111 flight.aoa_deg=0
+  # Their cause, the chain's odd-even mode: the same runs with the zigzag control on
+  # (docs/model/loads.md, "Their cause"), and the whole chain's tallest lone peak with it.
+  for sets in "" "lines.nodes=60 canopy.nodes=40" "lines.nodes=120 canopy.nodes=80" \
+    "solver.courant=0.125" "solver.courant=0.0625"; do
+    # shellcheck disable=SC2086
+    cargo run -q --release -p linesail-core --example lone_peaks -- f111 --near 15 \
+      lines.zigzag_damping=0.3 $sets
+  done
+  cargo run -q --release -p linesail-core --example lone_peaks -- f111 lines.zigzag_damping=0.3
 } > lone_peaks.txt
 
