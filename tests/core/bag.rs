@@ -466,7 +466,7 @@ fn the_resolved_cases_with_the_body_bag_are_converged_in_the_step() {
 fn a_body_bag_s_separation_is_read_at_its_mouth_and_a_point_bag_s_at_itself() {
     // The separation (distance and speed) is measured to where the lines end: a body bag's
     // mouth, half its length ahead of its centre, and a point bag's own position
-    // (docs/model/bag.md, "Where it is measured").
+    // (docs/model/bag.md, "The step, in order").
     for (model, mouth) in [("point", false), ("body", true)] {
         let c = with_overrides(&case::builtin("f111").unwrap(), [("bag.model", model)]).unwrap();
         let out = run(&c).unwrap();

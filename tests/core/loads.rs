@@ -284,7 +284,7 @@ fn tallest_peak(envelope: &[f64]) -> (f64, usize) {
 #[test]
 fn where_the_lines_do_not_sail_no_segment_peaks_far_above_its_neighbours() {
     // A load one segment carries alone is a snap of the payout, not a load of the chain
-    // (docs/model/loads.md, "A lone peak"): on every case that does not sail, no segment's
+    // (docs/model/loads.md, "Lone peaks"): on every case that does not sail, no segment's
     // raw peak stands more than 1.5 times above the median of its neighbours'.
     let f111 = case::builtin("f111").unwrap();
     let mut cases = vec![with_overrides(&f111, [("flight.aoa_deg", "0")]).unwrap()];

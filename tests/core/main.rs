@@ -12,6 +12,7 @@ mod guard;
 mod bag;
 mod bits;
 mod cases;
+mod citations;
 mod deployment;
 mod document;
 mod formulas;
