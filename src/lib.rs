@@ -1,7 +1,7 @@
 //! # linesail
 //!
 //! The lines-first parachute deployment model of "Prediction of Parachute Line Sail During
-//! Lines-First Deployment" (see `MODEL.md` in the shared folder): a forebody, a chain of line
+//! Lines-First Deployment" (its physics contract is docs/model/MODEL.md): a forebody, a chain of line
 //! and canopy mass nodes paid out of a deployment bag, and the bag with its pilot parachute,
 //! integrated in the plane of flight.
 //!

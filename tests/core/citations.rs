@@ -96,9 +96,8 @@ fn headings(text: &str) -> (Vec<String>, Vec<String>) {
 fn links(text: &str) -> Vec<String> {
     Parser::new(text)
         .filter_map(|e| match e {
-            Event::Start(Tag::Link { dest_url, .. }) | Event::Start(Tag::Image { dest_url, .. }) => {
-                Some(dest_url.to_string())
-            }
+            Event::Start(Tag::Link { dest_url, .. })
+            | Event::Start(Tag::Image { dest_url, .. }) => Some(dest_url.to_string()),
             _ => None,
         })
         .filter(|d| !d.contains("://") && !d.starts_with("mailto:"))
@@ -117,7 +116,9 @@ fn pages_cited(from: &Path, cited: &str, pages: &[PathBuf]) -> Vec<PathBuf> {
         out.extend(
             pages
                 .iter()
-                .filter(|p| p.ends_with(cited) || p.to_string_lossy().ends_with(&format!("/{cited}")))
+                .filter(|p| {
+                    p.ends_with(cited) || p.to_string_lossy().ends_with(&format!("/{cited}"))
+                })
                 .cloned(),
         );
     }
@@ -171,17 +172,18 @@ fn every_heading_cited_by_name_exists() {
     let mut titles: HashMap<PathBuf, Vec<String>> = HashMap::new();
     for p in &pages {
         let (t, _) = headings(&std::fs::read_to_string(root().join(p)).unwrap());
-        titles.insert(p.clone(), t.iter().map(|t| t.trim().to_lowercase()).collect());
+        titles.insert(
+            p.clone(),
+            t.iter().map(|t| t.trim().to_lowercase()).collect(),
+        );
     }
+    // A comment's lines run on: joined, a citation broken over two lines reads whole.
+    let line_break = Regex::new(r"\n\s*(//[/!]?|#)?\s*").unwrap();
     let mut broken = Vec::new();
     let mut checked = 0;
     for file in files(&["md", "rs", "py", "pyi", "sh", "toml", "mjs", "html"]) {
         let text = std::fs::read_to_string(root().join(&file)).unwrap();
-        // A comment's lines run on: join them so that a citation broken over two lines
-        // reads whole.
-        let joined = Regex::new(r"\n\s*(//[/!]?|#)?\s*")
-            .unwrap()
-            .replace_all(&text, " ");
+        let joined = line_break.replace_all(&text, " ");
         for c in cite.captures_iter(&joined) {
             let (page, heading) = (&c[1], c[2].trim().to_lowercase());
             let found = pages_cited(&file, page, &pages);
@@ -206,7 +208,11 @@ fn every_heading_cited_by_name_exists() {
         }
     }
     assert!(checked > 50, "{checked} citations");
-    assert!(broken.is_empty(), "broken citations:\n{}", broken.join("\n"));
+    assert!(
+        broken.is_empty(),
+        "broken citations:\n{}",
+        broken.join("\n")
+    );
 }
 
 #[test]

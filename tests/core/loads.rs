@@ -428,7 +428,10 @@ fn the_zigzag_control_takes_the_sailing_f111s_riser_peaks_away() {
             (within, s.loads.raw.smallest_margin.unwrap())
         };
         let (off, _) = near("0");
-        assert!(off.iter().any(|j| (5..=7).contains(j)), "{nodes:?}: {off:?}");
+        assert!(
+            off.iter().any(|j| (5..=7).contains(j)),
+            "{nodes:?}: {off:?}"
+        );
         let (on, m) = near("0.3");
         assert!(on.is_empty(), "{nodes:?}: {on:?}");
         assert!(!m.lone_peak && m.margin > 0.5, "{nodes:?}: {m:?}");

@@ -3,7 +3,7 @@
 //! The bottom layer of linesail: a deployment case (the paper's inputs, with units and
 //! defaults in its doc comments), its RON and JSON files, `--set` paths, validation,
 //! built-in cases and links; the piecewise-linear tables, the standard atmosphere, units,
-//! and the errors every layer reports. It knows nothing of the model built from a case;
+//! and the error of a case that cannot be run. It knows nothing of the model built from a case;
 //! `linesail-core` (the model and the simulation) builds on it, and both are re-exported
 //! by `linesail` under the same module names.
 //!
@@ -23,4 +23,4 @@ pub mod table;
 pub mod units;
 
 pub use case::Case;
-pub use error::{CaseError, Error, SimError};
+pub use error::CaseError;

@@ -1,8 +1,8 @@
 //! # linesail-core
 //!
 //! linesail's simulation, as a plain library: the lines-first parachute deployment model of
-//! "Prediction of Parachute Line Sail During Lines-First Deployment" (see `MODEL.md` in the
-//! shared folder), the model's constants and the step. A [`case::Case`] in (from
+//! "Prediction of Parachute Line Sail During Lines-First Deployment" (the physics contract
+//! is docs/model/MODEL.md), the model's constants and the step. A [`case::Case`] in (from
 //! `linesail-case`, re-exported here), a recorded [`sim::Timeline`] and [`sim::Summary`]
 //! out; it reads no files, starts no threads and draws nothing. The `linesail` crate
 //! re-exports every module here under the same name, and builds the command line, the
@@ -21,8 +21,9 @@
 #![warn(missing_docs)]
 
 // The case layer below (crates/linesail-case), under its modules' names.
-pub use linesail_case::{atmosphere, case, error, num, table, units};
+pub use linesail_case::{atmosphere, case, num, table, units};
 
+pub mod error;
 pub mod model;
 pub mod signal;
 pub mod sim;
