@@ -38,33 +38,6 @@ pub struct Table {
     /// Each segment's right end x_(i+1), then `steps` entries of +inf, so that the steps
     /// of an x past the table's right end stay inside.
     x1_padded: Vec<f64>,
-    /// Each segment's x_i, width, y_i and rise side by side, for a lookup that reads four
-    /// segments at once into one register each ([`Table::lanes`]).
-    quads: Vec<[f64; 4]>,
-}
-
-/// What a lookup of several x at once reads of a table with a lookup index and a linear
-/// axis ([`Table::lanes`]): the same numbers [`Table::eval_each`] reads, laid out for
-/// lanes. A lookup of x is: slice `b` = ((x - first.0) * per) as u32, at most
-/// [`BUCKETS`] - 1; segment `lo` = start\[b\], plus 1 for each of `steps` steps where
-/// x1\[lo\] <= x; at most `quads.len()` - 1; then y0 + (x - x0) / dx * dy from its quad, or
-/// an end's value at or past that end.
-#[derive(Debug, Clone, Copy)]
-pub struct TableLanes<'a> {
-    /// The segment holding each slice's lowest x.
-    pub start: &'a [u16; BUCKETS],
-    /// Slices per unit x.
-    pub per: f64,
-    /// Steps every lookup takes from its slice's start.
-    pub steps: usize,
-    /// Each segment's right end, then `steps` entries of +inf.
-    pub x1: &'a [f64],
-    /// Each segment's [x_i, x_(i+1) - x_i, y_i, y_(i+1) - y_i].
-    pub quads: &'a [[f64; 4]],
-    /// The first point (x, y).
-    pub first: (f64, f64),
-    /// The last point (x, y).
-    pub last: (f64, f64),
 }
 
 /// y0 + (x - x0) / dx * dy: the value along a segment, in the one order both lookups use.
@@ -249,26 +222,37 @@ impl Table {
             buckets_per_x,
             steps,
             x1_padded,
-            quads: segments.iter().map(|s| [s.x0, s.dx, s.y0, s.dy]).collect(),
             segments,
         })
     }
 
-    /// The table as a lookup of several x at once reads it, for a table on a linear axis
-    /// with a lookup index (`None` otherwise: read it with [`Table::eval_each`]).
-    pub fn lanes(&self) -> Option<TableLanes<'_>> {
+    /// The lookup index of a table on a linear axis, for a lookup of several x at once
+    /// (`linesail_core::model::TableLanes`): for each of the [`BUCKETS`] slices the segment
+    /// holding its lowest x, the slices per unit x, and the steps every lookup takes from
+    /// its slice's start; `None` for a log axis or a table without an index (read it with
+    /// [`Table::eval_each`]).
+    pub fn linear_index(&self) -> Option<(&[u16; BUCKETS], f64, usize)> {
         match (&self.start, self.axis) {
-            (Some(start), Axis::Linear) => Some(TableLanes {
-                start,
-                per: self.buckets_per_x,
-                steps: self.steps,
-                x1: &self.x1_padded,
-                quads: &self.quads,
-                first: self.first,
-                last: self.last,
-            }),
+            (Some(start), Axis::Linear) => Some((start, self.buckets_per_x, self.steps)),
             _ => None,
         }
+    }
+
+    /// Each segment's right end x_(i+1), then as many entries of +inf as a lookup takes
+    /// steps, so that the steps of an x past the right end stay inside.
+    pub fn right_ends_padded(&self) -> &[f64] {
+        &self.x1_padded
+    }
+
+    /// Each segment as [x_i, x_(i+1) - x_i, y_i, y_(i+1) - y_i], the differences as
+    /// [`Table::eval`] takes them.
+    pub fn segment_quads(&self) -> impl Iterator<Item = [f64; 4]> + '_ {
+        self.segments.iter().map(|s| [s.x0, s.dx, s.y0, s.dy])
+    }
+
+    /// The first and the last point, (x, y).
+    pub fn ends(&self) -> ((f64, f64), (f64, f64)) {
+        (self.first, self.last)
     }
 
     /// The segment [lo, lo + 1] holding x, for xs[0] < x < xs[n - 1]: the last point at

@@ -1,5 +1,6 @@
 //! Aerodynamic laws of the chain (Eq. 8-14) and of the bodies.
 
+use super::TableLanes;
 use crate::case::{Aero, CrossflowMach};
 use crate::table::{Axis, Table};
 use glam::DVec2;
@@ -32,6 +33,9 @@ pub const REYNOLDS_BLEND_MACH: (f64, f64) = (0.3, 0.5);
 #[derive(Debug, Clone)]
 pub struct Crossflow {
     mach_table: Table,
+    /// The Mach table laid out for the packed step, where it has a lookup index on a
+    /// linear axis.
+    mach_lanes: Option<TableLanes>,
     /// flat_plate_cd / (the Mach table's first value).
     scale: f64,
     /// The Mach table's first value: the subcritical cylinder drag the Reynolds table is
@@ -53,6 +57,7 @@ impl Crossflow {
         });
         Self {
             scale: aero.flat_plate_cd / reference_cd,
+            mach_lanes: TableLanes::of(&mach_table),
             mach_table,
             reference_cd,
             reynolds,
@@ -102,6 +107,11 @@ impl Crossflow {
     /// The Mach table (before its scale).
     pub fn mach_table(&self) -> &Table {
         &self.mach_table
+    }
+
+    /// The Mach table laid out for a lookup of several x at once, where it has one.
+    pub fn mach_lanes(&self) -> Option<&TableLanes> {
+        self.mach_lanes.as_ref()
     }
 
     /// flat_plate_cd over the Mach table's first value: the Mach table's factor.

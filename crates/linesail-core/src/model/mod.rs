@@ -5,6 +5,7 @@ pub mod aero;
 pub mod bag;
 pub mod bending;
 pub mod lanes;
+pub mod table_lanes;
 pub mod tension;
 pub mod ties;
 pub mod work;
@@ -20,6 +21,7 @@ use glam::DVec2;
 use tension::Elastic;
 
 pub use crate::case::ON_NODE_FT;
+pub use table_lanes::TableLanes;
 /// The default line-sail threshold is s_L over this: the paper's segment at its 30 nodes.
 pub const DEFAULT_SAIL_THRESHOLD_SEGMENTS: f64 = 30.0;
 /// A segment shorter than this takes the direction of the one before it, ft.

@@ -102,7 +102,7 @@ impl Simulation {
             && fused_forces(&model)
             && matches!(model.integrator, Integrator::Euler | Integrator::Symplectic)
             && !model.crossflow.uses_reynolds()
-            && model.crossflow.mach_table().lanes().is_some();
+            && model.crossflow.mach_lanes().is_some();
         Self {
             interior_pass,
             #[cfg(packed)]
@@ -275,7 +275,7 @@ impl Simulation {
         {
             let model = &self.model;
             let st = &mut self.state;
-            let table = model.crossflow.mach_table().lanes()?;
+            let table = model.crossflow.mach_lanes()?;
             let pass = |class| {
                 let strip = model.strip_constants(class);
                 interior::Pass {
@@ -1274,7 +1274,7 @@ mod tests {
         ] {
             let sim = bent_chain(&options, false);
             assert!(sim.interior_pass, "{options:?} takes the interior pass");
-            let steps = sim.model.crossflow.mach_table().lanes().unwrap().steps;
+            let steps = sim.model.crossflow.mach_lanes().unwrap().steps;
             let uneven = options
                 .iter()
                 .any(|(field, _)| field.contains("cd_vs_mach"));

@@ -18,8 +18,9 @@
 use super::simd::Lanes;
 use super::Verdict;
 use crate::model::lanes::{self, ForceFactors};
+use crate::model::TableLanes;
 use crate::model::{Model, StripConstants};
-use crate::table::{TableLanes, BUCKETS};
+use crate::table::BUCKETS;
 use glam::DVec2;
 
 /// What the passes over one class's interior nodes read besides the arrays.
@@ -32,7 +33,7 @@ pub(super) struct Pass<'a> {
     /// Speed of sound, ft/s.
     pub a_ft_s: f64,
     /// The crossflow Mach table.
-    pub table: TableLanes<'a>,
+    pub table: &'a TableLanes,
     /// The table's scale (flat_plate_cd over its first value).
     pub scale: f64,
     /// The class's strip factors, as the lanes read them.
@@ -258,7 +259,7 @@ pub(super) unsafe fn pass<L: Lanes>(
     // C_N at each Mach number.
     if k.normal {
         for l in 0..lanes {
-            let cn = table(&t, get(&work.cn, l));
+            let cn = table(t, get(&work.cn, l));
             put(&mut work.cn, l, cn * splat(p.scale));
         }
     }
@@ -378,7 +379,7 @@ mod tests {
             .collect();
         for points in [default, uneven] {
             let table = Table::new(&points, Axis::Linear).unwrap();
-            let lanes = table.lanes().expect("a linear table with an index");
+            let lanes = TableLanes::of(&table).expect("a linear table with an index");
             let most = if points.len() == 9 { 2 } else { 1 };
             assert!(lanes.steps >= most, "{} steps", lanes.steps);
             let mut xs: Vec<f64> = (0..=50_000).map(|i| i as f64 * 1e-4 - 0.2).collect();
@@ -407,6 +408,9 @@ mod tests {
             }
         }
         let log = Table::new(&[(1e4, 1.0), (1e5, 2.0)], Axis::Log10).unwrap();
-        assert!(log.lanes().is_none(), "a log axis is read one by one");
+        assert!(
+            TableLanes::of(&log).is_none(),
+            "a log axis is read one by one"
+        );
     }
 }
