@@ -4,6 +4,7 @@
 pub mod aero;
 pub mod bag;
 pub mod bending;
+mod build;
 pub mod lanes;
 pub mod table_lanes;
 pub mod tension;
@@ -14,7 +15,7 @@ use crate::atmosphere::{self, Air};
 use crate::case::{validate, Case, NodeLoad};
 use crate::error::CaseError;
 use crate::num::{short, short_sig};
-use crate::table::{Axis, Table};
+use crate::table::Table;
 use crate::units::{rad, slug_from_lb, G0_FT_S2};
 use aero::Crossflow;
 use glam::DVec2;
@@ -338,223 +339,30 @@ impl Model {
         validate(case)?;
         let b0 = case.solver.damping_b0;
         let n_lines = case.lines.nodes as usize;
-        let n_canopy = case.canopy.nodes as usize;
-        let m = n_lines + n_canopy;
+        let m = n_lines + case.canopy.nodes as usize;
         let air = atmosphere::at_altitude_ft(case.flight.altitude_ft);
-        let chain_aero = case.aero.chain;
-
-        let l = &case.lines;
-        let count = f64::from(l.count);
-        let lambda_l = slug_from_lb(l.weight_lb_per_ft) * count;
-        let s0_l = l.length_ft / n_lines as f64;
-        let line = ClassConstants {
-            elastic: Elastic::new(
-                count * l.rated_strength_lb / l.break_strain,
-                lambda_l,
-                s0_l,
-                b0,
-            ),
-            lambda_slug_ft: lambda_l,
-            width_ft: l.width_ft,
-            count,
-            normal_multiplier: count * aero::twist_factor(l.count) * aero::group_factor(l.count),
-            bag_friction_lb: l.bag_friction_lb,
-            normal_force: true,
-            skin_friction: true,
-        };
-        let c = &case.canopy;
-        let lambda_c = slug_from_lb(c.weight_lb) / c.length_ft;
-        let s0_c = c.length_ft / n_canopy as f64;
-        let canopy = ClassConstants {
-            elastic: Elastic::new(c.total_strength_lb / c.break_strain, lambda_c, s0_c, b0),
-            lambda_slug_ft: lambda_c,
-            width_ft: c.bundle_width_ft,
-            count: 1.0,
-            normal_multiplier: 1.0,
-            bag_friction_lb: c.bag_friction_lb,
-            normal_force: c.normal_force,
-            skin_friction: c.skin_friction,
-        };
-
-        let seg_mass = |i: usize| {
-            let k = if i < n_lines { &line } else { &canopy };
-            k.lambda_slug_ft * k.elastic.s0_ft
-        };
-        let mut node_mass_slug = vec![0.0; m + 1];
-        for (j, mass) in node_mass_slug.iter_mut().enumerate().take(m).skip(1) {
-            *mass = seg_mass(j);
-        }
-        node_mass_slug[1] += seg_mass(0);
-        let chain_mass_slug = (0..m).map(seg_mass).sum();
-
-        let ei = l.bending_stiffness_lb_ft2;
-        let min_transit = bending_transit_s(ei, lambda_l, s0_l).into_iter().fold(
-            line.elastic.transit_s().min(canopy.elastic.transit_s()),
-            f64::min,
-        );
-        let limit = case
-            .solver
-            .integrator
-            .courant_limit(b0)
-            .expect("validated: a stable integrator");
-        let (dt_s, courant) = match case.solver.dt_s {
-            None => (case.solver.courant * min_transit, case.solver.courant),
-            Some(dt) => {
-                let courant = dt / min_transit;
-                if courant > limit {
-                    return Err(CaseError::invalid(
-                        "solver.dt_s",
-                        format!(
-                            "{dt:e} s is courant {courant:.4} for this chain (fastest wave or bending transit {min_transit:.3e} s); {:?} integration at damping_b0 = {b0} is stable up to courant {limit:.4}, so dt_s <= {:.3e}",
-                            case.solver.integrator,
-                            limit * min_transit
-                        ),
-                    ));
-                }
-                (dt, courant)
-            }
-        };
-        explicit_terms_stable(
-            case,
-            dt_s,
-            line.elastic.transit_s(),
-            bending_transit_s(ei, lambda_l, s0_l),
-        )?;
+        let (l, c) = (&case.lines, &case.canopy);
+        let line = ClassConstants::lines(case, b0);
+        let canopy = ClassConstants::canopy(case, b0);
+        let masses = build::Masses::new(&line, &canopy, n_lines, m);
         let bag_body = bag::BagBody::new(case);
-        if let Some(tau) = bag_body.map(|b| b.bridle_time_scale_s()) {
-            // omega dt <= 0.5: well inside the explicit step's limit of 2 for the mode.
-            if dt_s > 0.5 * tau {
-                return Err(CaseError::invalid(
-                    "pilot.bridle_length_ft",
-                    format!(
-                        "the bridle's mode (time scale {tau:.3e} s from its stiffness, the pilot's and the empty bag's mass) needs a step <= {:.3e} s, and the step is {dt_s:.3e} s: make the bridle longer or more elastic, or the step smaller",
-                        0.5 * tau
-                    ),
-                ));
-            }
-        }
-        // Where the step comes from, for the messages that refuse it (made only for them).
-        let step_from = || step_source(case.solver.dt_s, courant, min_transit, s0_l, s0_c);
-        if !(dt_s.is_finite() && dt_s > 0.0) {
-            return Err(CaseError::invalid(
-                "solver.courant",
-                format!(
-                    "the step is {} s ({}): the lines' or canopy's stiffness, weight and length give no usable step",
-                    short_sig(dt_s),
-                    step_from()
-                ),
-            ));
-        }
-        let steps = (case.solver.t_end_s / dt_s * (1.0 - 1e-12)).ceil();
-        if steps > MAX_STEPS as f64 {
-            return Err(CaseError::invalid(
-                "solver.t_end_s",
-                format!(
-                    "{} s needs {} steps of {} s (the step: {}); at most {MAX_STEPS} are allowed",
-                    short(case.solver.t_end_s),
-                    short_sig(steps),
-                    short_sig(dt_s),
-                    step_from()
-                ),
-            ));
-        }
-
+        let step = build::Stepping::new(case, &line, &canopy, bag_body.as_ref())?;
+        let dt_s = step.dt_s;
+        let run_on = build::RunOn::new(case, &line, &canopy, &step)?;
+        let work = build::work(case, &step, &run_on, m)?;
+        let load_filter = build::load_filter(case, dt_s)?;
+        let (strength_lb, members) = build::members(case, n_lines, m);
         let alpha = rad(case.flight.aoa_deg);
         let speed = if case.forebody.fixed {
             0.0
         } else {
             case.flight.mach * air.a_ft_s
         };
-        let pilot_cds = case.aero.pilot.then(|| {
-            (
-                Table::new(&case.pilot.cds_ft2_vs_mach, Axis::Linear)
-                    .expect("validated: pilot table"),
-                case.pilot.cds_scale,
-            )
-        });
-
-        // The snatch window: twice the whole chain's wave transit.
-        let chain_transit_s = l.length_ft / line.elastic.wave_speed_ft_s
-            + c.length_ft / canopy.elastic.wave_speed_ft_s;
-        let snatch_window_s = case.loads.snatch_window_s.unwrap_or(2.0 * chain_transit_s);
-        let run_on = (snatch_window_s / dt_s).ceil();
-        if steps + run_on > MAX_STEPS as f64 {
-            let (field, what) = match case.loads.snatch_window_s {
-                Some(_) => ("loads.snatch_window_s", String::new()),
-                // The default window is derived: name what it came from.
-                None => (
-                    "solver.t_end_s",
-                    " (the snatch window, by default twice the chain's wave transit from lines.length_ft and canopy.length_ft)".to_string(),
-                ),
-            };
-            return Err(CaseError::invalid(
-                field,
-                format!(
-                    "the snatch window{what} of {} s is {} steps of {} s past t_end's {}; at most {MAX_STEPS} steps in all",
-                    short_sig(snatch_window_s),
-                    short_sig(run_on),
-                    short_sig(dt_s),
-                    short_sig(steps)
-                ),
-            ));
-        }
-        let run_on_steps = run_on as u64;
-        let work = work::Work::new(
-            steps + run_on,
-            m + 1,
-            dt_s,
-            case.solver.t_end_s,
-            case.solver.sample_interval_s,
-            case.loads.filter_hz.is_some(),
-        );
-        work.check_memory()?;
-        if !case.solver.allow_long {
-            work.check_time()?;
-        }
-        let step_rate_hz = 1.0 / dt_s;
-        let load_filter = match case.loads.filter_hz {
-            None => None,
-            Some(hz) => Some(
-                crate::signal::ZeroPhaseLowPass::new(hz, step_rate_hz).ok_or_else(|| {
-                    CaseError::invalid(
-                        "loads.filter_hz",
-                        format!(
-                            "must be above 0 and under half the step rate ({:.0} Hz at dt = {dt_s:.3e} s), got {hz}",
-                            0.5 * step_rate_hz
-                        ),
-                    )
-                })?,
-            ),
-        };
-        let strength_lb = (0..m)
-            .map(|j| {
-                if j < n_lines {
-                    l.rated_strength_lb * f64::from(l.count)
-                } else {
-                    c.total_strength_lb
-                }
-            })
-            .collect();
-        let members = (0..m)
-            .map(|j| if j < n_lines { f64::from(l.count) } else { 1.0 })
-            .collect();
-        let release_share_slug = (0..m)
-            .map(|k| {
-                if k == 0 {
-                    seg_mass(0)
-                } else {
-                    0.5 * seg_mass(k)
-                }
-            })
-            .collect();
-
         let snap_ft_s = (line.elastic.wave_speed_ft_s * l.break_strain)
             .max(canopy.elastic.wave_speed_ft_s * c.break_strain);
-        let runaway = runaway_speed_ft_s(speed, case.bag.ejection_speed_ft_s, snap_ft_s);
-
         Ok(Self {
             n_lines,
-            n_canopy,
+            n_canopy: m - n_lines,
             m,
             c_a: aero::skin_friction_coefficient(
                 case.aero.skin_friction.c_a0(),
@@ -566,7 +374,7 @@ impl Model {
             line,
             canopy,
             line_length_ft: l.length_ft,
-            node_mass_slug,
+            node_mass_slug: masses.node_mass_slug,
             forebody_mass_slug: slug_from_lb(case.forebody.weight_lb),
             forebody_fixed: case.forebody.fixed,
             forebody_cds_ft2: if case.aero.forebody {
@@ -578,7 +386,7 @@ impl Model {
                 Some(_) => case.bag.weight_lb - case.pilot.weight_lb,
                 None => case.bag.weight_lb,
             }),
-            chain_mass_slug,
+            chain_mass_slug: masses.chain_mass_slug,
             tie_threshold_lb: ties::tie_thresholds(&case.ties, l.length_ft, n_lines, m),
             air,
             v0: DVec2::new(speed, 0.0),
@@ -588,34 +396,34 @@ impl Model {
             } else {
                 DVec2::ZERO
             },
-            chain_aero,
+            chain_aero: case.aero.chain,
             crossflow: Crossflow::new(&case.aero),
             bag_diameter_ft: case.bag.diameter_ft,
-            pilot_cds,
+            pilot_cds: build::pilot_cds(case),
             ejection_speed_ft_s: case.bag.ejection_speed_ft_s,
             extraction_stroke_ft: case.bag.extraction_stroke_ft,
             dt_s,
-            courant,
-            max_steps: steps as u64,
+            courant: step.courant,
+            max_steps: step.steps as u64,
             sample_interval_s: case.solver.sample_interval_s,
             integrator: case.solver.integrator,
             node_load: case.aero.node_load,
-            bending_ei_lb_ft2: ei,
+            bending_ei_lb_ft2: l.bending_stiffness_lb_ft2,
             hourglass_damping: l.hourglass_damping,
             zigzag_damping: l.zigzag_damping,
             line_sail_threshold_ft: l
                 .line_sail_threshold_ft
                 .unwrap_or(l.length_ft / DEFAULT_SAIL_THRESHOLD_SEGMENTS),
-            runaway_speed_ft_s: runaway,
-            snatch_window_s,
-            run_on_steps,
+            runaway_speed_ft_s: runaway_speed_ft_s(speed, case.bag.ejection_speed_ft_s, snap_ft_s),
+            snatch_window_s: run_on.snatch_window_s,
+            run_on_steps: run_on.steps as u64,
             work,
             load_filter,
             filter_hz: case.loads.filter_hz,
             strength_lb,
             members,
             payout: case.bag.payout,
-            release_share_slug,
+            release_share_slug: masses.release_share_slug,
             bag_body,
             pilot_fill_time_s: case.pilot.fill_time_s,
             bag_cds_ft2: if case.aero.pilot {
