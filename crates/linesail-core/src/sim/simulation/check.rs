@@ -11,23 +11,9 @@ impl Simulation {
     pub(super) fn check_state(&mut self, interior: Option<Verdict>) -> Result<(), SimError> {
         let st = &self.state;
         let model = &self.model;
-        let bad = |body| {
-            Err(SimError::NonFinite {
-                time_s: st.t_s,
-                body,
-                dt_s: model.dt_s,
-            })
-        };
+        let bad = |body| Err(self.non_finite(body));
         let bound2 = model.runaway_speed_ft_s * model.runaway_speed_ft_s;
-        let runaway = |body, rel: DVec2| {
-            Err(SimError::Runaway {
-                time_s: st.t_s,
-                body,
-                speed_ft_s: rel.length(),
-                bound_ft_s: model.runaway_speed_ft_s,
-                dt_s: model.dt_s,
-            })
-        };
+        let runaway = |body, rel: DVec2| Err(self.runaway(body, rel));
         let v0 = st.vel[0];
         if !(st.bag_pos.is_finite() && st.bag_vel.is_finite()) {
             return bad(Body::Bag);
@@ -96,6 +82,18 @@ impl Simulation {
                 return Ok(());
             }
         }
+        self.first_bad_body(fastest)
+    }
+
+    /// The bodies one by one, after the check of all at once failed: the first that is not
+    /// finite or outruns the bound, or (should none be) the fastest speed kept.
+    #[cold]
+    fn first_bad_body(&mut self, mut fastest: f64) -> Result<(), SimError> {
+        let st = &self.state;
+        let bound2 = self.model.runaway_speed_ft_s * self.model.runaway_speed_ft_s;
+        let v0 = st.vel[0];
+        let bad = |body| Err(self.non_finite(body));
+        let runaway = |body, rel: DVec2| Err(self.runaway(body, rel));
         for j in 0..=st.deployed {
             let body = if j == 0 {
                 Body::Forebody
@@ -119,5 +117,25 @@ impl Simulation {
         }
         self.max_rel_speed2 = self.max_rel_speed2.max(fastest);
         Ok(())
+    }
+
+    /// The error of `body` turned non-finite at the end of this step.
+    fn non_finite(&self, body: Body) -> SimError {
+        SimError::NonFinite {
+            time_s: self.state.t_s,
+            body,
+            dt_s: self.model.dt_s,
+        }
+    }
+
+    /// The error of `body` moving at `rel` relative to the forebody, past the bound.
+    fn runaway(&self, body: Body, rel: DVec2) -> SimError {
+        SimError::Runaway {
+            time_s: self.state.t_s,
+            body,
+            speed_ft_s: rel.length(),
+            bound_ft_s: self.model.runaway_speed_ft_s,
+            dt_s: self.model.dt_s,
+        }
     }
 }

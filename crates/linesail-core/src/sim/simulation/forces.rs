@@ -288,19 +288,17 @@ impl Simulation {
         }
     }
 
-    /// Accelerations of nodes 0..=k into `self.acc`; returns the bag's.
-    /// With `interior`, nodes 1..k-1 are left to the interior pass.
+    /// The chain's forces on nodes 1..=k into `self.acc`: each node's two tensions, the
+    /// chain's aerodynamics, bending and the hourglass and zigzag controls. Where the force
+    /// is the fused path's (the tensions and the node's own strip alone), nodes 1..k-1 get
+    /// their accelerations here already (unless the interior pass steps them), and the
+    /// answer is `true`.
     #[inline(always)]
-    pub(super) fn accelerations(&mut self, k: usize, paying_out: bool, interior: bool) -> DVec2 {
-        let model = &self.model;
-        let g = model.gravity;
-        let rho = model.air.rho_slug_ft3;
-
-        // Forces first, in `self.acc`: the forebody's riser tension and drag, each node's
-        // two tensions, the chain's aerodynamics, bending and hourglass damping.
-        self.acc[0] = self.pull[0] + aero::drag(rho, self.state.vel[0], model.forebody_cds_ft2);
+    fn chain_forces(&mut self, k: usize, interior: bool) -> bool {
         // Where each node's force is its two tensions and its own strip, nodes 1..k-1 get
         // their acceleration in one pass (the same sums and division as the passes below).
+        let model = &self.model;
+        let g = model.gravity;
         let fused = k >= 1 && fused_forces(model);
         if fused {
             if interior {
@@ -337,6 +335,21 @@ impl Simulation {
                 self.add_zigzag_damping(k);
             }
         }
+        fused
+    }
+
+    /// Accelerations of nodes 0..=k into `self.acc`; returns the bag's.
+    /// With `interior`, nodes 1..k-1 are left to the interior pass.
+    #[inline(always)]
+    pub(super) fn accelerations(&mut self, k: usize, paying_out: bool, interior: bool) -> DVec2 {
+        let model = &self.model;
+        let g = model.gravity;
+        let rho = model.air.rho_slug_ft3;
+
+        // Forces first, in `self.acc`: the forebody's riser tension and drag, each node's
+        // two tensions, the chain's aerodynamics, bending and hourglass damping.
+        self.acc[0] = self.pull[0] + aero::drag(rho, self.state.vel[0], model.forebody_cds_ft2);
+        let fused = self.chain_forces(k, interior);
         let model = &self.model;
 
         // Bag: tension of the paying-out segment, pilot drag, gravity. A body bag's pilot
