@@ -29,3 +29,4 @@ mod resolved;
 mod results;
 mod sensitivity;
 mod study_pages;
+mod terms;

@@ -6,6 +6,7 @@ pub mod measures;
 pub mod run;
 pub mod simulation;
 pub mod state;
+pub mod terms;
 pub mod timeline;
 
 pub use loads::{LoadSet, Loads, Margin, Peak, UNLOADED_FRACTION};

@@ -2,6 +2,7 @@
 //! start-of-step state, then the integrator, then at most one node out of the bag.
 
 use super::state::State;
+use super::terms::{self, Path};
 use crate::case::{Case, Integrator, NodeLoad, Payout};
 use crate::error::{Body, CaseError, SimError};
 use crate::model::tension::Elastic;
@@ -85,9 +86,9 @@ pub struct Simulation {
     bag_alpha: f64,
     pilot_acc: DVec2,
     bridle_tension: f64,
-    /// Whether the case takes the interior pass (`interior.rs`) where the step is packed:
-    /// the fused path's options, and a crossflow table with a lanes view.
-    interior_pass: bool,
+    /// The path the step takes for this case, from its terms ([`terms::path_of`]):
+    /// [`Path::Packed`] takes the interior pass (`interior.rs`) where the step is packed.
+    path: Path,
     /// The interior pass's scratch.
     #[cfg(packed)]
     interior_work: interior::Work,
@@ -102,13 +103,8 @@ impl Simulation {
     /// A simulation of an already derived model at t = 0.
     pub fn from_model(model: Model) -> Self {
         let n = model.m + 1;
-        let interior_pass = cfg!(packed)
-            && fused_forces(&model)
-            && matches!(model.integrator, Integrator::Euler | Integrator::Symplectic)
-            && !model.crossflow.uses_reynolds()
-            && model.crossflow.mach_lanes().is_some();
         Self {
-            interior_pass,
+            path: terms::path_of(&model, cfg!(packed)),
             #[cfg(packed)]
             interior_work: interior::Work::default(),
             state: State::initial(&model),
@@ -129,6 +125,11 @@ impl Simulation {
             pilot_acc: DVec2::ZERO,
             bridle_tension: 0.0,
         }
+    }
+
+    /// The path the step takes for this case ([`terms::path_of`]).
+    pub fn path(&self) -> Path {
+        self.path
     }
 
     /// The model's constants.
@@ -240,7 +241,7 @@ impl Simulation {
         self.segments(k, packed);
         // Nodes 1..k-1 in the interior pass after the rest is stepped (they read nothing
         // the rest writes but the forebody's new velocity, for the state check).
-        let interior = packed && self.interior_pass && k >= 2;
+        let interior = packed && self.path == Path::Packed && k >= 2;
         let bag_acc = self.accelerations(k, !run_on, interior);
         if self.model.integrator == Integrator::ImplicitTension {
             self.integrate_implicit(k, bag_acc);
@@ -356,17 +357,6 @@ impl Simulation {
             None
         }
     }
-}
-
-/// Whether each node's force is its two tensions and its own strip (the paper's or the
-/// centred node load, chain aerodynamics, no bending, no hourglass damping): the fused
-/// path of [`Simulation::accelerations`], and the interior pass's first condition.
-fn fused_forces(model: &Model) -> bool {
-    model.chain_aero
-        && model.node_load != NodeLoad::Segment
-        && model.bending_ei_lb_ft2 <= 0.0
-        && model.hourglass_damping <= 0.0
-        && model.zigzag_damping <= 0.0
 }
 
 /// Whether steps run the AVX2 copy of [`Simulation::advance`]: where the CPU has AVX2,

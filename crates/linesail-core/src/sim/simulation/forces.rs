@@ -299,7 +299,7 @@ impl Simulation {
         // their acceleration in one pass (the same sums and division as the passes below).
         let model = &self.model;
         let g = model.gravity;
-        let fused = k >= 1 && fused_forces(model);
+        let fused = k >= 1 && self.path != Path::Plain;
         if fused {
             if interior {
                 self.strip_f[k] = self.last_strip_force(k);

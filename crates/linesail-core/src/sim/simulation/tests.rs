@@ -124,7 +124,11 @@ fn the_interior_pass_steps_every_node_as_the_plain_step_does_bit_for_bit() {
         )],
     ] {
         let sim = bent_chain(&options, false);
-        assert!(sim.interior_pass, "{options:?} takes the interior pass");
+        assert_eq!(
+            sim.path,
+            Path::Packed,
+            "{options:?} takes the interior pass"
+        );
         let steps = sim.model.crossflow.mach_lanes().unwrap().steps;
         let uneven = options
             .iter()
@@ -173,7 +177,11 @@ fn the_interior_pass_steps_every_node_as_the_plain_step_does_bit_for_bit() {
             ("solver.integrator", "implicit_tension"),
         ],
     ] {
-        assert!(!bent_chain(&options, false).interior_pass, "{options:?}");
+        assert_ne!(
+            bent_chain(&options, false).path,
+            Path::Packed,
+            "{options:?}"
+        );
     }
 }
 
@@ -445,4 +453,78 @@ fn the_odd_even_mode_of_a_taut_chain_decays_at_the_predicted_rate() {
         (measured / rate - 1.0).abs() < 0.05,
         "measured decay {measured:.3} /s against {rate:.3} /s"
     );
+}
+
+/// F-111 under `options`, stepped until 40 nodes are out.
+fn forty_out(options: &[(&str, &str)]) -> Simulation {
+    let case = crate::case::with_overrides(
+        &crate::case::builtin("f111").unwrap(),
+        options.iter().copied(),
+    )
+    .unwrap();
+    let mut sim = Simulation::new(&case).unwrap();
+    while sim.state.deployed < 40 {
+        sim.step().unwrap();
+    }
+    sim
+}
+
+#[test]
+fn every_term_applies_in_its_example_and_the_step_takes_a_path_that_computes_it() {
+    use crate::sim::terms::{PATHS, TERMS};
+    for t in TERMS {
+        // Every term has the plain path, and a path listed brings every plainer one.
+        assert!(t.paths.contains(&Path::Plain), "{}", t.name);
+        for (i, p) in PATHS.iter().enumerate() {
+            if t.paths.contains(p) {
+                assert!(PATHS[..i].iter().all(|q| t.paths.contains(q)), "{}", t.name);
+            }
+        }
+        let case = crate::case::with_overrides(
+            &crate::case::builtin("f111").unwrap(),
+            t.example.iter().copied(),
+        )
+        .unwrap();
+        let sim = Simulation::new(&case).unwrap();
+        assert!((t.applies)(&sim.model), "{}: {:?}", t.name, t.example);
+        assert!(t.paths.contains(&sim.path), "{}: {:?}", t.name, sim.path);
+        // A term only the plain path computes sends its case down the plain path.
+        if t.paths == [Path::Plain] {
+            assert_eq!(sim.path, Path::Plain, "{}", t.name);
+        }
+    }
+    // The default case takes the most specialised path the build has.
+    let f111 = Simulation::new(&crate::case::builtin("f111").unwrap()).unwrap();
+    let best = if cfg!(packed) {
+        Path::Packed
+    } else {
+        Path::Fused
+    };
+    assert_eq!(f111.path(), best);
+}
+
+#[test]
+fn every_path_gives_the_plain_paths_bits_under_every_term() {
+    // Each term's example on the path the step chose for it, and on the plain path from
+    // the same state: the same state after 300 steps, bit for bit.
+    for t in crate::sim::terms::TERMS {
+        let sim = forty_out(t.example);
+        if sim.path == Path::Plain {
+            continue;
+        }
+        let (mut chosen, mut plain) = (sim.clone(), sim);
+        plain.path = Path::Plain;
+        for _ in 0..300 {
+            let a = chosen.step().map(|_| ());
+            let b = plain.step().map(|_| ());
+            assert_eq!(a, b, "{}", t.name);
+        }
+        assert_eq!(
+            format!("{:?}", chosen.state),
+            format!("{:?}", plain.state),
+            "{} on {:?}",
+            t.name,
+            chosen.path
+        );
+    }
 }
