@@ -34,7 +34,8 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let out = linesail::run(&c)?;
     let s = &out.summary;
     let at = |t: Option<f64>| t.map_or("not reached".to_string(), |t| format!("{t:.4} s"));
-    println!("{}", c.name);
+    // The case as set: its name and what the overrides changed.
+    println!("{}", case::title(&base, &c, &[]));
     println!("  line stretch    {}", at(s.line_stretch_s));
     println!("  canopy stretch  {}", at(s.canopy_stretch_s));
     println!(

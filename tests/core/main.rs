@@ -15,6 +15,7 @@ mod cases;
 mod citations;
 mod deployment;
 mod document;
+mod fields;
 mod formulas;
 mod headless;
 mod inspect;
