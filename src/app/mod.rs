@@ -466,20 +466,8 @@ impl LinesailApp {
             }
             Action::ToggleShortcuts => self.help.open = !self.help.open,
             Action::Compare(None) => self.compare.run = None,
-            Action::OpenPane(pane, open) => {
-                match pane {
-                    layout::Pane::Plots => self.settings.show_plots = open,
-                    layout::Pane::Map => self.settings.show_map = open,
-                    _ => {}
-                }
-                layout::set_open(&mut self.layout, pane, open);
-            }
-            Action::ResetLayout => {
-                self.layout = layout::default_tree();
-                self.settings.show_plots = true;
-                self.settings.show_map = false;
-                self.sync_layout();
-            }
+            Action::OpenPane(pane, open) => layout::set_open(&mut self.layout, pane, open),
+            Action::ResetLayout => self.layout = layout::default_tree(),
             Action::Compare(Some(with)) => {
                 let c = ctx.clone();
                 if let Err(e) = self
@@ -588,7 +576,7 @@ impl LinesailApp {
 
     /// Asks the stepper for the Map panel's missing cells, if the panel is open.
     fn ask_map(&mut self) {
-        if self.settings.show_map {
+        if layout::is_open(&self.layout, layout::Pane::Map) {
             if let Some(req) = self.map.want(self.generation, &self.case) {
                 self.stepper
                     .start_map(self.generation, self.case.clone(), req);
@@ -793,18 +781,6 @@ impl LinesailApp {
         }
     }
 
-    /// Shows the Plots and Map panes as the settings (the toolbar's switches) say.
-    fn sync_layout(&mut self) {
-        for (pane, open) in [
-            (layout::Pane::Plots, self.settings.show_plots),
-            (layout::Pane::Map, self.settings.show_map),
-        ] {
-            if layout::is_open(&self.layout, pane) != open {
-                layout::set_open(&mut self.layout, pane, open);
-            }
-        }
-    }
-
     /// The layout of the panes.
     pub fn layout(&self) -> &egui_tiles::Tree<layout::Pane> {
         &self.layout
@@ -857,7 +833,7 @@ impl eframe::App for LinesailApp {
                 status: self.status.as_ref(),
                 activity: activity::activity(
                     &self.live,
-                    self.settings.show_map.then(|| self.map.progress()),
+                    layout::is_open(&self.layout, layout::Pane::Map).then(|| self.map.progress()),
                 ),
             };
             for a in toolbar::show(ui, view, &mut self.settings) {
@@ -871,7 +847,6 @@ impl eframe::App for LinesailApp {
             }
         });
         self.view.fit = self.fit_box();
-        self.sync_layout();
         // The tiles draw the panes through the app; the tree is lent out meanwhile.
         let mut tree = std::mem::replace(
             &mut self.layout,
@@ -887,6 +862,9 @@ impl eframe::App for LinesailApp {
                 tree.ui(&mut panes, ui);
             });
         self.layout = tree;
+        // A case changed inside a pane found no Map open while the tree was lent: ask
+        // for its cells now that the tree, the record of what is shown, is back.
+        self.ask_map();
         self.help.show(&ctx);
         let arrived = self.files.show(&ctx, self.view_rect);
         self.apply_all(arrived, &ctx);
@@ -901,7 +879,7 @@ impl eframe::App for LinesailApp {
         if self.time.playing
             || self.live.busy()
             || comparing
-            || (self.settings.show_map && self.map.pending())
+            || (layout::is_open(&self.layout, layout::Pane::Map) && self.map.pending())
         {
             ctx.request_repaint();
         }
@@ -955,13 +933,6 @@ impl egui_tiles::Behavior<layout::Pane> for Panes<'_> {
         tiles: &mut egui_tiles::Tiles<layout::Pane>,
         tile: egui_tiles::TileId,
     ) -> bool {
-        if let Some(egui_tiles::Tile::Pane(pane)) = tiles.get(tile) {
-            match pane {
-                layout::Pane::Plots => self.app.settings.show_plots = false,
-                layout::Pane::Map => self.app.settings.show_map = false,
-                _ => {}
-            }
-        }
         tiles.set_visible(tile, false);
         if let Some(parent) = tiles.parent_of(tile) {
             if let Some(egui_tiles::Tile::Container(egui_tiles::Container::Tabs(t))) =

@@ -13,10 +13,6 @@ pub struct Settings {
     pub overlay: bool,
     /// Spacing of the overlaid instants, s. Default 0.05.
     pub overlay_every_s: f64,
-    /// The plots panel is open.
-    pub show_plots: bool,
-    /// The Map panel is open (its map is computed while it is).
-    pub show_map: bool,
     /// The "all fields" editor is open.
     pub show_editor: bool,
     /// The riser-tension plot shows the filtered reading (when the case has a filter).
@@ -27,7 +23,8 @@ pub struct Settings {
     pub last_case_source: Option<String>,
     /// Case and data files opened, newest first (at most [`RECENT_FILES`]).
     pub recent_files: Vec<String>,
-    /// The panes' layout (`None`: the default, [`super::layout::default_tree`]).
+    /// The panes' layout, and with it which panes are shown (`None`: the default,
+    /// [`super::layout::default_tree`]). The tree is the only record of what is shown.
     pub layout: Option<egui_tiles::Tree<super::layout::Pane>>,
 }
 
@@ -49,8 +46,6 @@ impl Default for Settings {
             time: TimeControl::default(),
             overlay: false,
             overlay_every_s: 0.05,
-            show_plots: true,
-            show_map: false,
             show_editor: false,
             riser_filtered: false,
             last_case_ron: None,

@@ -5,6 +5,7 @@
 //! what it asks of the app as [`Action`]s.
 
 use super::dialogs::FileAction;
+use super::layout::Pane;
 use super::settings::Settings;
 use super::{Action, Status};
 use crate::case::{self, Case};
@@ -134,10 +135,24 @@ pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<
         if has_baseline && ui.button("Clear baseline").clicked() {
             asked.push(Action::ClearBaseline);
         }
-        ui.checkbox(&mut settings.show_plots, "Plots")
-            .on_hover_text("The time histories and the tension along the chain, on the right");
-        ui.checkbox(&mut settings.show_map, "Map")
-            .on_hover_text("A coarse line-sail map of this case over angle of attack and pilot factor, computed after each run; click a cell to load it");
+        // What is shown is the layout's; a switch asks to open or close its pane.
+        for (pane, label, hover) in [
+            (
+                Pane::Plots,
+                "Plots",
+                "The time histories and the tension along the chain, on the right",
+            ),
+            (
+                Pane::Map,
+                "Map",
+                "A coarse line-sail map of this case over angle of attack and pilot factor, computed after each run; click a cell to load it",
+            ),
+        ] {
+            let mut open = super::layout::is_open(view.layout, pane);
+            if ui.checkbox(&mut open, label).on_hover_text(hover).changed() {
+                asked.push(Action::OpenPane(pane, open));
+            }
+        }
         ui.separator();
         if ui
             .button("?")

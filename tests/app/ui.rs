@@ -596,7 +596,10 @@ fn speed_loop_overlay_and_panels_set_in_the_ui_persist() {
             saved.time.speed,
             saved.time.looping,
             saved.overlay,
-            saved.show_plots
+            linesail::app::layout::is_open(
+                saved.layout.as_ref().unwrap(),
+                linesail::app::layout::Pane::Plots
+            )
         ),
         (0.5, false, true, false)
     );
