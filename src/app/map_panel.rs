@@ -5,6 +5,7 @@
 //! change starts a new one.
 
 use super::runner::MapRequest;
+use super::Action;
 use crate::case::Case;
 use crate::charts;
 use crate::study::map::{self, Map, MapSpec};
@@ -101,9 +102,9 @@ impl MapPanel {
     }
 
     /// Draws the panel for `case`: the map as it stands, the smallest pilot factor without
-    /// sail at the case's angle, and the chart. A click on a cell gives that cell's case,
-    /// for the app to run.
-    pub fn show(&self, ui: &mut Ui, case: &Case) -> Option<Case> {
+    /// sail at the case's angle, and the chart. A click on a cell asks the app to run that
+    /// cell's case.
+    pub fn show(&self, ui: &mut Ui, case: &Case) -> Option<Action> {
         ui.heading("Line-sail map");
         let (done, all) = self.progress();
         if done < all {
@@ -161,7 +162,9 @@ impl MapPanel {
                 &marks,
             );
         });
-        clicked.and_then(|i| map.spec.case(case, i).ok())
+        clicked
+            .and_then(|i| map.spec.case(case, i).ok())
+            .map(|c| Action::SetCase(Box::new(c)))
     }
 }
 

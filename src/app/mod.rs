@@ -98,6 +98,8 @@ pub enum Action {
     OpenPane(layout::Pane, bool),
     /// Back to the default layout.
     ResetLayout,
+    /// Move or play the timeline.
+    Time(TimeCommand),
 }
 
 /// What a file action reads of the app (a macro, not a method, so that the file panel's
@@ -468,6 +470,7 @@ impl LinesailApp {
             Action::Compare(None) => self.compare.run = None,
             Action::OpenPane(pane, open) => layout::set_open(&mut self.layout, pane, open),
             Action::ResetLayout => self.layout = layout::default_tree(),
+            Action::Time(cmd) => self.command(cmd),
             Action::Compare(Some(with)) => {
                 let c = ctx.clone();
                 if let Err(e) = self
@@ -665,8 +668,8 @@ impl LinesailApp {
             data: self.data.data(),
             pinned: pinned.as_ref(),
         };
-        if let Some(t) = plots::show(ui, shown, &mut self.settings.riser_filtered) {
-            self.command(TimeCommand::SetTime(t));
+        if let Some(a) = plots::show(ui, shown, &mut self.settings.riser_filtered) {
+            self.apply(a, &ui.ctx().clone());
         }
     }
 
@@ -683,8 +686,8 @@ impl LinesailApp {
 
     /// The Map pane.
     fn map_ui(&mut self, ui: &mut Ui) {
-        if let Some(c) = self.map.show(ui, &self.case) {
-            self.set_case(c);
+        if let Some(a) = self.map.show(ui, &self.case) {
+            self.apply(a, &ui.ctx().clone());
         }
     }
 
@@ -804,7 +807,7 @@ impl LinesailApp {
             .collect()
         });
         for c in pressed {
-            self.command(c);
+            self.apply(Action::Time(c), &ui.ctx().clone());
         }
     }
 }
@@ -842,8 +845,8 @@ impl eframe::App for LinesailApp {
         });
         egui::Panel::bottom("timeline").show(ui, |ui| {
             let end = self.live.times.last().copied().unwrap_or(0.0);
-            for c in timeline_bar::show(ui, &self.time, &self.live.timeline, end) {
-                self.command(c);
+            for a in timeline_bar::show(ui, &self.time, &self.live.timeline, end) {
+                self.apply(a, &ctx);
             }
         });
         self.view.fit = self.fit_box();

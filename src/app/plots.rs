@@ -5,6 +5,8 @@
 //! time. Below them, the tension along the chain at the time
 //! shown, with its running envelope and the strength.
 
+use super::time_control::TimeCommand;
+use super::Action;
 use crate::case::Case;
 use crate::measured::{Channel, EventName, Measured};
 use crate::sim::{EventKind, Sample, Timeline};
@@ -210,10 +212,10 @@ pub struct Histories<'a> {
     pub pinned: Option<&'a (String, Vec<[f64; 2]>)>,
 }
 
-/// Draws the plots; returns a time the user clicked, s. `filtered` picks the riser plot's
+/// Draws the plots; a click asks to move the time to where it fell. `filtered` picks the riser plot's
 /// reading (the filtered one exists when the case has a telemetry filter). Every time plot,
 /// the pinned body's among them, shares one time axis and cursor.
-pub fn show(ui: &mut Ui, h: Histories<'_>, filtered: &mut bool) -> Option<f64> {
+pub fn show(ui: &mut Ui, h: Histories<'_>, filtered: &mut bool) -> Option<Action> {
     let Histories {
         timeline,
         other,
@@ -342,7 +344,7 @@ pub fn show(ui: &mut Ui, h: Histories<'_>, filtered: &mut bool) -> Option<f64> {
         }
         chain_plot(ui, timeline, t_s, case, height);
     });
-    clicked
+    clicked.map(|t| Action::Time(TimeCommand::SetTime(t)))
 }
 
 /// The least spacing of a plot's grid lines, points (egui_plot's default).

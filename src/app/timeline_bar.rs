@@ -1,7 +1,8 @@
 //! The timeline: transport buttons, speed and loop, jumps to events, and the scrub bar with
-//! the events marked. It only sends [`TimeCommand`]s.
+//! the events marked. It only sends [`TimeCommand`]s, as [`Action::Time`].
 
 use super::time_control::{TimeCommand, TimeControl, SPEED_RANGE};
+use super::Action;
 use crate::sim::{EventKind, Timeline};
 use eframe::egui::{self, pos2, vec2, Color32, Role, Sense, Stroke, Ui, WidgetInfo};
 
@@ -9,7 +10,7 @@ use eframe::egui::{self, pos2, vec2, Color32, Role, Sense, Stroke, Ui, WidgetInf
 pub const SCRUB_LABEL: &str = "Timeline scrub bar";
 
 /// Draws the timeline; returns the commands the user gave.
-pub fn show(ui: &mut Ui, time: &TimeControl, timeline: &Timeline, end_s: f64) -> Vec<TimeCommand> {
+pub fn show(ui: &mut Ui, time: &TimeControl, timeline: &Timeline, end_s: f64) -> Vec<Action> {
     let mut cmds = Vec::new();
     // Wrapped: a narrow window (or a wide left panel) moves the last controls to a second
     // row instead of cutting them off.
@@ -109,7 +110,7 @@ pub fn show(ui: &mut Ui, time: &TimeControl, timeline: &Timeline, end_s: f64) ->
         );
     });
     scrub_bar(ui, time, timeline, end_s, &mut cmds);
-    cmds
+    cmds.into_iter().map(Action::Time).collect()
 }
 
 fn scrub_bar(
