@@ -107,14 +107,14 @@ pub enum Action {
 macro_rules! shown {
     ($app:ident, $scene:ident) => {
         files::Shown {
-            case: &$app.case,
-            outcome: $app.live.outcome.as_ref(),
+            case: &$app.run.case,
+            outcome: $app.run.live.outcome.as_ref(),
             scene: $scene.as_ref(),
             view: $app.view,
-            data: $app.data.data(),
+            data: $app.panels.data.data(),
             recent: &$app.settings.recent_files,
-            live: &$app.live,
-            original: &$app.original,
+            live: &$app.run.live,
+            original: &$app.run.original,
         }
     };
 }
@@ -122,16 +122,48 @@ macro_rules! shown {
 /// The app.
 pub struct LinesailApp {
     settings: Settings,
-    source: String,
-    original: Case,
-    case: Case,
     stepper: Box<dyn Stepper>,
+    /// The case shown and its run.
+    run: Current,
+    time: TimeControl,
+    clock: Clock,
+    view: ViewControl,
+    framing: Framing,
+    status: Option<Status>,
+    /// The panes that own their state.
+    panels: Panels,
+    /// The graphics backend and adapter, for the toolbar.
+    adapter: String,
+    /// The panes' tiles: the only record of which are shown.
+    layout: egui_tiles::Tree<layout::Pane>,
+}
+
+/// The case shown, where it came from, and its run.
+struct Current {
+    /// Where the case as loaded came from: a built-in name, a file, a link.
+    source: String,
+    /// The case as loaded (Reset goes back to it).
+    original: Case,
+    /// The case shown: the case as loaded with the edits since.
+    case: Case,
+    /// The run's generation: each change of the case starts a newer one.
     generation: u64,
     live: LiveRun,
+    /// The run pinned as the baseline, drawn faded under the next ones.
     baseline: Option<Outcome>,
-    time: TimeControl,
-    view: ViewControl,
-    status: Option<Status>,
+    /// When the run was started.
+    started: Instant,
+    /// Whether its whole deployment has been drawn.
+    first_drawn: bool,
+    /// Wall time from the last change to the frame that first drew its whole deployment.
+    shown_after: Option<web_time::Duration>,
+    /// The live case's model, for reading the bodies the pointer is over (built once per
+    /// run).
+    model: Option<(u64, crate::model::Model)>,
+}
+
+/// The panes that own their state, each with a `show` that returns `Action`s.
+struct Panels {
     /// The file actions: natively the dialogs and an export under way, on the web a
     /// screenshot on its way.
     files: files::FilesPanel,
@@ -141,32 +173,34 @@ pub struct LinesailApp {
     controls: controls::ControlsPanel,
     /// The line-sail map of the current case, filled in the background.
     map: map_panel::MapPanel,
-    last_frame: Option<Instant>,
-    run_started: Instant,
-    first_drawn: bool,
-    time_touched: bool,
+    /// The keyboard-shortcut overlay.
+    help: help::Shortcuts,
+    /// The Compare menu and the second run.
+    compare: compare::ComparePanel,
+}
+
+/// What the view keeps between frames besides its control: its fitted box, where it was
+/// drawn, whether it is still to be framed, and the body pinned in it.
+struct Framing {
+    /// The fitted box and the run and instant count it was fitted to.
     fit: Option<(u64, usize, view::ViewBox)>,
-    /// Wall time from the last change to the frame that first drew its whole deployment.
-    shown_after: Option<web_time::Duration>,
     /// Where the view was drawn last frame, points (the web export crops a screenshot to it).
     view_rect: Option<egui::Rect>,
-    /// The graphics backend and adapter, for the toolbar.
-    adapter: String,
     /// Whether the view is still to be framed on the chain at line stretch, as the app
     /// opens a case (docs/guide/app.md, "Framing"): once, when its first run is in, unless
     /// the view was framed by hand before.
     frame_on_open: bool,
     /// The body a click in the view pinned: its history joins the plots.
     pinned: Option<inspector::Pick>,
-    /// The keyboard-shortcut overlay.
-    help: help::Shortcuts,
-    /// The Compare menu and the second run.
-    compare: compare::ComparePanel,
-    /// The live case's model, for reading the bodies the pointer is over (built once per
-    /// run).
-    model: Option<(u64, crate::model::Model)>,
-    /// The panes' tiles.
-    layout: egui_tiles::Tree<layout::Pane>,
+}
+
+/// The wall clock that plays the timeline, and whether the user has taken the time in
+/// hand.
+struct Clock {
+    /// When the last frame was drawn (play advances the time by the wall time since).
+    last_frame: Option<Instant>,
+    /// Whether the user has moved the time: until then each run is shown at line stretch.
+    touched: bool,
 }
 
 impl LinesailApp {
@@ -213,10 +247,10 @@ impl LinesailApp {
         let (case, source) = startup.case.unwrap_or((case, source));
         let mut app = Self::with_case(cc.egui_ctx.clone(), settings, case, source);
         app.adapter = adapter;
-        app.files.detect_dialogs();
+        app.panels.files.detect_dialogs();
         // Files named on the command line join the recent ones, as opened files do.
-        if from_command_line && std::path::Path::new(&app.source).is_file() {
-            let source = app.source.clone();
+        if from_command_line && std::path::Path::new(&app.run.source).is_file() {
+            let source = app.run.source.clone();
             app.settings.remember(&source);
         }
         if let Some(d) = startup.data {
@@ -256,33 +290,41 @@ impl LinesailApp {
         let time = settings.time.clone();
         let mut app = Self {
             settings,
-            source,
-            original: case.clone(),
-            case: case.clone(),
             stepper,
-            generation: 0,
-            live: LiveRun::new(0, case),
-            baseline: None,
+            run: Current {
+                source,
+                original: case.clone(),
+                case: case.clone(),
+                generation: 0,
+                live: LiveRun::new(0, case),
+                baseline: None,
+                started: Instant::now(),
+                first_drawn: false,
+                shown_after: None,
+                model: None,
+            },
             time,
+            clock: Clock {
+                last_frame: None,
+                touched: false,
+            },
             view: ViewControl::default(),
+            framing: Framing {
+                fit: None,
+                view_rect: None,
+                frame_on_open: true,
+                pinned: None,
+            },
             status: None,
-            files: files::FilesPanel::default(),
-            data: data_panel::DataPanel::default(),
-            controls: controls::ControlsPanel::default(),
-            map: map_panel::MapPanel::default(),
-            last_frame: None,
-            run_started: Instant::now(),
-            first_drawn: false,
-            time_touched: false,
-            frame_on_open: true,
-            fit: None,
-            shown_after: None,
-            view_rect: None,
+            panels: Panels {
+                files: files::FilesPanel::default(),
+                data: data_panel::DataPanel::default(),
+                controls: controls::ControlsPanel::default(),
+                map: map_panel::MapPanel::default(),
+                help: help::Shortcuts::default(),
+                compare: compare::ComparePanel::default(),
+            },
             adapter: String::new(),
-            pinned: None,
-            model: None,
-            help: help::Shortcuts::default(),
-            compare: compare::ComparePanel::default(),
             layout: layout::default_tree(),
         };
         // A stored layout that holds every pane comes back; another is the default.
@@ -296,12 +338,12 @@ impl LinesailApp {
 
     /// The case being shown.
     pub fn case(&self) -> &Case {
-        &self.case
+        &self.run.case
     }
 
     /// The run being shown.
     pub fn live(&self) -> &LiveRun {
-        &self.live
+        &self.run.live
     }
 
     /// The timeline's state.
@@ -317,7 +359,7 @@ impl LinesailApp {
     /// Which file dialogs the app opens (the system's, or its own browser).
     #[cfg(not(target_arch = "wasm32"))]
     pub fn set_file_dialogs(&mut self, backend: picker::Backend) {
-        self.files.picker.backend = backend;
+        self.panels.files.picker.backend = backend;
     }
 
     /// The recent files, newest first.
@@ -327,7 +369,7 @@ impl LinesailApp {
 
     /// The Map panel's state.
     pub fn map_panel(&self) -> &map_panel::MapPanel {
-        &self.map
+        &self.panels.map
     }
 
     /// The view's pan, zoom, follow mode and inset.
@@ -337,14 +379,14 @@ impl LinesailApp {
 
     /// The body pinned in the view, whose history the plots show.
     pub fn pinned(&self) -> Option<inspector::Pick> {
-        self.pinned
+        self.framing.pinned
     }
 
     /// Builds the live run's model if this run has none yet.
     fn ensure_model(&mut self) {
-        let g = self.live.generation;
-        if self.model.as_ref().is_none_or(|(mg, _)| *mg != g) {
-            self.model = crate::model::Model::new(&self.live.case)
+        let g = self.run.live.generation;
+        if self.run.model.as_ref().is_none_or(|(mg, _)| *mg != g) {
+            self.run.model = crate::model::Model::new(&self.run.live.case)
                 .ok()
                 .map(|m| (g, m));
         }
@@ -361,14 +403,14 @@ impl LinesailApp {
             .hover_pos()
             .and_then(|p| inspector::pick(inst, &map, p));
         if response.clicked() && !response.double_clicked() {
-            self.pinned = picked;
+            self.framing.pinned = picked;
         }
         let Some(pick) = picked else {
             return;
         };
         self.ensure_model();
-        let tl = &self.live.timeline;
-        let (Some((_, model)), Some(sample)) = (&self.model, tl.nearest(self.time.t_s)) else {
+        let tl = &self.run.live.timeline;
+        let (Some((_, model)), Some(sample)) = (&self.run.model, tl.nearest(self.time.t_s)) else {
             return;
         };
         let lines = inspector::describe(model, tl, sample, pick);
@@ -382,32 +424,32 @@ impl LinesailApp {
 
     /// The Compare run, while comparing.
     pub fn compare(&self) -> Option<&compare::CompareRun> {
-        self.compare.run.as_ref()
+        self.panels.compare.run.as_ref()
     }
 
     /// The Compare run's scene at the time shown (its last sample, past its end).
     pub fn compare_scene(&self) -> Option<Scene> {
-        let r = self.compare.run.as_ref()?;
+        let r = self.panels.compare.run.as_ref()?;
         let tl = &r.live.timeline;
         let end = tl.samples.last()?.t_s;
         Scene::from_timeline(&r.live.case, tl, &[self.time.t_s.min(end)])
             .ok()
-            .map(|s| s.with_film(self.data.data()))
+            .map(|s| s.with_film(self.panels.data.data()))
     }
 
     /// Whether the keyboard-shortcut overlay is open.
     pub fn shortcuts_open(&self) -> bool {
-        self.help.open
+        self.panels.help.open
     }
 
     /// Whether the pinned baseline exists.
     pub fn has_baseline(&self) -> bool {
-        self.baseline.is_some()
+        self.run.baseline.is_some()
     }
 
     /// The current scene (what the view draws now).
     pub fn scene(&self) -> Option<Scene> {
-        let tl = &self.live.timeline;
+        let tl = &self.run.live.timeline;
         if tl.samples.is_empty() {
             return None;
         }
@@ -423,29 +465,30 @@ impl LinesailApp {
         } else {
             vec![self.time.t_s]
         };
-        Scene::from_timeline(&self.live.case, tl, &times)
+        Scene::from_timeline(&self.run.live.case, tl, &times)
             .ok()
             .map(|s| {
-                s.with_film(self.data.data())
-                    .titled(self.live.title.clone())
+                s.with_film(self.panels.data.data())
+                    .titled(self.run.live.title.clone())
             })
     }
 
     /// The measured data shown over the model, if any.
     pub fn data(&self) -> Option<&crate::measured::Measured> {
-        self.data.data()
+        self.panels.data.data()
     }
 
     /// Shows `data` over the model from now on (it replaces any shown before).
     pub fn set_data(&mut self, data: crate::measured::Measured) {
-        self.status = Some(self.data.set(data));
+        self.status = Some(self.panels.data.set(data));
         layout::set_open(&mut self.layout, layout::Pane::Data, true);
     }
 
     /// The comparison of the finished run with the data (computed once per run).
     pub fn comparison(&mut self) -> Option<&crate::measured::Comparison> {
-        self.data
-            .comparison(self.live.generation, self.live.outcome.as_ref())
+        self.panels
+            .data
+            .comparison(self.run.live.generation, self.run.live.outcome.as_ref())
     }
 
     /// Applies what a panel asked for; `ctx` is the window's (a file action may open a
@@ -463,19 +506,20 @@ impl LinesailApp {
                 }
             },
             Action::Reset => {
-                let c = self.original.clone();
+                let c = self.run.original.clone();
                 self.set_case(c);
             }
-            Action::ToggleShortcuts => self.help.open = !self.help.open,
-            Action::Compare(None) => self.compare.run = None,
+            Action::ToggleShortcuts => self.panels.help.open = !self.panels.help.open,
+            Action::Compare(None) => self.panels.compare.run = None,
             Action::OpenPane(pane, open) => layout::set_open(&mut self.layout, pane, open),
             Action::ResetLayout => self.layout = layout::default_tree(),
             Action::Time(cmd) => self.command(cmd),
             Action::Compare(Some(with)) => {
                 let c = ctx.clone();
                 if let Err(e) = self
+                    .panels
                     .compare
-                    .start(with, &self.case, || platform::stepper(c))
+                    .start(with, &self.run.case, || platform::stepper(c))
                 {
                     self.status = Some(Status {
                         text: format!("cannot compare: {e}"),
@@ -485,19 +529,19 @@ impl LinesailApp {
             }
             Action::Begin(a) => {
                 let scene = self.scene();
-                let more = self.files.begin(a, &shown!(self, scene), ctx);
+                let more = self.panels.files.begin(a, &shown!(self, scene), ctx);
                 self.apply_all(more, ctx);
             }
             #[cfg(not(target_arch = "wasm32"))]
             Action::Perform(a, path) => {
                 let scene = self.scene();
-                let more = self.files.perform(a, &path, &shown!(self, scene));
+                let more = self.panels.files.perform(a, &path, &shown!(self, scene));
                 self.apply_all(more, ctx);
             }
             #[cfg(target_arch = "wasm32")]
             Action::Perform(..) => {}
-            Action::PinBaseline => self.baseline = self.live.outcome.clone(),
-            Action::ClearBaseline => self.baseline = None,
+            Action::PinBaseline => self.run.baseline = self.run.live.outcome.clone(),
+            Action::ClearBaseline => self.run.baseline = None,
             Action::Status(s) => self.status = Some(s),
             Action::Open(c, source) => self.load(*c, source),
             Action::ShowData(m) => self.set_data(*m),
@@ -526,63 +570,66 @@ impl LinesailApp {
 
     /// Whether an animation export is under way.
     pub fn exporting(&self) -> bool {
-        self.files.exporting()
+        self.panels.files.exporting()
     }
 
     /// Applies a timeline command.
     pub fn command(&mut self, cmd: TimeCommand) {
-        self.time_touched = true;
-        self.time.apply(cmd, &self.live.times);
+        self.clock.touched = true;
+        self.time.apply(cmd, &self.run.live.times);
     }
 
     /// The view box that fits the whole run so far (cached per run and sample count).
     fn fit_box(&mut self) -> Option<view::ViewBox> {
-        let tl = &self.live.timeline;
-        let key = (self.live.generation, tl.samples.len());
-        if self.fit.is_none_or(|(g, n, _)| (g, n) != key) {
+        let tl = &self.run.live.timeline;
+        let key = (self.run.live.generation, tl.samples.len());
+        if self.framing.fit.is_none_or(|(g, n, _)| (g, n) != key) {
             let all: Vec<f64> = tl.samples.iter().map(|s| s.t_s).collect();
-            let b = Scene::from_timeline(&self.live.case, tl, &all).ok()?.fit();
-            self.fit = Some((key.0, key.1, b));
+            let b = Scene::from_timeline(&self.run.live.case, tl, &all)
+                .ok()?
+                .fit();
+            self.framing.fit = Some((key.0, key.1, b));
         }
-        self.fit.map(|f| f.2)
+        self.framing.fit.map(|f| f.2)
     }
 
     /// Changes the case and re-runs it.
     pub fn set_case(&mut self, case: Case) {
-        self.case = case;
+        self.run.case = case;
         self.rerun();
     }
 
     fn rerun(&mut self) {
-        self.generation += 1;
-        self.live = LiveRun::new(self.generation, self.case.clone());
-        self.live.title = case::title(&self.original, &self.case, &[]);
-        self.run_started = Instant::now();
-        self.first_drawn = false;
-        self.shown_after = None;
-        self.stepper.start(self.generation, self.case.clone());
-        if let Some(st) = self.compare.live_changed(&self.case) {
+        self.run.generation += 1;
+        self.run.live = LiveRun::new(self.run.generation, self.run.case.clone());
+        self.run.live.title = case::title(&self.run.original, &self.run.case, &[]);
+        self.run.started = Instant::now();
+        self.run.first_drawn = false;
+        self.run.shown_after = None;
+        self.stepper
+            .start(self.run.generation, self.run.case.clone());
+        if let Some(st) = self.panels.compare.live_changed(&self.run.case) {
             self.status = Some(st);
         }
         self.ask_map();
-        self.settings.last_case_ron = Some(case::to_ron(&self.case));
-        self.settings.last_case_source = Some(self.source.clone());
+        self.settings.last_case_ron = Some(case::to_ron(&self.run.case));
+        self.settings.last_case_source = Some(self.run.source.clone());
     }
 
     fn load(&mut self, case: Case, source: String) {
-        self.original = case.clone();
-        self.source = source;
+        self.run.original = case.clone();
+        self.run.source = source;
         self.view = ViewControl::default();
-        self.frame_on_open = true;
+        self.framing.frame_on_open = true;
         self.set_case(case);
     }
 
     /// Asks the stepper for the Map panel's missing cells, if the panel is open.
     fn ask_map(&mut self) {
         if layout::is_open(&self.layout, layout::Pane::Map) {
-            if let Some(req) = self.map.want(self.generation, &self.case) {
+            if let Some(req) = self.panels.map.want(self.run.generation, &self.run.case) {
                 self.stepper
-                    .start_map(self.generation, self.case.clone(), req);
+                    .start_map(self.run.generation, self.run.case.clone(), req);
             }
         }
     }
@@ -598,11 +645,11 @@ impl LinesailApp {
                 item,
             } = u
             {
-                self.map.absorb(generation, index, item);
+                self.panels.map.absorb(generation, index, item);
                 continue;
             }
-            if self.live.absorb(u) {
-                if let Some(e) = &self.live.error {
+            if self.run.live.absorb(u) {
+                if let Some(e) = &self.run.live.error {
                     self.status = Some(Status {
                         text: format!("run failed: {e}"),
                         error: true,
@@ -610,8 +657,8 @@ impl LinesailApp {
                 }
                 // Until the user moves the time, show line stretch: the instant the paper's
                 // figures are about.
-                if !self.time_touched {
-                    if let Some(o) = &self.live.outcome {
+                if !self.clock.touched {
+                    if let Some(o) = &self.run.live.outcome {
                         self.time.t_s = o
                             .summary
                             .line_stretch_s
@@ -626,13 +673,14 @@ impl LinesailApp {
     fn controls_ui(&mut self, ui: &mut Ui) {
         egui::ScrollArea::vertical().show(ui, |ui| {
             let run = controls::RunShown {
-                live: &self.live,
-                shown_after: self.shown_after,
-                baseline: other_summary(&self.compare, self.baseline.as_ref()),
+                live: &self.run.live,
+                shown_after: self.run.shown_after,
+                baseline: other_summary(&self.panels.compare, self.run.baseline.as_ref()),
             };
-            let action = self
-                .controls
-                .show(ui, &self.case, run, self.settings.show_editor);
+            let action =
+                self.panels
+                    .controls
+                    .show(ui, &self.run.case, run, self.settings.show_editor);
             if let Some(a) = action {
                 self.apply(a, ui.ctx());
             }
@@ -642,30 +690,35 @@ impl LinesailApp {
     /// The plots pane.
     fn plots_ui(&mut self, ui: &mut Ui) {
         self.ensure_model();
-        let pinned = match (self.pinned, &self.model) {
-            (Some(p), Some((_, m))) => Some(inspector::history(m, &self.live.timeline, p)),
+        let pinned = match (self.framing.pinned, &self.run.model) {
+            (Some(p), Some((_, m))) => Some(inspector::history(m, &self.run.live.timeline, p)),
             _ => None,
         };
-        let label = self.compare.run.as_ref().map(|r| r.with.label());
-        let other = match (&self.compare.run, &label) {
+        let label = self.panels.compare.run.as_ref().map(|r| r.with.label());
+        let other = match (&self.panels.compare.run, &label) {
             (Some(r), Some(label)) => Some(plots::Other {
                 label,
                 timeline: &r.live.timeline,
                 colour: plots::COMPARE_COLOUR,
             }),
-            _ => self.baseline.as_ref().map(|b| plots::Other {
+            _ => self.run.baseline.as_ref().map(|b| plots::Other {
                 label: "baseline",
                 timeline: &b.timeline,
                 colour: plots::BASELINE_COLOUR,
             }),
         };
-        let case = self.live.outcome.as_ref().map_or(&self.case, |o| &o.case);
+        let case = self
+            .run
+            .live
+            .outcome
+            .as_ref()
+            .map_or(&self.run.case, |o| &o.case);
         let shown = plots::Histories {
-            timeline: &self.live.timeline,
+            timeline: &self.run.live.timeline,
             other,
             t_s: self.time.t_s,
             case,
-            data: self.data.data(),
+            data: self.panels.data.data(),
             pinned: pinned.as_ref(),
         };
         if let Some(a) = plots::show(ui, shown, &mut self.settings.riser_filtered) {
@@ -676,17 +729,19 @@ impl LinesailApp {
     /// The measured-data pane.
     fn data_ui(&mut self, ui: &mut Ui) {
         egui::ScrollArea::vertical().show(ui, |ui| {
-            let (generation, outcome) = (self.live.generation, self.live.outcome.as_ref());
-            if self.data.data().is_none() {
+            let (generation, outcome) = (self.run.live.generation, self.run.live.outcome.as_ref());
+            if self.panels.data.data().is_none() {
                 ui.weak("no measured data: Open data... in the toolbar, or drop a .csv here");
             }
-            self.data.show(ui, self.time.t_s, generation, outcome);
+            self.panels
+                .data
+                .show(ui, self.time.t_s, generation, outcome);
         });
     }
 
     /// The Map pane.
     fn map_ui(&mut self, ui: &mut Ui) {
-        if let Some(a) = self.map.show(ui, &self.case) {
+        if let Some(a) = self.panels.map.show(ui, &self.run.case) {
             self.apply(a, &ui.ctx().clone());
         }
     }
@@ -696,13 +751,13 @@ impl LinesailApp {
     fn view_ui(&mut self, ui: &mut Ui, ctx: &egui::Context) {
         self.frame_opening();
         if let Some(scene) = self.scene() {
-            let base = self.baseline.as_ref().and_then(|b| {
+            let base = self.run.baseline.as_ref().and_then(|b| {
                 let times: Vec<f64> = scene.instants.iter().map(|i| i.t_s).collect();
                 Scene::at_times(b, &times).ok()
             });
             let chosen = ui
                 .horizontal_wrapped(|ui| {
-                    let chosen = self.compare.menu(ui);
+                    let chosen = self.panels.compare.menu(ui);
                     ui.separator();
                     view_bar::show(ui, &scene, &mut self.view);
                     chosen
@@ -740,8 +795,8 @@ impl LinesailApp {
                     })
                     .inner;
                 // Told once both runs are in and the live one is drawn at its time.
-                let shown = self.first_drawn && !other.instants[0].line_nodes.is_empty();
-                if let Some(run) = &mut self.compare.run {
+                let shown = self.run.first_drawn && !other.instants[0].line_nodes.is_empty();
+                if let Some(run) = &mut self.panels.compare.run {
                     if shown && !run.drawn && run.live.outcome.is_some() {
                         run.drawn = true;
                         platform::compare_drawn(r.rect, other, &self.view);
@@ -749,12 +804,12 @@ impl LinesailApp {
                 }
             }
             self.inspect(&r, &scene);
-            self.view_rect = Some(r.rect);
-            if !self.first_drawn && self.live.outcome.is_some() {
-                self.first_drawn = true;
-                self.shown_after = Some(self.run_started.elapsed());
-                let run_s = self.live.elapsed.map_or(0.0, |d| d.as_secs_f64());
-                platform::first_drawn(self.generation, r.rect, &scene, &self.view, run_s);
+            self.framing.view_rect = Some(r.rect);
+            if !self.run.first_drawn && self.run.live.outcome.is_some() {
+                self.run.first_drawn = true;
+                self.run.shown_after = Some(self.run.started.elapsed());
+                let run_s = self.run.live.elapsed.map_or(0.0, |d| d.as_secs_f64());
+                platform::first_drawn(self.run.generation, r.rect, &scene, &self.view, run_s);
             }
         } else {
             ui.centered_and_justified(|ui| ui.label("running..."));
@@ -765,21 +820,21 @@ impl LinesailApp {
     /// stretch) once the first run is in: the whole run's box shows the chain as a strip
     /// across a fraction of the view. A view framed by hand before stays as it is.
     fn frame_opening(&mut self) {
-        if !self.frame_on_open {
+        if !self.framing.frame_on_open {
             return;
         }
         if self.view.view_box.is_some() || self.view.follow != view::Follow::Off {
-            self.frame_on_open = false;
+            self.framing.frame_on_open = false;
             return;
         }
-        let Some(out) = &self.live.outcome else {
+        let Some(out) = &self.run.live.outcome else {
             return;
         };
-        self.frame_on_open = false;
-        let tl = &self.live.timeline;
+        self.framing.frame_on_open = false;
+        let tl = &self.run.live.timeline;
         let end = tl.samples.last().map_or(0.0, |s| s.t_s);
         let t = out.summary.line_stretch_s.unwrap_or(end);
-        if let Ok(scene) = Scene::from_timeline(&self.live.case, tl, &[t]) {
+        if let Ok(scene) = Scene::from_timeline(&self.run.live.case, tl, &[t]) {
             self.view.view_box = Some(scene.chain_box());
         }
     }
@@ -817,26 +872,28 @@ impl eframe::App for LinesailApp {
         self.poll();
         self.apply_all(files::dropped(ui), &ui.ctx().clone());
         self.keys(ui);
-        self.help.keys(ui.ctx());
+        self.panels.help.keys(ui.ctx());
         let now = Instant::now();
-        if let Some(prev) = self.last_frame {
-            self.time.tick((now - prev).as_secs_f64(), &self.live.times);
+        if let Some(prev) = self.clock.last_frame {
+            self.time
+                .tick((now - prev).as_secs_f64(), &self.run.live.times);
         }
-        self.last_frame = Some(now);
+        self.clock.last_frame = Some(now);
         let ctx = ui.ctx().clone();
 
         egui::Panel::top("toolbar").show(ui, |ui| {
             let view = toolbar::ToolbarView {
-                source: &self.source,
-                case: &self.case,
-                has_baseline: self.baseline.is_some(),
-                compare_case: self.compare.run.as_ref().map(|r| &r.live.case),
+                source: &self.run.source,
+                case: &self.run.case,
+                has_baseline: self.run.baseline.is_some(),
+                compare_case: self.panels.compare.run.as_ref().map(|r| &r.live.case),
                 layout: &self.layout,
                 adapter: &self.adapter,
                 status: self.status.as_ref(),
                 activity: activity::activity(
-                    &self.live,
-                    layout::is_open(&self.layout, layout::Pane::Map).then(|| self.map.progress()),
+                    &self.run.live,
+                    layout::is_open(&self.layout, layout::Pane::Map)
+                        .then(|| self.panels.map.progress()),
                 ),
             };
             for a in toolbar::show(ui, view, &mut self.settings) {
@@ -844,8 +901,8 @@ impl eframe::App for LinesailApp {
             }
         });
         egui::Panel::bottom("timeline").show(ui, |ui| {
-            let end = self.live.times.last().copied().unwrap_or(0.0);
-            for a in timeline_bar::show(ui, &self.time, &self.live.timeline, end) {
+            let end = self.run.live.times.last().copied().unwrap_or(0.0);
+            for a in timeline_bar::show(ui, &self.time, &self.run.live.timeline, end) {
                 self.apply(a, &ctx);
             }
         });
@@ -868,11 +925,11 @@ impl eframe::App for LinesailApp {
         // A case changed inside a pane found no Map open while the tree was lent: ask
         // for its cells now that the tree, the record of what is shown, is back.
         self.ask_map();
-        self.help.show(&ctx);
-        let arrived = self.files.show(&ctx, self.view_rect);
+        self.panels.help.show(&ctx);
+        let arrived = self.panels.files.show(&ctx, self.framing.view_rect);
         self.apply_all(arrived, &ctx);
         self.settings.time = self.time.clone();
-        let comparing = match &mut self.compare.run {
+        let comparing = match &mut self.panels.compare.run {
             Some(r) => {
                 r.poll();
                 r.live.busy()
@@ -880,9 +937,9 @@ impl eframe::App for LinesailApp {
             None => false,
         };
         if self.time.playing
-            || self.live.busy()
+            || self.run.live.busy()
             || comparing
-            || (layout::is_open(&self.layout, layout::Pane::Map) && self.map.pending())
+            || (layout::is_open(&self.layout, layout::Pane::Map) && self.panels.map.pending())
         {
             ctx.request_repaint();
         }
