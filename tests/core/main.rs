@@ -20,6 +20,7 @@ mod formulas;
 mod headless;
 mod inspect;
 mod invariants;
+mod layering;
 mod limits;
 mod loads;
 mod options;
