@@ -100,6 +100,8 @@ pub enum Action {
     ResetLayout,
     /// Move or play the timeline.
     Time(TimeCommand),
+    /// Overlay the instants every `overlay_every_s` up to now, or not.
+    Overlay(bool),
 }
 
 /// What a file action reads of the app (a macro, not a method, so that the file panel's
@@ -514,6 +516,7 @@ impl LinesailApp {
             Action::OpenPane(pane, open) => layout::set_open(&mut self.layout, pane, open),
             Action::ResetLayout => self.layout = layout::default_tree(),
             Action::Time(cmd) => self.command(cmd),
+            Action::Overlay(on) => self.settings.overlay = on,
             Action::Compare(Some(with)) => {
                 let c = ctx.clone();
                 if let Err(e) = self
@@ -896,7 +899,7 @@ impl eframe::App for LinesailApp {
                         .then(|| self.panels.map.progress()),
                 ),
             };
-            for a in toolbar::show(ui, view, &mut self.settings) {
+            for a in toolbar::show(ui, view, &self.settings) {
                 self.apply(a, &ctx);
             }
         });

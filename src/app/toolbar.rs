@@ -1,8 +1,8 @@
 //! The toolbar: the case picker, the file buttons, the recent files, reset, overlay,
 //! baseline, plots and map switches, the shortcut overlay's button, and under them what
 //! the app is doing and the status line. It holds no state of its
-//! own: it draws what [`ToolbarView`] shows, flips the view switches it is lent, and returns
-//! what it asks of the app as [`Action`]s.
+//! own and changes none: it draws what [`ToolbarView`] and the settings show, and returns
+//! what it asks of the app, its switches' flips too, as [`Action`]s.
 
 use super::dialogs::FileAction;
 use super::layout::Pane;
@@ -31,9 +31,9 @@ pub struct ToolbarView<'a> {
     pub activity: super::activity::Activity,
 }
 
-/// Draws the toolbar; `settings` holds the switches it flips (overlay, plots, map) and the
-/// recent files it lists. What else it asks for comes back, in order.
-pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<Action> {
+/// Draws the toolbar from `view` and `settings` (the overlay switch and the recent files it
+/// lists); what it asks for, the switches it flips among them, comes back in order.
+pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &Settings) -> Vec<Action> {
     let mut asked = Vec::new();
     ui.horizontal_wrapped(|ui| {
         // Closer than egui's default, so that the row fits in one line at 1280 wide.
@@ -120,8 +120,14 @@ pub fn show(ui: &mut Ui, view: ToolbarView<'_>, settings: &mut Settings) -> Vec<
             asked.push(Action::Reset);
         }
         ui.separator();
-        ui.checkbox(&mut settings.overlay, "Overlay")
-            .on_hover_text("Instants every 0.05 s up to now (Fig. 11)");
+        let mut overlay = settings.overlay;
+        if ui
+            .checkbox(&mut overlay, "Overlay")
+            .on_hover_text("Instants every 0.05 s up to now (Fig. 11)")
+            .changed()
+        {
+            asked.push(Action::Overlay(overlay));
+        }
         let mut has_baseline = view.has_baseline;
         if ui
             .button("Pin baseline")

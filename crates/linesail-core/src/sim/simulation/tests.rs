@@ -64,15 +64,7 @@ fn a_segment_too_short_to_have_a_direction_takes_the_one_before_it() {
 /// 11's direction).
 #[cfg(packed)]
 fn bent_chain(options: &[(&str, &str)], fold: bool) -> Simulation {
-    let case = crate::case::with_overrides(
-        &crate::case::builtin("f111").unwrap(),
-        options.iter().copied(),
-    )
-    .unwrap();
-    let mut sim = Simulation::new(&case).unwrap();
-    while sim.state.deployed < 40 {
-        sim.step().unwrap();
-    }
+    let mut sim = forty_out(options);
     let st = &mut sim.state;
     st.vel[7] = DVec2::ZERO;
     st.vel[29] = DVec2::ZERO;
