@@ -77,6 +77,33 @@ pub fn from_csv(text: &str, file: &str) -> Result<Measured, DataError> {
         file,
         line: header_line,
     };
+    let index = column_index(&header, &at)?;
+    let mut rows = Rows::new();
+    let mut record = csv::StringRecord::new();
+    while reader.read_record(&mut record).map_err(csv_error)? {
+        let row = Row {
+            at: At {
+                file,
+                line: record.position().map_or(0, |p| p.line()),
+            },
+            record: &record,
+            index: &index,
+        };
+        rows.read(&row)?;
+    }
+    if rows.points.is_empty() && rows.events.is_empty() && rows.histories.iter().all(Vec::is_empty)
+    {
+        return Err(at.err(None, "the file has a header but no data rows"));
+    }
+    Ok(rows.into_measured(file))
+}
+
+/// Where each of [`COLUMNS`] is in the header, checked: every column known, none twice,
+/// `t_s` there.
+fn column_index(
+    header: &csv::StringRecord,
+    at: &At,
+) -> Result<[Option<usize>; COLUMNS.len()], DataError> {
     let mut index = [None; COLUMNS.len()];
     for (i, name) in header.iter().enumerate() {
         let Some(k) = COLUMNS.iter().position(|&c| c == name) else {
@@ -98,33 +125,61 @@ pub fn from_csv(text: &str, file: &str) -> Result<Measured, DataError> {
             ),
         ));
     }
-    let col = |name: &str| index[COLUMNS.iter().position(|&c| c == name).expect("a column")];
+    Ok(index)
+}
 
-    let mut points: Vec<(f64, FilmPoint)> = Vec::new();
-    let mut histories: Vec<Vec<[f64; 2]>> = vec![Vec::new(); Channel::ALL.len()];
-    let mut events: Vec<MeasuredEvent> = Vec::new();
-    let mut record = csv::StringRecord::new();
-    while reader.read_record(&mut record).map_err(csv_error)? {
-        let at = At {
-            file,
-            line: record.position().map_or(0, |p| p.line()),
+/// One data row, where it is, and where its columns are.
+struct Row<'a> {
+    at: At<'a>,
+    record: &'a csv::StringRecord,
+    index: &'a [Option<usize>; COLUMNS.len()],
+}
+
+impl Row<'_> {
+    /// The cell of column `name`, if the file has that column and the cell is not empty.
+    fn cell(&self, name: &str) -> Option<&str> {
+        self.index[COLUMNS.iter().position(|&c| c == name).expect("a column")]
+            .and_then(|i| self.record.get(i))
+            .filter(|s| !s.is_empty())
+    }
+
+    /// The number in column `name` (`what` says what it holds, for the message), if any.
+    fn number(&self, name: &str, what: &str) -> Result<Option<f64>, DataError> {
+        let Some(s) = self.cell(name) else {
+            return Ok(None);
         };
-        let cell = |name: &str| -> Option<&str> {
-            col(name)
-                .and_then(|i| record.get(i))
-                .filter(|s| !s.is_empty())
-        };
-        let number = |name: &str, what: &str| -> Result<Option<f64>, DataError> {
-            let Some(s) = cell(name) else { return Ok(None) };
-            match s.parse::<f64>() {
-                Ok(v) if v.is_finite() => Ok(Some(v)),
-                _ => Err(at.err(
-                    Some(name),
-                    format!("`{}` is not a number; {what}", crate::num::clip(s)),
-                )),
-            }
-        };
-        let t = number("t_s", "a time in s, >= 0")?
+        match s.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(Some(v)),
+            _ => Err(self.at.err(
+                Some(name),
+                format!("`{}` is not a number; {what}", crate::num::clip(s)),
+            )),
+        }
+    }
+}
+
+/// What the rows read so far hold: film points with their times, each channel's samples,
+/// the timed events.
+struct Rows {
+    points: Vec<(f64, FilmPoint)>,
+    histories: Vec<Vec<[f64; 2]>>,
+    events: Vec<MeasuredEvent>,
+}
+
+impl Rows {
+    fn new() -> Self {
+        Self {
+            points: Vec::new(),
+            histories: vec![Vec::new(); Channel::ALL.len()],
+            events: Vec::new(),
+        }
+    }
+
+    /// Reads one row: an event, or a film point and measured values.
+    fn read(&mut self, row: &Row) -> Result<(), DataError> {
+        let at = &row.at;
+        let t = row
+            .number("t_s", "a time in s, >= 0")?
             .ok_or_else(|| at.err(Some("t_s"), "empty; every row needs a time in s"))?;
         if t < 0.0 {
             return Err(at.err(
@@ -132,13 +187,13 @@ pub fn from_csv(text: &str, file: &str) -> Result<Measured, DataError> {
                 format!("{t} s is before the start; times are >= 0 s"),
             ));
         }
-        let x = number("x_ft", "a film point's x in ft")?;
-        let y = number("y_ft", "a film point's y in ft")?;
-        let node = cell("node");
+        let x = row.number("x_ft", "a film point's x in ft")?;
+        let y = row.number("y_ft", "a film point's y in ft")?;
+        let node = row.cell("node");
         let values: Vec<Option<f64>> = Channel::ALL
             .iter()
             .map(|c| {
-                number(
+                row.number(
                     c.column(),
                     &format!("the measured {} (or an empty cell)", c.label()),
                 )
@@ -147,46 +202,18 @@ pub fn from_csv(text: &str, file: &str) -> Result<Measured, DataError> {
         if let Some(s) = values[0].filter(|&v| v < 0.0) {
             return Err(at.err(Some("separation_ft"), format!("{s} ft: a distance is >= 0")));
         }
-        let band = number("band_s", "an event time's uncertainty in s, >= 0")?;
-        if let Some(name) = cell("event") {
-            let name = match name {
-                "line_stretch" => EventName::LineStretch,
-                "canopy_stretch" => EventName::CanopyStretch,
-                other => {
-                    return Err(at.err(
-                        Some("event"),
-                        format!(
-                            "unknown event `{}`; the events are line_stretch and canopy_stretch",
-                            crate::num::clip(other)
-                        ),
-                    ))
-                }
-            };
-            if x.is_some() || y.is_some() || node.is_some() || values.iter().any(Option::is_some) {
-                return Err(at.err(
-                    Some("event"),
-                    "an event row holds only t_s, event and band_s; put film points and measured values on rows of their own",
-                ));
-            }
-            let band_s = band.unwrap_or(0.0);
-            if band_s < 0.0 {
-                return Err(at.err(
-                    Some("band_s"),
-                    format!("{band_s} s; a band's half-width is >= 0"),
-                ));
-            }
-            if events.iter().any(|e| e.name == name) {
-                return Err(at.err(
-                    Some("event"),
-                    format!("`{}` is timed twice; give each event once", name.key()),
-                ));
-            }
-            events.push(MeasuredEvent {
+        let band = row.number("band_s", "an event time's uncertainty in s, >= 0")?;
+        if let Some(name) = row.cell("event") {
+            let marked = x.is_some() || y.is_some() || node.is_some();
+            let event = self.event(
+                at,
                 name,
-                t_s: t,
-                band_s,
-            });
-            continue;
+                t,
+                band,
+                marked || values.iter().any(Option::is_some),
+            )?;
+            self.events.push(event);
+            return Ok(());
         }
         if band.is_some() {
             return Err(at.err(
@@ -194,88 +221,145 @@ pub fn from_csv(text: &str, file: &str) -> Result<Measured, DataError> {
                 "a band belongs to an event; this row has no `event`",
             ));
         }
-        match (x, y) {
-            (Some(x_ft), Some(y_ft)) => {
-                let node = match node {
-                    None => None,
-                    Some(s) => Some(node_label(s).ok_or_else(|| {
-                        at.err(
-                            Some("node"),
-                            format!("`{}` is not a body; use bag, L1..L<n_L> (line node), C1..C<n_C> (canopy node) or leave it empty", crate::num::clip(s)),
-                        )
-                    })?),
-                };
-                points.push((
-                    t,
-                    FilmPoint {
-                        x_ft,
-                        y_ft,
-                        node,
-                        line: at.line as usize,
-                    },
-                ));
-            }
-            (None, None) => {
-                if node.is_some() {
-                    return Err(at.err(
-                        Some("node"),
-                        "a node label belongs to a film point; this row has no x_ft and y_ft",
-                    ));
-                }
-                if values.iter().all(Option::is_none) {
-                    return Err(
-                        at.err(None, "the row holds no film point, measured value or event")
-                    );
-                }
-            }
-            (Some(_), None) => {
-                return Err(at.err(Some("y_ft"), "empty; a film point needs both x_ft and y_ft"))
-            }
-            (None, Some(_)) => {
-                return Err(at.err(Some("x_ft"), "empty; a film point needs both x_ft and y_ft"))
-            }
+        if let Some(p) = film_point(at, x, y, node, &values)? {
+            self.points.push((t, p));
         }
-        for (h, v) in histories.iter_mut().zip(&values) {
+        for (h, v) in self.histories.iter_mut().zip(&values) {
             if let Some(v) = v {
                 h.push([t, *v]);
             }
         }
-    }
-    if points.is_empty() && events.is_empty() && histories.iter().all(Vec::is_empty) {
-        return Err(At {
-            file,
-            line: header_line,
-        }
-        .err(None, "the file has a header but no data rows"));
+        Ok(())
     }
 
-    // Frames by time; a stable sort keeps the file's order within a frame.
-    points.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut frames: Vec<FilmFrame> = Vec::new();
-    for (t_s, p) in points {
-        match frames.last_mut() {
-            Some(f) if f.t_s == t_s => f.points.push(p),
-            _ => frames.push(FilmFrame {
-                t_s,
-                points: vec![p],
-            }),
+    /// The event a row names at `t`, checked: known, on a row of its own (`other`: the row
+    /// holds anything else), a band >= 0, timed once.
+    fn event(
+        &self,
+        at: &At,
+        name: &str,
+        t: f64,
+        band: Option<f64>,
+        other: bool,
+    ) -> Result<MeasuredEvent, DataError> {
+        let name = match name {
+            "line_stretch" => EventName::LineStretch,
+            "canopy_stretch" => EventName::CanopyStretch,
+            other => {
+                return Err(at.err(
+                    Some("event"),
+                    format!(
+                        "unknown event `{}`; the events are line_stretch and canopy_stretch",
+                        crate::num::clip(other)
+                    ),
+                ))
+            }
+        };
+        if other {
+            return Err(at.err(
+                Some("event"),
+                "an event row holds only t_s, event and band_s; put film points and measured values on rows of their own",
+            ));
+        }
+        let band_s = band.unwrap_or(0.0);
+        if band_s < 0.0 {
+            return Err(at.err(
+                Some("band_s"),
+                format!("{band_s} s; a band's half-width is >= 0"),
+            ));
+        }
+        if self.events.iter().any(|e| e.name == name) {
+            return Err(at.err(
+                Some("event"),
+                format!("`{}` is timed twice; give each event once", name.key()),
+            ));
+        }
+        Ok(MeasuredEvent {
+            name,
+            t_s: t,
+            band_s,
+        })
+    }
+
+    /// The data: film points in frames by time (a stable sort keeps the file's order
+    /// within a frame), and each channel with samples, by time.
+    fn into_measured(self, file: &str) -> Measured {
+        let mut points = self.points;
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut frames: Vec<FilmFrame> = Vec::new();
+        for (t_s, p) in points {
+            match frames.last_mut() {
+                Some(f) if f.t_s == t_s => f.points.push(p),
+                _ => frames.push(FilmFrame {
+                    t_s,
+                    points: vec![p],
+                }),
+            }
+        }
+        let histories = Channel::ALL
+            .iter()
+            .zip(self.histories)
+            .filter(|(_, p)| !p.is_empty())
+            .map(|(&channel, mut points)| {
+                points.sort_by(|a, b| a[0].total_cmp(&b[0]));
+                History { channel, points }
+            })
+            .collect();
+        Measured {
+            name: file.to_string(),
+            frames,
+            histories,
+            events: self.events,
         }
     }
-    let histories = Channel::ALL
-        .iter()
-        .zip(histories)
-        .filter(|(_, p)| !p.is_empty())
-        .map(|(&channel, mut points)| {
-            points.sort_by(|a, b| a[0].total_cmp(&b[0]));
-            History { channel, points }
-        })
-        .collect();
-    Ok(Measured {
-        name: file.to_string(),
-        frames,
-        histories,
-        events,
-    })
+}
+
+/// A row's film point, checked: both coordinates or neither, a node label only with them;
+/// a row without one must hold a measured value.
+fn film_point(
+    at: &At,
+    x: Option<f64>,
+    y: Option<f64>,
+    node: Option<&str>,
+    values: &[Option<f64>],
+) -> Result<Option<FilmPoint>, DataError> {
+    match (x, y) {
+        (Some(x_ft), Some(y_ft)) => {
+            let node = match node {
+                None => None,
+                Some(s) => Some(node_label(s).ok_or_else(|| {
+                    at.err(
+                        Some("node"),
+                        format!("`{}` is not a body; use bag, L1..L<n_L> (line node), C1..C<n_C> (canopy node) or leave it empty", crate::num::clip(s)),
+                    )
+                })?),
+            };
+            Ok(Some(FilmPoint {
+                x_ft,
+                y_ft,
+                node,
+                line: at.line as usize,
+            }))
+        }
+        (None, None) => {
+            if node.is_some() {
+                return Err(at.err(
+                    Some("node"),
+                    "a node label belongs to a film point; this row has no x_ft and y_ft",
+                ));
+            }
+            if values.iter().all(Option::is_none) {
+                return Err(at.err(None, "the row holds no film point, measured value or event"));
+            }
+            Ok(None)
+        }
+        (Some(_), None) => {
+            Err(at.err(Some("y_ft"), "empty; a film point needs both x_ft and y_ft"))
+        }
+        (None, Some(_)) => {
+            Err(at.err(Some("x_ft"), "empty; a film point needs both x_ft and y_ft"))
+        }
+    }
 }
 
 #[cfg(test)]
