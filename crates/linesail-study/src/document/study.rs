@@ -500,13 +500,41 @@ fn montecarlo(o: &mut String, d: &Doc) {
 
 fn size(o: &mut String, d: &Doc) {
     let doc = d.v;
+    let path = doc
+        .pointer("/design/path")
+        .and_then(Value::as_str)
+        .unwrap_or("")
+        .to_string();
+    size_intro(o, doc, &path);
+    let over: Vec<String> = doc
+        .get("over")
+        .and_then(Value::as_array)
+        .map(|a| {
+            a.iter()
+                .filter_map(|x| x.get("path")?.as_str().map(String::from))
+                .collect()
+        })
+        .unwrap_or_default();
+    let answer = doc.get("answer").filter(|a| !a.is_null());
+    size_answer(o, d, &path, &over, answer);
+    let empty = Vec::new();
+    let points = doc
+        .get("points")
+        .and_then(Value::as_array)
+        .unwrap_or(&empty);
+    size_points(o, d, &path, &over, points);
+    size_chart(o, doc, &path, &over, points, answer);
+}
+
+/// What a sizing asked: the design input, its range and lattice, the requirements, and how
+/// a requirement is judged.
+fn size_intro(o: &mut String, doc: &Value, path: &str) {
     let text = |p: &str| {
         doc.pointer(p)
             .and_then(Value::as_str)
             .unwrap_or("")
             .to_string()
     };
-    let path = text("/design/path");
     let reqs: Vec<String> = doc
         .get("require")
         .and_then(Value::as_array)
@@ -534,57 +562,56 @@ fn size(o: &mut String, d: &Doc) {
         o,
         "<p>The {} <code>{}</code> from {} to {} that meets <code>{}</code> at every point of the envelope, by bisection on a lattice of {} steps; {how} (docs/guide/sizing.md gives the rules).</p>",
         escape(&text("/design/better")),
-        escape(&path),
+        escape(path),
         doc.pointer("/design/lo").and_then(Value::as_f64).unwrap_or(f64::NAN),
         doc.pointer("/design/hi").and_then(Value::as_f64).unwrap_or(f64::NAN),
         escape(&reqs.join(", ")),
         doc.pointer("/design/steps").and_then(Value::as_u64).unwrap_or(0),
     );
-    let over: Vec<String> = doc
-        .get("over")
+}
+
+/// Where a sizing's answer holds: the envelope point, or the case's own conditions.
+fn governing(over: &[String], ans: &Value) -> String {
+    let at = ans
+        .get("at")
         .and_then(Value::as_array)
-        .map(|a| {
-            a.iter()
-                .filter_map(|x| x.get("path")?.as_str().map(String::from))
-                .collect()
-        })
+        .cloned()
         .unwrap_or_default();
-    let answer = doc.get("answer").filter(|a| !a.is_null());
-    let governing = |ans: &Value| {
-        let at = ans
-            .get("at")
-            .and_then(Value::as_array)
-            .cloned()
-            .unwrap_or_default();
-        if over.is_empty() {
-            "the case's conditions".to_string()
-        } else {
-            over.iter()
-                .zip(&at)
-                .map(|(p, v)| format!("{p} = {v}"))
+    if over.is_empty() {
+        "the case's conditions".to_string()
+    } else {
+        over.iter()
+            .zip(&at)
+            .map(|(p, v)| format!("{p} = {v}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+/// The requirements that bind at an answer, in words.
+fn binding(ans: &Value) -> String {
+    ans.get("binding")
+        .and_then(Value::as_array)
+        .map(|b| {
+            b.iter()
+                .filter_map(Value::as_str)
                 .collect::<Vec<_>>()
                 .join(", ")
-        }
-    };
-    let words = |ans: &Value| {
-        ans.get("binding")
-            .and_then(Value::as_array)
-            .map(|b| {
-                b.iter()
-                    .filter_map(Value::as_str)
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            })
-            .filter(|s| !s.is_empty())
-            .unwrap_or_else(|| "none (the better end holds)".into())
-    };
+        })
+        .filter(|s| !s.is_empty())
+        .unwrap_or_else(|| "none (the better end holds)".into())
+}
+
+/// The design answer's table, or the warning that there is none.
+fn size_answer(o: &mut String, d: &Doc, path: &str, over: &[String], answer: Option<&Value>) {
+    let doc = d.v;
     match answer {
         Some(a) => html::table(
             o,
             "answer",
             "the design answer: the worst point's value",
             &[
-                path.as_str(),
+                path,
                 "governed by",
                 "binds",
                 "this case's value",
@@ -593,8 +620,8 @@ fn size(o: &mut String, d: &Doc) {
             ],
             &[vec![
                 d.cell("/answer/value", ""),
-                td(&governing(a)),
-                td(&words(a)),
+                td(&governing(over, a)),
+                td(&binding(a)),
                 if doc.get("case_value").is_some_and(|v| !v.is_null()) {
                     d.cell("/case_value", "")
                 } else {
@@ -611,20 +638,13 @@ fn size(o: &mut String, d: &Doc) {
             );
         }
     }
-    let empty = Vec::new();
-    let points = doc
-        .get("points")
-        .and_then(Value::as_array)
-        .unwrap_or(&empty);
+}
+
+/// Each envelope point's limiting value and bracket, and the notes of the ragged ones.
+fn size_points(o: &mut String, d: &Doc, path: &str, over: &[String], points: &[Value]) {
+    let doc = d.v;
     let mut headings: Vec<&str> = over.iter().map(String::as_str).collect();
-    headings.extend([
-        path.as_str(),
-        "binds",
-        "fails at",
-        "holds at",
-        "monotone",
-        "runs",
-    ]);
+    headings.extend([path, "binds", "fails at", "holds at", "monotone", "runs"]);
     let rows: Vec<Vec<String>> = points
         .iter()
         .enumerate()
@@ -644,7 +664,7 @@ fn size(o: &mut String, d: &Doc) {
             };
             row.extend([
                 maybe("value"),
-                td(&words(pt)),
+                td(&binding(pt)),
                 maybe("bracket/0"),
                 maybe("bracket/1"),
                 if monotone {
@@ -684,7 +704,17 @@ fn size(o: &mut String, d: &Doc) {
         }
         let _ = writeln!(o, "</ul>");
     }
-    // The limiting value along the first axis, one line per value of the others.
+}
+
+/// The limiting value along the first axis, one line per value of the others.
+fn size_chart(
+    o: &mut String,
+    doc: &Value,
+    path: &str,
+    over: &[String],
+    points: &[Value],
+    answer: Option<&Value>,
+) {
     if let Some(first) = over.first() {
         let n = doc
             .pointer("/over/0/n")
@@ -722,7 +752,7 @@ fn size(o: &mut String, d: &Doc) {
         let chart = Chart {
             title: format!("the limiting {path} over {first}"),
             x_label: first.clone(),
-            y_label: path.clone(),
+            y_label: path.to_string(),
             series,
             marks: answer
                 .and_then(|a| a.pointer("/at/0")?.as_f64())
