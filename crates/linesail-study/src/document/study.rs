@@ -241,7 +241,7 @@ fn shade(f: f64) -> String {
 
 fn map(o: &mut String, d: &Doc) {
     let doc = d.v;
-    let axis = |k: &str| {
+    let axis = |k: &str| -> Option<MapAxis> {
         let a = doc.get(k)?;
         Some((
             a.get("path")?.as_str()?.to_string(),
@@ -268,9 +268,33 @@ fn map(o: &mut String, d: &Doc) {
     );
     let empty = Vec::new();
     let cells = doc.get("cells").and_then(Value::as_array).unwrap_or(&empty);
+    let (svg, lo, hi) = map_svg(doc, cells, &metric, &x, &y);
+    let _ = writeln!(
+        o,
+        "<figure>\n{svg}<figcaption>{} from {} to {} over the grid; the cells that sail outlined in red.</figcaption>\n</figure>",
+        escape(&label_of(&metric)),
+        html::number(lo, unit_of(&metric)),
+        html::number(hi, unit_of(&metric))
+    );
+    map_answers(o, d, &x, &y);
+    map_cells(o, d, cells, &metric, &x, &y);
+}
+
+/// A map's axis: its field's path, its first and last value, its count.
+type MapAxis = (String, f64, f64, usize);
+
+/// The map drawn as SVG, each cell shaded by `metric` between its smallest and largest
+/// value (returned beside it), the cells that sail outlined, the boundary drawn.
+fn map_svg(
+    doc: &Value,
+    cells: &[Value],
+    metric: &str,
+    x: &MapAxis,
+    y: &MapAxis,
+) -> (String, f64, f64) {
     let vals: Vec<f64> = cells
         .iter()
-        .filter_map(|c| c.get(&metric)?.as_f64())
+        .filter_map(|c| c.get(metric)?.as_f64())
         .collect();
     let (lo, hi) = vals
         .iter()
@@ -298,7 +322,7 @@ fn map(o: &mut String, d: &Doc) {
         ) else {
             continue;
         };
-        let v = c.get(&metric).and_then(Value::as_f64);
+        let v = c.get(metric).and_then(Value::as_f64);
         let f = v.map_or(
             f64::NAN,
             |v| if hi > lo { (v - lo) / (hi - lo) } else { 0.0 },
@@ -351,13 +375,12 @@ fn map(o: &mut String, d: &Doc) {
         "<text x=\"{:.2}\" y=\"{:.2}\" text-anchor=\"middle\">{}</text><text transform=\"translate(14 {:.2}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n</svg>",
         l + pw / 2.0, h - 18.0, escape(&x.0), t + ph / 2.0, escape(&y.0)
     );
-    let _ = writeln!(
-        o,
-        "<figure>\n{svg}<figcaption>{} from {} to {} over the grid; the cells that sail outlined in red.</figcaption>\n</figure>",
-        escape(&label_of(&metric)),
-        html::number(lo, unit_of(&metric)),
-        html::number(hi, unit_of(&metric))
-    );
+    (svg, lo, hi)
+}
+
+/// The smallest pilot factor without sail along the map's other axis, where it has one.
+fn map_answers(o: &mut String, d: &Doc, x: &MapAxis, y: &MapAxis) {
+    let doc = d.v;
     if let Some(ans) = doc
         .get("smallest_pilot_factor_without_sail")
         .and_then(Value::as_array)
@@ -383,6 +406,10 @@ fn map(o: &mut String, d: &Doc) {
             &rows,
         );
     }
+}
+
+/// Every cell's row.
+fn map_cells(o: &mut String, d: &Doc, cells: &[Value], metric: &str, x: &MapAxis, y: &MapAxis) {
     let mut rows = Vec::new();
     for (i, c) in cells.iter().enumerate() {
         let p = |f: &str| format!("/cells/{i}/{f}");
@@ -395,13 +422,13 @@ fn map(o: &mut String, d: &Doc) {
             } else {
                 td("no")
             },
-            d.cell(&p(&metric), unit_of(&metric)),
+            d.cell(&p(metric), unit_of(metric)),
             d.cell(&p("line_stretch_s"), "s"),
             d.cell(&p("canopy_stretch_snatch_lb"), "lb"),
             td(c.get("error").and_then(Value::as_str).unwrap_or("")),
         ]);
     }
-    let m = label_of(&metric);
+    let m = label_of(metric);
     html::table(
         o,
         "long",
