@@ -309,7 +309,7 @@ fn map_svg(
             1.0
         }
     };
-    let (sxs, sys) = (step(&x), step(&y));
+    let (sxs, sys) = (step(x), step(y));
     let px = |v: f64| l + ((v - x.1) / sxs + 0.5) * cw;
     let py = |v: f64| t + ph - ((v - y.1) / sys + 0.5) * chh;
     let mut svg = format!(
