@@ -99,34 +99,9 @@ pub fn svg(out: &Outcome, times: &[f64], title: &str, data: Option<&Measured>) -
         .iter()
         .flat_map(|d| d.chain.iter().chain(&d.bag).chain(d.pilot.iter()))
         .chain(&film);
-    let (mut lo, mut hi) = (DVec2::splat(f64::MAX), DVec2::splat(f64::MIN));
-    for &p in all {
-        lo = lo.min(p);
-        hi = hi.max(p);
-    }
-    if lo.x > hi.x {
-        (lo, hi) = (DVec2::splat(-1.0), DVec2::splat(1.0));
-    }
-    let span = (hi - lo).max_element().max(1.0);
-    lo -= DVec2::splat(MARGIN * span);
-    hi += DVec2::splat(MARGIN * span);
-    let scale = WIDTH / (hi.x - lo.x);
-    let mut height = (hi.y - lo.y) * scale;
-    if height > HEIGHT[1] {
-        // Taller than the page allows: fit the height, centre the width.
-        let s2 = HEIGHT[1] / (hi.y - lo.y);
-        let extra = (WIDTH / s2 - (hi.x - lo.x)) / 2.0;
-        lo.x -= extra;
-        hi.x += extra;
-        height = HEIGHT[1];
-    } else if height < HEIGHT[0] {
-        let extra = (HEIGHT[0] / scale - (hi.y - lo.y)) / 2.0;
-        lo.y -= extra;
-        hi.y += extra;
-        height = HEIGHT[0];
-    }
-    let scale = WIDTH / (hi.x - lo.x);
-    let px = |p: DVec2| (((p.x - lo.x) * scale), (hi.y - p.y) * scale);
+    let frame = Frame::around(all);
+    let (height, scale) = (frame.height, frame.scale);
+    let px = |p: DVec2| frame.px(p);
     let mut o = String::new();
     let _ = writeln!(
         o,
@@ -161,75 +136,7 @@ pub fn svg(out: &Outcome, times: &[f64], title: &str, data: Option<&Measured>) -
     let n = shown.len();
     let mut labels: Vec<(f64, f64, f64)> = Vec::new();
     for (i, d) in shown.iter().enumerate() {
-        let c = ramp(i, n);
-        // An SVG points list of `ps` on the drawing.
-        let points = |ps: &[DVec2]| {
-            ps.iter()
-                .map(|&p| {
-                    let (x, y) = px(p);
-                    format!("{x:.2},{y:.2}")
-                })
-                .collect::<Vec<_>>()
-                .join(" ")
-        };
-        let _ = writeln!(
-            o,
-            "<g stroke=\"{c}\" fill=\"none\"><polyline points=\"{}\" stroke-width=\"1\"/>",
-            points(&d.chain)
-        );
-        // Nodes 1..=k (the chain's first point is the attach point, its last the bag).
-        for (j, &p) in d.chain[1..d.chain.len() - 1].iter().enumerate() {
-            let (x, y) = px(p);
-            if j < d.line_nodes {
-                let _ = write!(
-                    o,
-                    "<path d=\"M{:.2} {y:.2}H{:.2}M{x:.2} {:.2}V{:.2}\" stroke-width=\"1.2\"/>",
-                    x - 3.5,
-                    x + 3.5,
-                    y - 3.5,
-                    y + 3.5
-                );
-            } else {
-                let _ = write!(
-                    o,
-                    "<circle cx=\"{x:.2}\" cy=\"{y:.2}\" r=\"3.5\" stroke-width=\"1.2\"/>"
-                );
-            }
-        }
-        let _ = write!(
-            o,
-            "\n<polygon points=\"{}\" stroke-width=\"1.6\" fill=\"{c}\" fill-opacity=\"0.15\"/>",
-            points(&d.bag)
-        );
-        if let Some(p) = d.pilot {
-            let (x, y) = px(p);
-            let back = d.bag[1].midpoint(d.bag[2]);
-            let (bx, by) = px(back);
-            let _ = write!(
-                o,
-                "<line x1=\"{bx:.2}\" y1=\"{by:.2}\" x2=\"{x:.2}\" y2=\"{y:.2}\" stroke-width=\"0.8\"/><circle cx=\"{x:.2}\" cy=\"{y:.2}\" r=\"6\" stroke-width=\"1.4\"/>"
-            );
-        }
-        let top = d
-            .bag
-            .iter()
-            .map(|&p| px(p))
-            .fold((f64::MAX, f64::MAX), |a, b| (a.0.min(b.0), a.1.min(b.1)));
-        o.push_str("</g>\n");
-        // A time label above its bag, left out where it would overlap one already placed
-        // (many instants close together: every instant keeps its colour).
-        let text = format!("{:.3} s", d.t_s);
-        let (x, y) = (top.0, (top.1 - 4.0).max(11.0));
-        let w = 6.6 * text.len() as f64;
-        if !labels.iter().any(|&(lx, ly, lw): &(f64, f64, f64)| {
-            x < lx + lw && lx < x + w && (y - ly).abs() < 12.0
-        }) {
-            labels.push((x, y, w));
-            let _ = writeln!(
-                o,
-                "<text x=\"{x:.2}\" y=\"{y:.2}\" fill=\"{c}\">{text}</text>"
-            );
-        }
+        instant(&mut o, d, &ramp(i, n), &frame, &mut labels);
     }
     for &p in &film {
         let (x, y) = px(p);
@@ -248,4 +155,136 @@ pub fn svg(out: &Outcome, times: &[f64], title: &str, data: Option<&Measured>) -
     }
     o.push_str("</svg>\n");
     o
+}
+
+/// The drawing's window, ft, and its scale, points per ft: what is drawn with a margin,
+/// the width fixed and the height kept within the page's bounds (a taller drawing is
+/// fitted to the height and centred across).
+struct Frame {
+    lo: DVec2,
+    hi: DVec2,
+    scale: f64,
+    height: f64,
+}
+
+impl Frame {
+    fn around<'a>(all: impl Iterator<Item = &'a DVec2>) -> Self {
+        let (mut lo, mut hi) = (DVec2::splat(f64::MAX), DVec2::splat(f64::MIN));
+        for &p in all {
+            lo = lo.min(p);
+            hi = hi.max(p);
+        }
+        if lo.x > hi.x {
+            (lo, hi) = (DVec2::splat(-1.0), DVec2::splat(1.0));
+        }
+        let span = (hi - lo).max_element().max(1.0);
+        lo -= DVec2::splat(MARGIN * span);
+        hi += DVec2::splat(MARGIN * span);
+        let scale = WIDTH / (hi.x - lo.x);
+        let mut height = (hi.y - lo.y) * scale;
+        if height > HEIGHT[1] {
+            // Taller than the page allows: fit the height, centre the width.
+            let s2 = HEIGHT[1] / (hi.y - lo.y);
+            let extra = (WIDTH / s2 - (hi.x - lo.x)) / 2.0;
+            lo.x -= extra;
+            hi.x += extra;
+            height = HEIGHT[1];
+        } else if height < HEIGHT[0] {
+            let extra = (HEIGHT[0] / scale - (hi.y - lo.y)) / 2.0;
+            lo.y -= extra;
+            hi.y += extra;
+            height = HEIGHT[0];
+        }
+        let scale = WIDTH / (hi.x - lo.x);
+        Self {
+            lo,
+            hi,
+            scale,
+            height,
+        }
+    }
+
+    /// Where `p` (ft) is on the drawing, points from its top left.
+    fn px(&self, p: DVec2) -> (f64, f64) {
+        (
+            ((p.x - self.lo.x) * self.scale),
+            (self.hi.y - p.y) * self.scale,
+        )
+    }
+}
+
+/// One instant in its colour `c`: the chain with its "+" line nodes and canopy circles,
+/// the bag, the pilot on its bridle, and its time above the bag unless that would overlap
+/// a label already placed (`labels`: each placed label's x, y and width).
+fn instant(o: &mut String, d: &Drawn, c: &str, frame: &Frame, labels: &mut Vec<(f64, f64, f64)>) {
+    let px = |p: DVec2| frame.px(p);
+    // An SVG points list of `ps` on the drawing.
+    let points = |ps: &[DVec2]| {
+        ps.iter()
+            .map(|&p| {
+                let (x, y) = px(p);
+                format!("{x:.2},{y:.2}")
+            })
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let _ = writeln!(
+        o,
+        "<g stroke=\"{c}\" fill=\"none\"><polyline points=\"{}\" stroke-width=\"1\"/>",
+        points(&d.chain)
+    );
+    // Nodes 1..=k (the chain's first point is the attach point, its last the bag).
+    for (j, &p) in d.chain[1..d.chain.len() - 1].iter().enumerate() {
+        let (x, y) = px(p);
+        if j < d.line_nodes {
+            let _ = write!(
+                o,
+                "<path d=\"M{:.2} {y:.2}H{:.2}M{x:.2} {:.2}V{:.2}\" stroke-width=\"1.2\"/>",
+                x - 3.5,
+                x + 3.5,
+                y - 3.5,
+                y + 3.5
+            );
+        } else {
+            let _ = write!(
+                o,
+                "<circle cx=\"{x:.2}\" cy=\"{y:.2}\" r=\"3.5\" stroke-width=\"1.2\"/>"
+            );
+        }
+    }
+    let _ = write!(
+        o,
+        "\n<polygon points=\"{}\" stroke-width=\"1.6\" fill=\"{c}\" fill-opacity=\"0.15\"/>",
+        points(&d.bag)
+    );
+    if let Some(p) = d.pilot {
+        let (x, y) = px(p);
+        let back = d.bag[1].midpoint(d.bag[2]);
+        let (bx, by) = px(back);
+        let _ = write!(
+            o,
+            "<line x1=\"{bx:.2}\" y1=\"{by:.2}\" x2=\"{x:.2}\" y2=\"{y:.2}\" stroke-width=\"0.8\"/><circle cx=\"{x:.2}\" cy=\"{y:.2}\" r=\"6\" stroke-width=\"1.4\"/>"
+        );
+    }
+    let top = d
+        .bag
+        .iter()
+        .map(|&p| px(p))
+        .fold((f64::MAX, f64::MAX), |a, b| (a.0.min(b.0), a.1.min(b.1)));
+    o.push_str("</g>\n");
+    // A time label above its bag, left out where it would overlap one already placed
+    // (many instants close together: every instant keeps its colour).
+    let text = format!("{:.3} s", d.t_s);
+    let (x, y) = (top.0, (top.1 - 4.0).max(11.0));
+    let w = 6.6 * text.len() as f64;
+    if !labels
+        .iter()
+        .any(|&(lx, ly, lw): &(f64, f64, f64)| x < lx + lw && lx < x + w && (y - ly).abs() < 12.0)
+    {
+        labels.push((x, y, w));
+        let _ = writeln!(
+            o,
+            "<text x=\"{x:.2}\" y=\"{y:.2}\" fill=\"{c}\">{text}</text>"
+        );
+    }
 }
