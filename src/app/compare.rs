@@ -88,6 +88,12 @@ impl CompareRun {
         }
         any
     }
+
+    /// Whether it needs frames while its run comes in: not where its stepper wakes the app
+    /// when there is news.
+    pub fn needs_frames(&self) -> bool {
+        self.live.busy() && !self.stepper.wakes()
+    }
 }
 
 /// The Compare menu's state and the second run.

@@ -33,6 +33,7 @@ mod toolbar;
 pub mod view_bar;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+pub mod workers;
 
 use crate::case::{self, Case};
 use crate::sim::Outcome;
@@ -641,7 +642,15 @@ impl LinesailApp {
     pub fn poll(&mut self) {
         // The panel may have just opened.
         self.ask_map();
-        for u in self.stepper.poll() {
+        let updates = self.stepper.poll();
+        let notice = self.stepper.notice();
+        if let Some(text) = &notice {
+            self.status = Some(Status {
+                text: text.clone(),
+                error: false,
+            });
+        }
+        for u in updates {
             if let runner::RunUpdate::MapCell {
                 generation,
                 index,
@@ -670,6 +679,11 @@ impl LinesailApp {
                 }
             }
         }
+        platform::progress(
+            notice.as_deref(),
+            self.panels.map.progress(),
+            self.run.generation == 1 && !self.run.live.busy(),
+        );
     }
 
     /// The controls pane: sliders, summary, measured data, the field editor.
@@ -792,6 +806,7 @@ impl LinesailApp {
                 })
                 .inner;
             if let (Some(other), Some(bottom)) = (&second, second_rect) {
+                let first = r.rect;
                 let r = ui
                     .scope_builder(egui::UiBuilder::new().max_rect(bottom), |ui| {
                         view::show(ui, other, None, &mut self.view, 2)
@@ -802,7 +817,7 @@ impl LinesailApp {
                 if let Some(run) = &mut self.panels.compare.run {
                     if shown && !run.drawn && run.live.outcome.is_some() {
                         run.drawn = true;
-                        platform::compare_drawn(r.rect, other, &self.view);
+                        platform::compare_drawn(first, r.rect, other, &self.view);
                     }
                 }
             }
@@ -935,15 +950,15 @@ impl eframe::App for LinesailApp {
         let comparing = match &mut self.panels.compare.run {
             Some(r) => {
                 r.poll();
-                r.live.busy()
+                r.needs_frames()
             }
             None => false,
         };
-        if self.time.playing
-            || self.run.live.busy()
-            || comparing
-            || (layout::is_open(&self.layout, layout::Pane::Map) && self.panels.map.pending())
-        {
+        // A stepper that wakes the app when it has news needs no frames meanwhile.
+        let stepping = !self.stepper.wakes()
+            && (self.run.live.busy()
+                || (layout::is_open(&self.layout, layout::Pane::Map) && self.panels.map.pending()));
+        if self.time.playing || stepping || comparing {
             ctx.request_repaint();
         }
     }

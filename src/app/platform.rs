@@ -3,22 +3,24 @@
 //! report of its first draw. The rest of the app is one code path on both (ARCHITECTURE.md,
 //! "The two seams"); the file actions' platform parts are in `files.rs`, which owns them.
 
-use super::runner::{self, Stepper};
+#[cfg(not(target_arch = "wasm32"))]
+use super::runner;
+use super::runner::Stepper;
 use crate::case::Case;
 use crate::view::{Scene, ViewControl};
 use eframe::egui;
 
 /// The stepper: natively a named background thread that wakes the window when it has
-/// news; on the web, where there are no threads, steps inside an 8 ms budget each frame.
+/// news; on the web, the page's pool of Web Workers (`workers.rs`), which steps the same
+/// jobs on the page between frames where workers cannot start.
 pub fn stepper(ctx: egui::Context) -> Box<dyn Stepper> {
     #[cfg(not(target_arch = "wasm32"))]
     return Box::new(runner::ThreadStepper::new(move || ctx.request_repaint()));
     #[cfg(target_arch = "wasm32")]
     {
-        let _ = ctx;
-        Box::new(runner::FrameStepper::new(web_time::Duration::from_millis(
-            8,
-        )))
+        Box::new(super::workers::WorkerStepper::new(
+            super::workers::JsPool::new(move || ctx.request_repaint()),
+        ))
     }
 }
 
@@ -61,13 +63,14 @@ fn node_pixels(rect: egui::Rect, scene: &Scene, control: &ViewControl) -> Vec<eg
         .collect()
 }
 
-/// Reports the compared case's view drawn whole (in `rect`) to the web page: where its
-/// nodes landed. Nothing natively.
-pub fn compare_drawn(rect: egui::Rect, scene: &Scene, control: &ViewControl) {
+/// Reports the compared case's view drawn whole (in `rect`, under the live one's in
+/// `first`) to the web page: where its nodes landed, and where the live view is now.
+/// Nothing natively.
+pub fn compare_drawn(first: egui::Rect, rect: egui::Rect, scene: &Scene, control: &ViewControl) {
     #[cfg(target_arch = "wasm32")]
-    super::web::report_compare_drawn(&node_pixels(rect, scene, control));
+    super::web::report_compare_drawn(first, &node_pixels(rect, scene, control));
     #[cfg(not(target_arch = "wasm32"))]
-    let _ = (rect, scene, control);
+    let _ = (first, rect, scene, control);
 }
 
 /// Reports the first whole deployment drawn (run `generation`, in `rect`, the run having
@@ -87,4 +90,15 @@ pub fn first_drawn(
     }
     #[cfg(not(target_arch = "wasm32"))]
     let _ = (generation, rect, scene, control, run_s);
+}
+
+/// Reports to the web page, for its check, what the app's runs stand at: the status
+/// line's word on how runs are stepped (`data-stepper-notice`), the Map's cells in and
+/// wanted (`data-map-cells`, "in/all"), and when the first run's checks and probe were all
+/// in (`data-checks-ms`, ms after page load). Nothing natively.
+pub fn progress(notice: Option<&str>, map: (usize, usize), checks_in: bool) {
+    #[cfg(target_arch = "wasm32")]
+    super::web::report_progress(notice, map, checks_in);
+    #[cfg(not(target_arch = "wasm32"))]
+    let _ = (notice, map, checks_in);
 }

@@ -1,7 +1,7 @@
 //! "Export report...": the shown run's report, the page `linesail report` writes
 //! (docs/guide/report.md), made from what the app already has: the run, its resolution
 //! check and its rounding probe. The desktop's; the web's page is built in a Web Worker of
-//! its own module (`crates/linesail-report-worker`), the app's module having no room for the
+//! its own module (`crates/linesail-worker`), the app's module having no room for the
 //! page builder (docs/guide/report.md, "From the app and Python").
 
 use super::live::LiveRun;

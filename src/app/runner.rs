@@ -94,6 +94,17 @@ pub trait Stepper {
     fn start_map(&mut self, generation: u64, case: Case, map: MapRequest);
     /// Updates that have arrived since the last call.
     fn poll(&mut self) -> Vec<RunUpdate>;
+    /// Whether it wakes the app whenever it has news, so that the app need not draw every
+    /// frame while it works (the web's pool of workers: a frame there is costly); `false`
+    /// by default.
+    fn wakes(&self) -> bool {
+        false
+    }
+    /// Something the status line should say about how runs are stepped, once (the web's
+    /// fallback from workers to frames); `None` by default.
+    fn notice(&mut self) -> Option<String> {
+        None
+    }
 }
 
 /// A map being computed, one cell's run at a time.

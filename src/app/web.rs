@@ -80,6 +80,20 @@ pub fn report_first_draw(ms: f64, view: egui::Rect, nodes: &[egui::Pos2], run_s:
     }
 }
 
+/// See `platform::progress`.
+pub fn report_progress(notice: Option<&str>, map: (usize, usize), checks_in: bool) {
+    let Some(body) = document().ok().and_then(|d| d.body()) else {
+        return;
+    };
+    if let Some(n) = notice {
+        let _ = body.set_attribute("data-stepper-notice", n);
+    }
+    let _ = body.set_attribute("data-map-cells", &format!("{}/{}", map.0, map.1));
+    if checks_in && !body.has_attribute("data-checks-ms") {
+        let _ = body.set_attribute("data-checks-ms", &format!("{:.0}", since_page_load_ms()));
+    }
+}
+
 /// The case in the page's address (`#case=...`, see [`crate::case::link`]): `None` when the
 /// address carries none. The page's body records the outcome for its check:
 /// `data-link-case` is the case's name, `data-link-error` why it could not be read.
@@ -134,9 +148,18 @@ pub fn link_to(case: &crate::Case, compare: Option<&crate::Case>) -> Result<Stri
 }
 
 /// Tells the page that the compared case's view is drawn: `data-compare-pixels` holds
-/// where its nodes should be (CSS px, "x,y x,y ..."), for the page's check.
-pub fn report_compare_drawn(nodes: &[egui::Pos2]) {
+/// where its nodes should be (CSS px, "x,y x,y ..."), and `data-compare-first-rect` where
+/// the live case's view is then, for the page's check.
+pub fn report_compare_drawn(first: egui::Rect, nodes: &[egui::Pos2]) {
     if let Some(body) = document().ok().and_then(|d| d.body()) {
+        let rect = format!(
+            "{:.1},{:.1},{:.1},{:.1}",
+            first.left(),
+            first.top(),
+            first.width(),
+            first.height()
+        );
+        let _ = body.set_attribute("data-compare-first-rect", &rect);
         let pixels: Vec<String> = nodes
             .iter()
             .map(|p| format!("{:.1},{:.1}", p.x, p.y))

@@ -1,6 +1,6 @@
 // The web build's bits guard (docs/performance/speed.md), the web's tests/core/bits.rs:
-//   cargo build -p linesail-core --example wasm_speed --target wasm32-unknown-unknown --profile wasm-release
-//   node tests/web/wasm_bits.mjs target/wasm32-unknown-unknown/wasm-release/examples/wasm_speed.wasm
+//   cargo build -p linesail-core --example wasm_speed --target wasm32-unknown-unknown --profile wasm-worker
+//   node tests/web/wasm_bits.mjs target/wasm32-unknown-unknown/wasm-worker/examples/wasm_speed.wasm
 // runs the bits guard's runs (every built-in case under every named option) in the module
 // and compares each run's digest with tests/regression/bits_wasm.json, recorded by the web
 // build before its SIMD128 passes (`--record` re-records it). Exits 1 naming every run

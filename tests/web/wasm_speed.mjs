@@ -1,6 +1,6 @@
 // The simulation's speed in WebAssembly, without a browser (docs/performance/speed.md):
-//   cargo build -p linesail-core --example wasm_speed --target wasm32-unknown-unknown --profile wasm-release
-//   node tests/web/wasm_speed.mjs target/wasm32-unknown-unknown/wasm-release/examples/wasm_speed.wasm
+//   cargo build -p linesail-core --example wasm_speed --target wasm32-unknown-unknown --profile wasm-worker
+//   node tests/web/wasm_speed.mjs target/wasm32-unknown-unknown/wasm-worker/examples/wasm_speed.wasm
 // runs its four cases once to warm up, then times rounds of them and prints
 // each round's milliseconds and the best.
 import { instantiate } from './wasm_module.mjs';

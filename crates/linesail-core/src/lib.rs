@@ -6,8 +6,8 @@
 //! `linesail-case`, re-exported here), a recorded [`sim::Timeline`] and [`sim::Summary`]
 //! out; it reads no files, starts no threads and draws nothing. The `linesail` crate
 //! re-exports every module here under the same name, and builds the command line, the
-//! views, the studies and the app on it. The web build compiles this crate for speed and
-//! the rest for size (the root Cargo.toml's `wasm-release` profile).
+//! views, the studies and the app on it. The web's worker module compiles this crate for
+//! speed and the rest for size (the root Cargo.toml's `wasm-worker` profile).
 //!
 //! Units are the paper's: ft, s, slug, lbf, with angles in degrees in cases.
 //!

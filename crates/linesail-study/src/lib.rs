@@ -11,6 +11,7 @@ pub mod document;
 pub mod export;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod files;
+pub mod job;
 pub mod measured;
 pub mod report;
 pub mod study;

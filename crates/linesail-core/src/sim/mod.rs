@@ -1,5 +1,6 @@
 //! Time integration of the model and the recorded run.
 
+pub mod flat;
 pub mod inspect;
 pub mod loads;
 pub mod measures;
