@@ -216,15 +216,55 @@ pub struct Histories<'a> {
 /// reading (the filtered one exists when the case has a telemetry filter). Every time plot,
 /// the pinned body's among them, shares one time axis and cursor.
 pub fn show(ui: &mut Ui, h: Histories<'_>, filtered: &mut bool) -> Option<Action> {
-    let Histories {
-        timeline,
-        other,
-        t_s,
-        case,
-        data,
-        pinned,
-    } = h;
     let mut clicked = None;
+    let show_filtered = filter_switch(ui, h.case, filtered);
+    let plots: Vec<_> = PLOTS
+        .iter()
+        .filter(|p| match p.0 {
+            "riser" => !show_filtered,
+            "riser filtered" => show_filtered,
+            _ => true,
+        })
+        .collect();
+    // The time histories share the height with the chain plot below them, each at least
+    // MIN_PLOT_PT tall (its label fits along it); below that the column scrolls.
+    let rows = plots.len() + 1 + usize::from(h.pinned.is_some());
+    let frame = Frame {
+        height: ((ui.available_height() - 30.0) / rows as f32 - 6.0).max(MIN_PLOT_PT),
+        group: egui::Id::unique("linesail plots"),
+        // Every time plot fits the whole run in time, whatever its own data covers (the
+        // bow starts with the second line node), so that their linked axes start alike.
+        span: (
+            h.timeline.samples.first().map_or(0.0, |s| s.t_s),
+            h.timeline.samples.last().map_or(0.0, |s| s.t_s),
+        ),
+    };
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        for &&(id, title, series) in &plots {
+            clicked = clicked.or(history_plot(ui, &h, &frame, (id, title, series)));
+        }
+        if let Some((name, points)) = h.pinned {
+            let plot = time_plot(PINNED, PINNED, frame.height, frame.group, frame.span);
+            let values = points.iter().map(|p| p[1]);
+            let r = with_legend_room(plot, values, 1, frame.height).show(ui, |p| {
+                p.line(
+                    Line::new(name.as_str(), PlotPoints::from(points.clone()))
+                        .color(Color32::from_rgb(150, 40, 160))
+                        .width(1.5),
+                );
+                p.vline(VLine::new("", h.t_s).color(Color32::from_gray(160)));
+                p.pointer_coordinate()
+            });
+            clicked = clicked.or(clicked_time(&r));
+        }
+        chain_plot(ui, h.timeline, h.t_s, h.case, frame.height);
+    });
+    clicked.map(|t| Action::Time(TimeCommand::SetTime(t)))
+}
+
+/// The riser plot's reading, raw or through the case's telemetry filter; whether the
+/// filtered one is shown.
+fn filter_switch(ui: &mut Ui, case: &Case, filtered: &mut bool) -> bool {
     let has_filter = case.loads.filter_hz.is_some();
     ui.horizontal(|ui| {
         ui.label("riser tension:");
@@ -237,114 +277,93 @@ pub fn show(ui: &mut Ui, h: Histories<'_>, filtered: &mut bool) -> Option<Action
             ui.label(format!("(Butterworth, zero phase, {hz} Hz)"));
         }
     });
-    let show_filtered = *filtered && has_filter;
-    let plots: Vec<_> = PLOTS
+    *filtered && has_filter
+}
+
+/// What the time plots share: each one's height, points; the group linking their axes;
+/// the time span they all show, s.
+struct Frame {
+    height: f32,
+    group: egui::Id,
+    span: (f64, f64),
+}
+
+/// One time plot of `PLOTS`: the live run's series, the other run's under them, the
+/// measured curve and bands, the events and the cursor; the time a click fell at, s.
+fn history_plot(
+    ui: &mut Ui,
+    h: &Histories<'_>,
+    frame: &Frame,
+    (id, title, series): (&str, &str, &[Series]),
+) -> Option<f64> {
+    let measured = h.data.and_then(|d| d.history(channel_of(id)?));
+    // Each series' points, the live run's and the other run's, read once: for the legend's
+    // headroom above them and for drawing.
+    let drawn: Vec<(Curve, Option<Curve>)> = series
         .iter()
-        .filter(|p| match p.0 {
-            "riser" => !show_filtered,
-            "riser filtered" => show_filtered,
-            _ => true,
+        .map(|(_, get)| {
+            let theirs = h.other.as_ref().map(|o| points(o.timeline, *get));
+            (points(h.timeline, *get), theirs)
         })
         .collect();
-    // The time histories share the height with the chain plot below them, each at least
-    // MIN_PLOT_PT tall (its label fits along it); below that the column scrolls.
-    let rows = plots.len() + 1 + usize::from(pinned.is_some());
-    let height = ((ui.available_height() - 30.0) / rows as f32 - 6.0).max(MIN_PLOT_PT);
-    let group = egui::Id::unique("linesail plots");
-    // Every time plot fits the whole run in time, whatever its own data covers (the bow
-    // starts with the second line node), so that their linked axes start alike.
-    let span = (
-        timeline.samples.first().map_or(0.0, |s| s.t_s),
-        timeline.samples.last().map_or(0.0, |s| s.t_s),
-    );
-    egui::ScrollArea::vertical().show(ui, |ui| {
-        for &&(id, title, series) in &plots {
-            let measured = data.and_then(|d| d.history(channel_of(id)?));
-            // Each series' points, the live run's and the other run's, read once: for the
-            // legend's headroom above them and for drawing.
-            let drawn: Vec<(Curve, Option<Curve>)> = series
-                .iter()
-                .map(|(_, get)| {
-                    let theirs = other.as_ref().map(|o| points(o.timeline, *get));
-                    (points(timeline, *get), theirs)
-                })
-                .collect();
-            let values = drawn
-                .iter()
-                .flat_map(|(mine, theirs)| mine.iter().chain(theirs.iter().flatten()))
-                .chain(measured.iter().flat_map(|h| h.points.iter()))
-                .map(|p| p[1]);
-            let entries =
-                series.len() * (1 + usize::from(other.is_some())) + usize::from(measured.is_some());
-            let plot = time_plot(id, title, height, group, span);
-            let r = with_legend_room(plot, values, entries, height).show(ui, |p| {
-                for (mid, tol) in bands(data) {
-                    p.span(
-                        Span::new("", (mid - tol)..=(mid + tol))
-                            .fill(Color32::from_rgba_unmultiplied(120, 160, 220, 40)),
-                    );
-                }
-                if let Some(h) = measured {
-                    // The measured curve: its points joined, each marked.
-                    p.line(
-                        Line::new("", PlotPoints::from(h.points.clone()))
-                            .color(FILM_COLOR)
-                            .width(1.0),
-                    );
-                    p.points(
-                        Points::new(format!("measured, {}", h.channel.label()), h.points.clone())
-                            .color(FILM_COLOR)
-                            .shape(MarkerShape::Cross)
-                            .radius(3.0),
-                    );
-                }
-                for e in &timeline.events {
-                    let (name, color) = match e.kind {
-                        EventKind::LineStretch => ("", Color32::from_rgb(40, 160, 60)),
-                        EventKind::CanopyStretch => ("", Color32::from_rgb(200, 60, 40)),
-                        _ => continue,
-                    };
-                    p.vline(VLine::new(name, e.t_s).color(color));
-                }
-                for (k, ((name, _), (mine, theirs))) in series.iter().zip(drawn).enumerate() {
-                    if let (Some(o), Some(theirs)) = (&other, theirs) {
-                        p.line(
-                            Line::new(format!("{} {name}", o.label), PlotPoints::from(theirs))
-                                .color(o.colour),
-                        );
-                    }
-                    let color = [
-                        Color32::from_rgb(30, 70, 170),
-                        Color32::from_rgb(200, 100, 20),
-                    ][k % 2];
-                    p.line(
-                        Line::new(*name, PlotPoints::from(mine))
-                            .color(color)
-                            .width(1.5),
-                    );
-                }
-                p.vline(VLine::new("", t_s).color(Color32::from_gray(160)));
-                p.pointer_coordinate()
-            });
-            clicked = clicked.or(clicked_time(&r));
+    let values = drawn
+        .iter()
+        .flat_map(|(mine, theirs)| mine.iter().chain(theirs.iter().flatten()))
+        .chain(measured.iter().flat_map(|m| m.points.iter()))
+        .map(|p| p[1]);
+    let entries =
+        series.len() * (1 + usize::from(h.other.is_some())) + usize::from(measured.is_some());
+    let plot = time_plot(id, title, frame.height, frame.group, frame.span);
+    let r = with_legend_room(plot, values, entries, frame.height).show(ui, |p| {
+        for (mid, tol) in bands(h.data) {
+            p.span(
+                Span::new("", (mid - tol)..=(mid + tol))
+                    .fill(Color32::from_rgba_unmultiplied(120, 160, 220, 40)),
+            );
         }
-        if let Some((name, points)) = pinned {
-            let plot = time_plot(PINNED, PINNED, height, group, span);
-            let values = points.iter().map(|p| p[1]);
-            let r = with_legend_room(plot, values, 1, height).show(ui, |p| {
+        if let Some(m) = measured {
+            // The measured curve: its points joined, each marked.
+            p.line(
+                Line::new("", PlotPoints::from(m.points.clone()))
+                    .color(FILM_COLOR)
+                    .width(1.0),
+            );
+            p.points(
+                Points::new(format!("measured, {}", m.channel.label()), m.points.clone())
+                    .color(FILM_COLOR)
+                    .shape(MarkerShape::Cross)
+                    .radius(3.0),
+            );
+        }
+        for e in &h.timeline.events {
+            let (name, color) = match e.kind {
+                EventKind::LineStretch => ("", Color32::from_rgb(40, 160, 60)),
+                EventKind::CanopyStretch => ("", Color32::from_rgb(200, 60, 40)),
+                _ => continue,
+            };
+            p.vline(VLine::new(name, e.t_s).color(color));
+        }
+        for (k, ((name, _), (mine, theirs))) in series.iter().zip(drawn).enumerate() {
+            if let (Some(o), Some(theirs)) = (&h.other, theirs) {
                 p.line(
-                    Line::new(name.as_str(), PlotPoints::from(points.clone()))
-                        .color(Color32::from_rgb(150, 40, 160))
-                        .width(1.5),
+                    Line::new(format!("{} {name}", o.label), PlotPoints::from(theirs))
+                        .color(o.colour),
                 );
-                p.vline(VLine::new("", t_s).color(Color32::from_gray(160)));
-                p.pointer_coordinate()
-            });
-            clicked = clicked.or(clicked_time(&r));
+            }
+            let color = [
+                Color32::from_rgb(30, 70, 170),
+                Color32::from_rgb(200, 100, 20),
+            ][k % 2];
+            p.line(
+                Line::new(*name, PlotPoints::from(mine))
+                    .color(color)
+                    .width(1.5),
+            );
         }
-        chain_plot(ui, timeline, t_s, case, height);
+        p.vline(VLine::new("", h.t_s).color(Color32::from_gray(160)));
+        p.pointer_coordinate()
     });
-    clicked.map(|t| Action::Time(TimeCommand::SetTime(t)))
+    clicked_time(&r)
 }
 
 /// The least spacing of a plot's grid lines, points (egui_plot's default).

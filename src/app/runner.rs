@@ -596,7 +596,7 @@ mod native {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
     fn drain(s: &mut dyn Stepper, generation: u64) -> Box<Outcome> {
@@ -758,7 +758,8 @@ mod tests {
             .all(|p| p.courant != 0.25 && (p.courant / 0.25 - 1.0).abs() <= 1.0000001e-12));
     }
 
-    fn small_map() -> MapRequest {
+    /// A 3 x 2 map of angle of attack and pilot factor, every cell wanted.
+    pub(crate) fn small_map() -> MapRequest {
         let spec = MapSpec {
             x: study::Axis {
                 path: "flight.aoa_deg".into(),

@@ -141,6 +141,40 @@ pub fn show(
         ui.label("running...");
         return;
     };
+    checks_status(ui, checks, probe);
+    let others = Others {
+        baseline,
+        refined: checks.nodes.and_then(|c| c.as_ref().ok()),
+        halved: checks.step.and_then(|c| c.as_ref().ok()),
+        // The run itself first, then its reruns.
+        probed: probe
+            .and_then(|p| p.as_ref().ok())
+            .map(|reruns| std::iter::once(s).chain(reruns).collect()),
+    };
+    // Inside a horizontal scroll area, so that the checks' columns filling in never widen
+    // the panel and move the view beside it.
+    egui::ScrollArea::horizontal()
+        .id_salt("summary")
+        .show(ui, |ui| {
+            egui::Grid::new("summary")
+                .striped(true)
+                // Tighter than egui's default: the five columns fit the pane at 1280 wide.
+                .spacing([6.0, 3.0])
+                .num_columns(if baseline.is_some() { 7 } else { 5 })
+                .show(ui, |ui| grid(ui, s, &others));
+        });
+    let margin = margin_text(s);
+    if !margin.is_empty() {
+        ui.label(margin);
+    }
+    ui.label(format!(
+        "snatch loads: the largest riser tension {:.1} ms after each event",
+        s.loads.snatch_window_s * 1000.0
+    ));
+}
+
+/// What the checks and the probe stand at, above the table.
+fn checks_status(ui: &mut Ui, checks: Checks, probe: Option<&Result<Vec<Summary>, String>>) {
     for (check, what) in [(checks.nodes, "2x nodes"), (checks.step, "half the step")] {
         match check {
             None => {
@@ -183,115 +217,105 @@ pub fn show(
             .on_hover_text(PROBE_LOWER_BOUND);
         }
     }
-    let refined = checks.nodes.and_then(|c| c.as_ref().ok());
-    let halved = checks.step.and_then(|c| c.as_ref().ok());
-    // The run itself first, then its reruns.
-    let probed: Option<Vec<&Summary>> = probe
-        .and_then(|p| p.as_ref().ok())
-        .map(|reruns| std::iter::once(s).chain(reruns).collect());
-    // Inside a horizontal scroll area, so that the checks' columns filling in never widen
-    // the panel and move the view beside it.
-    egui::ScrollArea::horizontal()
-        .id_salt("summary")
-        .show(ui, |ui| {
-            egui::Grid::new("summary")
-                .striped(true)
-                // Tighter than egui's default: the five columns fit the pane at 1280 wide.
-                .spacing([6.0, 3.0])
-                .num_columns(if baseline.is_some() { 7 } else { 5 })
-                .show(ui, |ui| {
-                    // The other run's columns beside the value, where a narrow panel
-                    // still shows them; the checks after.
-                    ui.strong("figure");
-                    ui.strong("value");
-                    if let Some((name, _)) = baseline {
-                        ui.strong(name);
-                        ui.strong("change");
-                    }
-                    ui.strong("2x nodes");
-                    ui.strong("dt/2");
-                    ui.strong("rounding");
-                    ui.end_row();
-                    let filtered: &[Row] = if s.loads.filtered.is_some() {
-                        &FILTERED_ROWS
-                    } else {
-                        &[]
-                    };
-                    let bridle: &[Row] = if s.peak_bridle_tension.is_some() {
-                        &BRIDLE_ROWS
-                    } else {
-                        &[]
-                    };
-                    for &(label, unit, get) in ROWS.iter().chain(bridle).chain(filtered) {
-                        ui.label(format!("{label}, {unit}"));
-                        ui.monospace(fmt(get(s), unit));
-                        if let Some((_, b)) = baseline {
-                            ui.monospace(fmt(get(b), unit));
-                            let d = get(s).zip(get(b)).map(|(a, b)| a - b);
-                            ui.monospace(d.map_or("-".into(), |d| format!("{d:+.4}")));
-                        }
-                        for check in [refined, halved] {
-                            match check {
-                                Some(r) => flagged_text(ui, check_text(get(s), get(r))),
-                                None => {
-                                    ui.label("");
-                                }
-                            }
-                        }
-                        match &probed {
-                            Some(runs) => {
-                                let values: Vec<Option<f64>> =
-                                    runs.iter().map(|r| get(r)).collect();
-                                flagged_text(ui, probe_text(&values));
-                            }
-                            None => {
-                                ui.label("");
-                            }
-                        }
-                        ui.end_row();
-                    }
-                    ui.label("line sail");
-                    ui.monospace(if s.line_sail { "yes" } else { "no" });
-                    if let Some((_, b)) = baseline {
-                        ui.monospace(if b.line_sail { "yes" } else { "no" });
-                        ui.label("");
-                    }
-                    for check in [refined, halved] {
-                        match check {
-                            Some(r) if r.line_sail != s.line_sail => {
-                                ui.colored_label(
-                                    FLAG_COLOR,
-                                    if r.line_sail { "yes" } else { "no" },
-                                );
-                            }
-                            Some(_) => {
-                                ui.monospace("same");
-                            }
-                            None => {
-                                ui.label("");
-                            }
-                        }
-                    }
-                    match &probed {
-                        Some(runs) => {
-                            let sails: Vec<bool> = runs.iter().map(|r| r.line_sail).collect();
-                            flagged_text(ui, probe_sail_text(&sails));
-                        }
-                        None => {
-                            ui.label("");
-                        }
-                    }
-                    ui.end_row();
-                });
-        });
-    let margin = margin_text(s);
-    if !margin.is_empty() {
-        ui.label(margin);
+}
+
+/// The runs the table sets beside the current one.
+struct Others<'a> {
+    /// The other run (Compare's, or the pinned baseline), named.
+    baseline: Option<(&'a str, &'a Summary)>,
+    /// The 2x-nodes check.
+    refined: Option<&'a Summary>,
+    /// The half-step check.
+    halved: Option<&'a Summary>,
+    /// The run and its probe's reruns.
+    probed: Option<Vec<&'a Summary>>,
+}
+
+/// The table: a header, a row per figure, and the line-sail row.
+fn grid(ui: &mut Ui, s: &Summary, o: &Others) {
+    // The other run's columns beside the value, where a narrow panel still shows them; the
+    // checks after.
+    ui.strong("figure");
+    ui.strong("value");
+    if let Some((name, _)) = o.baseline {
+        ui.strong(name);
+        ui.strong("change");
     }
-    ui.label(format!(
-        "snatch loads: the largest riser tension {:.1} ms after each event",
-        s.loads.snatch_window_s * 1000.0
-    ));
+    ui.strong("2x nodes");
+    ui.strong("dt/2");
+    ui.strong("rounding");
+    ui.end_row();
+    let filtered: &[Row] = if s.loads.filtered.is_some() {
+        &FILTERED_ROWS
+    } else {
+        &[]
+    };
+    let bridle: &[Row] = if s.peak_bridle_tension.is_some() {
+        &BRIDLE_ROWS
+    } else {
+        &[]
+    };
+    for &(label, unit, get) in ROWS.iter().chain(bridle).chain(filtered) {
+        ui.label(format!("{label}, {unit}"));
+        ui.monospace(fmt(get(s), unit));
+        if let Some((_, b)) = o.baseline {
+            ui.monospace(fmt(get(b), unit));
+            let d = get(s).zip(get(b)).map(|(a, b)| a - b);
+            ui.monospace(d.map_or("-".into(), |d| format!("{d:+.4}")));
+        }
+        for check in [o.refined, o.halved] {
+            match check {
+                Some(r) => flagged_text(ui, check_text(get(s), get(r))),
+                None => {
+                    ui.label("");
+                }
+            }
+        }
+        match &o.probed {
+            Some(runs) => {
+                let values: Vec<Option<f64>> = runs.iter().map(|r| get(r)).collect();
+                flagged_text(ui, probe_text(&values));
+            }
+            None => {
+                ui.label("");
+            }
+        }
+        ui.end_row();
+    }
+    sail_row(ui, s, o);
+}
+
+/// The line-sail row: yes or no, and whether the checks and the reruns agree.
+fn sail_row(ui: &mut Ui, s: &Summary, o: &Others) {
+    ui.label("line sail");
+    ui.monospace(if s.line_sail { "yes" } else { "no" });
+    if let Some((_, b)) = o.baseline {
+        ui.monospace(if b.line_sail { "yes" } else { "no" });
+        ui.label("");
+    }
+    for check in [o.refined, o.halved] {
+        match check {
+            Some(r) if r.line_sail != s.line_sail => {
+                ui.colored_label(FLAG_COLOR, if r.line_sail { "yes" } else { "no" });
+            }
+            Some(_) => {
+                ui.monospace("same");
+            }
+            None => {
+                ui.label("");
+            }
+        }
+    }
+    match &o.probed {
+        Some(runs) => {
+            let sails: Vec<bool> = runs.iter().map(|r| r.line_sail).collect();
+            flagged_text(ui, probe_sail_text(&sails));
+        }
+        None => {
+            ui.label("");
+        }
+    }
+    ui.end_row();
 }
 
 #[cfg(test)]

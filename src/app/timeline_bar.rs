@@ -51,57 +51,9 @@ pub fn show(ui: &mut Ui, time: &TimeControl, timeline: &Timeline, end_s: f64) ->
         {
             cmds.push(TimeCommand::End);
         }
-        let mut looping = time.looping;
-        if ui.checkbox(&mut looping, "Loop").changed() {
-            cmds.push(TimeCommand::SetLoop(looping));
-        }
-        let mut speed = time.speed;
-        let r = ui.add(
-            egui::Slider::new(&mut speed, SPEED_RANGE.0..=SPEED_RANGE.1)
-                .logarithmic(true)
-                .text("x real time")
-                .max_decimals(3),
-        );
-        if r.changed() {
-            cmds.push(TimeCommand::SetSpeed(speed));
-        }
+        transport_extras(ui, time, &mut cmds);
         ui.separator();
-        for (kind, label) in [
-            (EventKind::LineStretch, "Line stretch"),
-            (EventKind::CanopyStretch, "Canopy stretch"),
-        ] {
-            let at = timeline
-                .events
-                .iter()
-                .find(|e| e.kind == kind)
-                .map(|e| e.t_s);
-            if ui
-                .add_enabled(at.is_some(), egui::Button::new(label))
-                .clicked()
-            {
-                cmds.push(TimeCommand::SetTime(at.unwrap_or(0.0)));
-            }
-        }
-        let ties: Vec<_> = timeline
-            .events
-            .iter()
-            .filter(|e| matches!(e.kind, EventKind::TieBreak { .. }))
-            .collect();
-        egui::ComboBox::from_label("jump to a tie break")
-            .selected_text(format!("{} tie breaks", ties.len()))
-            .show_ui(ui, |ui| {
-                for e in ties {
-                    if ui
-                        .selectable_label(
-                            false,
-                            format!("node {} at {:.4} s ({:.0} lb)", e.node, e.t_s, e.tension_lb),
-                        )
-                        .clicked()
-                    {
-                        cmds.push(TimeCommand::SetTime(e.t_s));
-                    }
-                }
-            });
+        jumps(ui, timeline, &mut cmds);
         ui.separator();
         // Whole, on the next row if it does not fit on this one.
         ui.add(
@@ -111,6 +63,64 @@ pub fn show(ui: &mut Ui, time: &TimeControl, timeline: &Timeline, end_s: f64) ->
     });
     scrub_bar(ui, time, timeline, end_s, &mut cmds);
     cmds.into_iter().map(Action::Time).collect()
+}
+
+/// The loop switch and the speed slider.
+fn transport_extras(ui: &mut Ui, time: &TimeControl, cmds: &mut Vec<TimeCommand>) {
+    let mut looping = time.looping;
+    if ui.checkbox(&mut looping, "Loop").changed() {
+        cmds.push(TimeCommand::SetLoop(looping));
+    }
+    let mut speed = time.speed;
+    let r = ui.add(
+        egui::Slider::new(&mut speed, SPEED_RANGE.0..=SPEED_RANGE.1)
+            .logarithmic(true)
+            .text("x real time")
+            .max_decimals(3),
+    );
+    if r.changed() {
+        cmds.push(TimeCommand::SetSpeed(speed));
+    }
+}
+
+/// The jumps to line stretch, canopy stretch and each tie break.
+fn jumps(ui: &mut Ui, timeline: &Timeline, cmds: &mut Vec<TimeCommand>) {
+    for (kind, label) in [
+        (EventKind::LineStretch, "Line stretch"),
+        (EventKind::CanopyStretch, "Canopy stretch"),
+    ] {
+        let at = timeline
+            .events
+            .iter()
+            .find(|e| e.kind == kind)
+            .map(|e| e.t_s);
+        if ui
+            .add_enabled(at.is_some(), egui::Button::new(label))
+            .clicked()
+        {
+            cmds.push(TimeCommand::SetTime(at.unwrap_or(0.0)));
+        }
+    }
+    let ties: Vec<_> = timeline
+        .events
+        .iter()
+        .filter(|e| matches!(e.kind, EventKind::TieBreak { .. }))
+        .collect();
+    egui::ComboBox::from_label("jump to a tie break")
+        .selected_text(format!("{} tie breaks", ties.len()))
+        .show_ui(ui, |ui| {
+            for e in ties {
+                if ui
+                    .selectable_label(
+                        false,
+                        format!("node {} at {:.4} s ({:.0} lb)", e.node, e.t_s, e.tension_lb),
+                    )
+                    .clicked()
+                {
+                    cmds.push(TimeCommand::SetTime(e.t_s));
+                }
+            }
+        });
 }
 
 fn scrub_bar(

@@ -173,53 +173,10 @@ impl<P: Pool> WorkerStepper<P> {
                     events,
                     fraction,
                 },
-            ) => {
-                let got = flat::decode::<Vec<Sample>>(&samples)
-                    .and_then(|s| Ok((s, flat::decode::<Vec<Event>>(&events)?)));
-                match got {
-                    Ok((samples, events)) => {
-                        if let Some(r) = &mut self.run {
-                            r.timeline.samples.extend(samples.iter().cloned());
-                            r.timeline.events.extend(events.iter().copied());
-                        }
-                        self.pending.push(RunUpdate::Progress {
-                            generation,
-                            samples,
-                            events,
-                            fraction,
-                        });
-                    }
-                    Err(e) => self.run_failed(e.to_string()),
-                }
-            }
-            (Task::Run, Reply::Done { filtered, summary }) => {
-                let got = flat::decode::<Vec<Option<f64>>>(&filtered)
-                    .and_then(|f| Ok((f, flat::decode::<Summary>(&summary)?)));
-                let Some(r) = self.run.as_mut() else {
-                    return;
-                };
-                match got {
-                    Ok((filtered, summary)) => {
-                        let mut timeline = std::mem::take(&mut r.timeline);
-                        for (s, f) in timeline.samples.iter_mut().zip(filtered) {
-                            s.riser_tension_filtered_lb = f;
-                        }
-                        r.done = true;
-                        self.pending.push(RunUpdate::Done {
-                            generation,
-                            outcome: Box::new(Outcome {
-                                case: r.case.clone(),
-                                timeline,
-                                summary,
-                            }),
-                            elapsed: r.started.elapsed(),
-                        });
-                        self.pending.append(&mut self.held);
-                    }
-                    Err(e) => self.run_failed(e.to_string()),
-                }
-            }
+            ) => self.progress(&samples, &events, fraction),
+            (Task::Run, Reply::Done { filtered, summary }) => self.done(&filtered, &summary),
             (Task::Run, Reply::Failed(message)) => self.run_failed(message),
+            (Task::Run, Reply::Summary(_)) => {}
             (Task::Check(check), reply) => {
                 let result = summary_of(reply).map(Box::new);
                 self.after_run(RunUpdate::Checked {
@@ -228,27 +185,7 @@ impl<P: Pool> WorkerStepper<P> {
                     result,
                 });
             }
-            (Task::Probe(i), reply) => match summary_of(reply) {
-                Ok(s) => {
-                    self.probe.0[i] = Some(s);
-                    if self.probe.0.iter().all(Option::is_some) && self.probe.1 > 0 {
-                        let all = std::mem::take(&mut self.probe.0).into_iter().flatten();
-                        self.probe.1 = 0;
-                        self.after_run(RunUpdate::Probed {
-                            generation,
-                            result: Ok(all.collect()),
-                        });
-                    }
-                }
-                Err(e) => {
-                    self.cancel_where(|t| matches!(t, Task::Probe(_)));
-                    self.probe = (Vec::new(), 0);
-                    self.after_run(RunUpdate::Probed {
-                        generation,
-                        result: Err(e),
-                    });
-                }
-            },
+            (Task::Probe(i), reply) => self.probed(i, summary_of(reply)),
             (Task::Cell(index), reply) => {
                 let item = match summary_of(reply) {
                     Ok(s) => Item::from_summary(&s),
@@ -260,7 +197,84 @@ impl<P: Pool> WorkerStepper<P> {
                     item,
                 });
             }
-            (Task::Run, Reply::Summary(_)) => {}
+        }
+    }
+
+    /// More of the run: its samples and events, flat.
+    fn progress(&mut self, samples: &[f64], events: &[f64], fraction: f64) {
+        let got = flat::decode::<Vec<Sample>>(samples)
+            .and_then(|s| Ok((s, flat::decode::<Vec<Event>>(events)?)));
+        match got {
+            Ok((samples, events)) => {
+                if let Some(r) = &mut self.run {
+                    r.timeline.samples.extend(samples.iter().cloned());
+                    r.timeline.events.extend(events.iter().copied());
+                }
+                self.pending.push(RunUpdate::Progress {
+                    generation: self.generation,
+                    samples,
+                    events,
+                    fraction,
+                });
+            }
+            Err(e) => self.run_failed(e.to_string()),
+        }
+    }
+
+    /// The run is over: its timeline is the samples streamed, with the filtered riser
+    /// tension that needed the whole record; the checks and the probe held for it follow.
+    fn done(&mut self, filtered: &[f64], summary: &[f64]) {
+        let got = flat::decode::<Vec<Option<f64>>>(filtered)
+            .and_then(|f| Ok((f, flat::decode::<Summary>(summary)?)));
+        let Some(r) = self.run.as_mut() else {
+            return;
+        };
+        match got {
+            Ok((filtered, summary)) => {
+                let mut timeline = std::mem::take(&mut r.timeline);
+                for (s, f) in timeline.samples.iter_mut().zip(filtered) {
+                    s.riser_tension_filtered_lb = f;
+                }
+                r.done = true;
+                self.pending.push(RunUpdate::Done {
+                    generation: self.generation,
+                    outcome: Box::new(Outcome {
+                        case: r.case.clone(),
+                        timeline,
+                        summary,
+                    }),
+                    elapsed: r.started.elapsed(),
+                });
+                self.pending.append(&mut self.held);
+            }
+            Err(e) => self.run_failed(e.to_string()),
+        }
+    }
+
+    /// Rerun `i` of the rounding probe is back: the probe is in once all are, and lost
+    /// with the first that fails.
+    fn probed(&mut self, i: usize, got: Result<Summary, String>) {
+        let generation = self.generation;
+        match got {
+            Ok(s) => {
+                self.probe.0[i] = Some(s);
+                if self.probe.0.iter().all(Option::is_some) && self.probe.1 > 0 {
+                    let all = std::mem::take(&mut self.probe.0).into_iter().flatten();
+                    self.probe.1 = 0;
+                    self.after_run(RunUpdate::Probed {
+                        generation,
+                        result: Ok(all.collect()),
+                    });
+                }
+            }
+            Err(e) => {
+                self.cancel_where(|t| matches!(t, Task::Probe(_)));
+                self.probe = (Vec::new(), 0);
+                self.after_run(RunUpdate::Probed {
+                    generation,
+                    result: Err(e),
+                });
+            }
         }
     }
 
@@ -639,21 +653,7 @@ mod tests {
     #[test]
     fn map_cells_come_after_the_run_s_jobs() {
         let case = case::builtin("ground").unwrap();
-        let spec = MapSpec {
-            x: study::Axis {
-                path: "flight.aoa_deg".into(),
-                lo: 0.0,
-                hi: 30.0,
-                n: 3,
-            },
-            y: study::Axis {
-                path: "pilot.cds_scale".into(),
-                lo: 1.0,
-                hi: 4.0,
-                n: 2,
-            },
-            metric: study::map::DEFAULT_METRIC.into(),
-        };
+        let spec = crate::app::runner::tests::small_map().spec;
         let req = MapRequest {
             spec: spec.clone(),
             cells: vec![0, 1, 2],

@@ -46,9 +46,6 @@ pub fn title(case: &str, sizing: &Sizing) -> String {
 pub fn show(ui: &mut egui::Ui, id: &str, title: &str, sizing: &Sizing) {
     let s = &sizing.spec;
     ui.strong(title);
-    let x_of = |at: &[f64]| at.first().copied().unwrap_or(0.0);
-    let line_len = s.line_len();
-    let answer = sizing.answer();
     Plot::new(("linesail size", id))
         .legend(Legend::default().position(egui_plot::Corner::LeftTop))
         .x_axis_label(
@@ -61,89 +58,109 @@ pub fn show(ui: &mut egui::Ui, id: &str, title: &str, sizing: &Sizing) {
         .include_y(s.design.hi)
         .allow_scroll(false)
         .show(ui, |p| {
-            for (l, line) in sizing.points.chunks(line_len).enumerate() {
-                let pts: Vec<[f64; 2]> = line
-                    .iter()
-                    .filter_map(|a| a.value.map(|v| [x_of(&a.at), v]))
-                    .collect();
-                let name = if s.over.len() > 1 {
-                    s.over[1..]
-                        .iter()
-                        .zip(&line[0].at[1..])
-                        .map(|(a, v)| format!("{} = {v}", a.path))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                } else {
-                    "limiting value".to_string()
-                };
-                let shade = 90 + (l * 40 % 120) as u8;
-                p.line(
-                    Line::new(name, PlotPoints::from(pts))
-                        .color(Color32::from_gray(shade))
-                        .width(1.5),
-                );
-            }
-            // One legend entry per requirement that binds somewhere.
-            for (k, req) in s.require.iter().enumerate() {
-                let text = req.text();
-                let pts: Vec<[f64; 2]> = sizing
-                    .points
-                    .iter()
-                    .filter(|a| a.binding.first() == Some(&text))
-                    .filter_map(|a| a.value.map(|v| [x_of(&a.at), v]))
-                    .collect();
-                if !pts.is_empty() {
-                    p.points(
-                        Points::new(format!("binds: {text}"), PlotPoints::from(pts))
-                            .color(BINDS[k.min(BINDS.len() - 2)])
-                            .radius(5.0)
-                            .shape(MarkerShape::Circle)
-                            .filled(true),
-                    );
-                }
-            }
-            let free: Vec<[f64; 2]> = sizing
-                .points
-                .iter()
-                .filter(|a| a.binding.is_empty())
-                .filter_map(|a| a.value.map(|v| [x_of(&a.at), v]))
-                .collect();
-            if !free.is_empty() {
-                p.points(
-                    Points::new("none binds (the better end)", PlotPoints::from(free))
-                        .color(BINDS[BINDS.len() - 1])
-                        .radius(5.0)
-                        .shape(MarkerShape::Circle)
-                        .filled(true),
-                );
-            }
-            let ragged: Vec<[f64; 2]> = sizing
-                .points
-                .iter()
-                .filter(|a| !a.monotone)
-                .filter_map(|a| a.value.map(|v| [x_of(&a.at), v]))
-                .collect();
-            if !ragged.is_empty() {
-                p.points(
-                    Points::new("not monotone (see the notes)", PlotPoints::from(ragged))
-                        .color(Color32::from_rgb(230, 120, 0))
-                        .radius(9.0)
-                        .shape(MarkerShape::Diamond)
-                        .filled(false),
-                );
-            }
-            let d = crate::study::decimals_for(s.design.tolerance() / 10.0);
-            if let Some(a) = &answer {
-                p.points(
-                    Points::new(
-                        format!("governing point: {:.d$}", a.value),
-                        PlotPoints::from(vec![[x_of(&a.at), a.value]]),
-                    )
-                    .color(Color32::BLACK)
-                    .radius(11.0)
-                    .shape(MarkerShape::Circle)
-                    .filled(false),
-                );
-            }
+            limit_lines(p, sizing);
+            marks(p, sizing);
         });
+}
+
+/// The first of a point's conditions: the chart's horizontal axis.
+fn x_of(at: &[f64]) -> f64 {
+    at.first().copied().unwrap_or(0.0)
+}
+
+/// The limiting value along the first condition, a line per value of the others.
+fn limit_lines(p: &mut egui_plot::PlotUi<'_>, sizing: &Sizing) {
+    let s = &sizing.spec;
+    let line_len = s.line_len();
+    for (l, line) in sizing.points.chunks(line_len).enumerate() {
+        let pts: Vec<[f64; 2]> = line
+            .iter()
+            .filter_map(|a| a.value.map(|v| [x_of(&a.at), v]))
+            .collect();
+        let name = if s.over.len() > 1 {
+            s.over[1..]
+                .iter()
+                .zip(&line[0].at[1..])
+                .map(|(a, v)| format!("{} = {v}", a.path))
+                .collect::<Vec<_>>()
+                .join(", ")
+        } else {
+            "limiting value".to_string()
+        };
+        let shade = 90 + (l * 40 % 120) as u8;
+        p.line(
+            Line::new(name, PlotPoints::from(pts))
+                .color(Color32::from_gray(shade))
+                .width(1.5),
+        );
+    }
+}
+
+/// The points' marks: which requirement binds, where none does, where the verdicts were not
+/// monotone, and the governing point.
+fn marks(p: &mut egui_plot::PlotUi<'_>, sizing: &Sizing) {
+    let s = &sizing.spec;
+    let answer = sizing.answer();
+    // One legend entry per requirement that binds somewhere.
+    for (k, req) in s.require.iter().enumerate() {
+        let text = req.text();
+        let pts: Vec<[f64; 2]> = sizing
+            .points
+            .iter()
+            .filter(|a| a.binding.first() == Some(&text))
+            .filter_map(|a| a.value.map(|v| [x_of(&a.at), v]))
+            .collect();
+        if !pts.is_empty() {
+            p.points(
+                Points::new(format!("binds: {text}"), PlotPoints::from(pts))
+                    .color(BINDS[k.min(BINDS.len() - 2)])
+                    .radius(5.0)
+                    .shape(MarkerShape::Circle)
+                    .filled(true),
+            );
+        }
+    }
+    let free: Vec<[f64; 2]> = sizing
+        .points
+        .iter()
+        .filter(|a| a.binding.is_empty())
+        .filter_map(|a| a.value.map(|v| [x_of(&a.at), v]))
+        .collect();
+    if !free.is_empty() {
+        p.points(
+            Points::new("none binds (the better end)", PlotPoints::from(free))
+                .color(BINDS[BINDS.len() - 1])
+                .radius(5.0)
+                .shape(MarkerShape::Circle)
+                .filled(true),
+        );
+    }
+    let ragged: Vec<[f64; 2]> = sizing
+        .points
+        .iter()
+        .filter(|a| !a.monotone)
+        .filter_map(|a| a.value.map(|v| [x_of(&a.at), v]))
+        .collect();
+    if !ragged.is_empty() {
+        p.points(
+            Points::new("not monotone (see the notes)", PlotPoints::from(ragged))
+                .color(Color32::from_rgb(230, 120, 0))
+                .radius(9.0)
+                .shape(MarkerShape::Diamond)
+                .filled(false),
+        );
+    }
+    let d = crate::study::decimals_for(s.design.tolerance() / 10.0);
+    if let Some(a) = &answer {
+        p.points(
+            Points::new(
+                format!("governing point: {:.d$}", a.value),
+                PlotPoints::from(vec![[x_of(&a.at), a.value]]),
+            )
+            .color(Color32::BLACK)
+            .radius(11.0)
+            .shape(MarkerShape::Circle)
+            .filled(false),
+        );
+    }
 }

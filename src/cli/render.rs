@@ -9,6 +9,7 @@ use linesail::render::{self, encode_png, Headless};
 use linesail::view::paint::ChainColour;
 use linesail::view::scene::{every_times, fit_run};
 use linesail::view::{Follow, Framing, Scene, ViewBox, ViewControl};
+use linesail::Outcome;
 use std::path::{Path, PathBuf};
 
 /// Most instants one picture overlays.
@@ -87,6 +88,48 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
     let title = loaded.title(&[]);
     let data = load::data_arg(a.data.as_deref())?;
     let data = data.as_ref();
+    check_args(a)?;
+    let out = super::long::run(&case, "run")?;
+    let control = ViewControl {
+        view_box: a.view_box,
+        inset: a.inset,
+        colour: a.colour,
+        ..ViewControl::default()
+    };
+
+    if let Some(path) = &a.out {
+        return picture(a, path, &out, &title, data, control);
+    }
+
+    if let Some(path) = &a.animation {
+        return animation(
+            Shown {
+                out: &out,
+                title: &title,
+                data,
+            },
+            path,
+            a.fps,
+            a.playback,
+            a.size,
+            followed(control, a.frame),
+        );
+    }
+    let dir = a
+        .frames
+        .as_deref()
+        .expect("clap requires --out, --frames or --animation");
+    let control = followed(control, a.frame);
+    let shown = Shown {
+        out: &out,
+        title: &title,
+        data,
+    };
+    frames(shown, dir, a.fps, a.size, control)
+}
+
+/// The command's options, each within its range and with the ones it needs.
+fn check_args(a: &RenderArgs) -> Result<(), Failure> {
     if let Some(path) = &a.out {
         if a.times.is_empty() && a.every.is_none() {
             return Err(Failure::input(anyhow!(
@@ -130,74 +173,48 @@ pub fn render(a: &RenderArgs) -> Result<(), Failure> {
             )));
         }
     }
-    let out = super::long::run(&case, "run")?;
-    let control = ViewControl {
-        view_box: a.view_box,
-        inset: a.inset,
-        colour: a.colour,
-        ..ViewControl::default()
-    };
+    Ok(())
+}
 
-    if let Some(path) = &a.out {
-        let mut times = a.times.clone();
-        if let Some(dt) = a.every {
-            let end = out.timeline.samples.last().map_or(0.0, |s| s.t_s);
-            if end / dt > MAX_INSTANTS as f64 {
-                return Err(Failure::input(anyhow!(
-                    "--every {dt}: that is {:.0} instants over the {end:.3} s run; at most {MAX_INSTANTS} are drawn",
-                    end / dt
-                )));
-            }
-            times.extend(every_times(&out, dt));
+/// `--out`: the instants of `--time` and `--every` drawn in one picture.
+fn picture(
+    a: &RenderArgs,
+    path: &Path,
+    out: &Outcome,
+    title: &str,
+    data: Option<&Measured>,
+    control: ViewControl,
+) -> Result<(), Failure> {
+    let mut times = a.times.clone();
+    if let Some(dt) = a.every {
+        let end = out.timeline.samples.last().map_or(0.0, |s| s.t_s);
+        if end / dt > MAX_INSTANTS as f64 {
+            return Err(Failure::input(anyhow!(
+                "--every {dt}: that is {:.0} instants over the {end:.3} s run; at most {MAX_INSTANTS} are drawn",
+                end / dt
+            )));
         }
-        times.sort_by(f64::total_cmp);
-        times.dedup();
-        let scene = Scene::at_times(&out, &times)
-            .map_err(Failure::input)?
-            .with_film(data)
-            .titled(&title);
-        let control = match a.frame {
-            Some(f) => ViewControl {
-                view_box: Some(scene.framed(f, || fit_run(&out))),
-                ..control
-            },
-            None => control,
-        };
-        let mut gpu = gpu()?;
-        let img = render::render_scene(&mut gpu, &scene, control, a.size)
-            .map_err(|e| Failure::Run(e.into()))?;
-        linesail::files::write_atomic_with(path, |w| {
-            std::io::Write::write_all(w, &encode_png(&img))
-        })
-        .map_err(Failure::Input)?;
-        return Ok(());
+        times.extend(every_times(out, dt));
     }
-
-    if let Some(path) = &a.animation {
-        return animation(
-            Shown {
-                out: &out,
-                title: &title,
-                data,
-            },
-            path,
-            a.fps,
-            a.playback,
-            a.size,
-            followed(control, a.frame),
-        );
-    }
-    let dir = a
-        .frames
-        .as_deref()
-        .expect("clap requires --out, --frames or --animation");
-    let control = followed(control, a.frame);
-    let shown = Shown {
-        out: &out,
-        title: &title,
-        data,
+    times.sort_by(f64::total_cmp);
+    times.dedup();
+    let scene = Scene::at_times(out, &times)
+        .map_err(Failure::input)?
+        .with_film(data)
+        .titled(title);
+    let control = match a.frame {
+        Some(f) => ViewControl {
+            view_box: Some(scene.framed(f, || fit_run(out))),
+            ..control
+        },
+        None => control,
     };
-    frames(shown, dir, a.fps, a.size, control)
+    let mut gpu = gpu()?;
+    let img = render::render_scene(&mut gpu, &scene, control, a.size)
+        .map_err(|e| Failure::Run(e.into()))?;
+    linesail::files::write_atomic_with(path, |w| std::io::Write::write_all(w, &encode_png(&img)))
+        .map_err(Failure::Input)?;
+    Ok(())
 }
 
 /// A sequence's framing: the chain or the bag followed frame by frame, or (`run`, the

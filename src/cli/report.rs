@@ -79,11 +79,28 @@ pub fn summary_table(title: &str, case: &Case, s: &Summary) -> String {
         case.solver.integrator,
         case.aero.node_load.name()
     );
-    let row = |o: &mut String, k: &str, v: String| {
-        let _ = writeln!(o, "  {k:<26} {v}");
-    };
+    event_rows(&mut o, s);
+    shape_rows(&mut o, s);
+    load_rows(&mut o, s);
+    if s.end == End::TEnd {
+        let _ = writeln!(
+            o,
+            "  the run reached t_end = {} s before canopy stretch",
+            case.solver.t_end_s
+        );
+    }
+    o
+}
+
+/// One row of the table: its name, aligned, and its value.
+fn row(o: &mut String, k: &str, v: String) {
+    let _ = writeln!(o, "  {k:<26} {v}");
+}
+
+/// The events' rows: line stretch, the lines taut, canopy stretch, and the peak tensions.
+fn event_rows(o: &mut String, s: &Summary) {
     row(
-        &mut o,
+        o,
         "line stretch",
         format!(
             "{}{}",
@@ -94,13 +111,9 @@ pub fn summary_table(title: &str, case: &Case, s: &Summary) -> String {
                 ))
         ),
     );
+    row(o, "lines taut (canopy out)", opt(s.lines_taut_s, 4, "s"));
     row(
-        &mut o,
-        "lines taut (canopy out)",
-        opt(s.lines_taut_s, 4, "s"),
-    );
-    row(
-        &mut o,
+        o,
         "canopy stretch",
         format!(
             "{}{}",
@@ -111,9 +124,9 @@ pub fn summary_table(title: &str, case: &Case, s: &Summary) -> String {
                 ))
         ),
     );
-    row(&mut o, "canopy phase", opt(s.canopy_phase_s, 4, "s"));
+    row(o, "canopy phase", opt(s.canopy_phase_s, 4, "s"));
     row(
-        &mut o,
+        o,
         "peak riser tension",
         format!(
             "{:.0} lb at {:.4} s",
@@ -122,21 +135,25 @@ pub fn summary_table(title: &str, case: &Case, s: &Summary) -> String {
     );
     if let Some(p) = &s.peak_bridle_tension {
         row(
-            &mut o,
+            o,
             "peak bridle tension",
             format!("{:.0} lb at {:.4} s", p.lb, p.t_s),
         );
     }
+}
+
+/// The shape rows: the bow, the overshoot and line sail, the lines' shape, the tie breaks.
+fn shape_rows(o: &mut String, s: &Summary) {
     let at = |t: Option<f64>| t.map_or(String::new(), |t| format!(" at {t:.4} s"));
     row(
-        &mut o,
+        o,
         "max bow (before l.s.)",
         s.max_bow.map_or("none".into(), |b| {
             format!("{b:.3} s_L{}", at(s.max_bow_t_s))
         }),
     );
     row(
-        &mut o,
+        o,
         "max overshoot",
         s.max_overshoot_ft.map_or("none".into(), |b| {
             format!(
@@ -157,7 +174,7 @@ pub fn summary_table(title: &str, case: &Case, s: &Summary) -> String {
         }),
     );
     row(
-        &mut o,
+        o,
         "lines at line stretch",
         s.shape_at_line_stretch.map_or("-".into(), |x| {
             format!(
@@ -170,7 +187,11 @@ pub fn summary_table(title: &str, case: &Case, s: &Summary) -> String {
             )
         }),
     );
-    row(&mut o, "tie breaks", s.tie_breaks.to_string());
+    row(o, "tie breaks", s.tie_breaks.to_string());
+}
+
+/// The loads' rows, raw and filtered.
+fn load_rows(o: &mut String, s: &Summary) {
     let l = &s.loads;
     let _ = writeln!(
         o,
@@ -189,35 +210,27 @@ pub fn summary_table(title: &str, case: &Case, s: &Summary) -> String {
             })
         };
         row(
-            &mut o,
+            o,
             &format!("{label}: peak riser"),
             peak(Some(set.peak_riser)),
         );
         row(
-            &mut o,
+            o,
             &format!("{label}: snatch at l.s."),
             peak(set.line_stretch_snatch),
         );
         row(
-            &mut o,
+            o,
             &format!("{label}: snatch at c.s."),
             peak(set.canopy_stretch_snatch),
         );
         row(
-            &mut o,
+            o,
             &format!("{label}: smallest margin"),
             set.smallest_margin
                 .map_or("-".into(), |m| m.describe(s.line_nodes)),
         );
     }
-    if s.end == End::TEnd {
-        let _ = writeln!(
-            o,
-            "  the run reached t_end = {} s before canopy stretch",
-            case.solver.t_end_s
-        );
-    }
-    o
 }
 
 /// The events as lines, for `--events`.

@@ -276,37 +276,11 @@ fn png(case: &Case, params: &Params, sizing: &Sizing) -> Result<Vec<u8>, Failure
 fn table(case: &Case, params: &Params, sizing: &Sizing) -> String {
     let s = &sizing.spec;
     let d = &s.design;
-    let better = match d.better {
-        Better::Smallest => "smallest",
-        Better::Largest => "largest",
-    };
-    let how = match &s.dispersion {
-        None if s.probes > 0 => format!(
-            "one run per value, the answer confirmed by {} rounding-probe reruns",
-            s.probes
-        ),
-        None => "one run per value".into(),
-        Some(disp) => format!(
-            "P(fail) < {} at {} confidence over {} draws of {} (seed {})",
-            disp.p, disp.confidence, disp.n, disp.source, disp.seed
-        ),
-    };
     // To a tenth of the tolerance: lattice values are not round numbers.
     let dv = linesail::study::decimals_for(d.tolerance() / 10.0);
-    let mut out = format!(
-        "{}: the {better} {} in {}..{} (tolerance {:.dv$}) meeting {}; {how}\n",
-        params.heading.title(case),
-        d.path,
-        d.lo,
-        d.hi,
-        d.tolerance(),
-        s.require
-            .iter()
-            .map(|r| r.text())
-            .collect::<Vec<_>>()
-            .join(", "),
-    );
+    let mut out = heading(case, params, s, dv);
     let answer = sizing.answer();
+    let marked = answer.as_ref().map(|a| a.point);
     let grid = super::table::Table {
         corner: if s.over.is_empty() {
             "point".into()
@@ -327,35 +301,7 @@ fn table(case: &Case, params: &Params, sizing: &Sizing) -> String {
             .points
             .iter()
             .enumerate()
-            .map(|(i, p)| {
-                let label = if s.over.is_empty() {
-                    "the case".into()
-                } else {
-                    s.over
-                        .iter()
-                        .zip(&p.at)
-                        .map(|(a, v)| format!("{v:.*}", a.decimals()))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                };
-                let mark = if answer.as_ref().is_some_and(|a| a.point == i) {
-                    " <"
-                } else if !p.monotone {
-                    " ?"
-                } else {
-                    "  "
-                };
-                let value = p.value.map_or("none".into(), |v| format!("{v:.dv$}{mark}"));
-                let binds = if p.binding.is_empty() {
-                    "none (the better end holds)".into()
-                } else {
-                    p.binding.join(", ")
-                };
-                let bracket = p.bracket.map_or("-".into(), |[f, h]| {
-                    format!("{f:.dv$} fails, {h:.dv$} holds")
-                });
-                (label, vec![value, binds, bracket, p.runs.to_string()])
-            })
+            .map(|(i, p)| point_row(s, p, marked == Some(i), dv))
             .collect(),
     };
     out.push_str(&grid.render(super::table::width()));
@@ -401,4 +347,69 @@ fn table(case: &Case, params: &Params, sizing: &Sizing) -> String {
         s.map_runs()
     ));
     out
+}
+
+/// The table's first line: what is sized, to what, and how each value is judged.
+fn heading(case: &Case, params: &Params, s: &SizeSpec, dv: usize) -> String {
+    let d = &s.design;
+    let better = match d.better {
+        Better::Smallest => "smallest",
+        Better::Largest => "largest",
+    };
+    let how = match &s.dispersion {
+        None if s.probes > 0 => format!(
+            "one run per value, the answer confirmed by {} rounding-probe reruns",
+            s.probes
+        ),
+        None => "one run per value".into(),
+        Some(disp) => format!(
+            "P(fail) < {} at {} confidence over {} draws of {} (seed {})",
+            disp.p, disp.confidence, disp.n, disp.source, disp.seed
+        ),
+    };
+    format!(
+        "{}: the {better} {} in {}..{} (tolerance {:.dv$}) meeting {}; {how}\n",
+        params.heading.title(case),
+        d.path,
+        d.lo,
+        d.hi,
+        d.tolerance(),
+        s.require
+            .iter()
+            .map(|r| r.text())
+            .collect::<Vec<_>>()
+            .join(", "),
+    )
+}
+
+/// One point's row: where it is, its answer marked (`<` the governing point, `?` where the
+/// verdicts were not monotone), what binds, the bracket and the runs.
+fn point_row(s: &SizeSpec, p: &PointAnswer, governs: bool, dv: usize) -> (String, Vec<String>) {
+    let label = if s.over.is_empty() {
+        "the case".into()
+    } else {
+        s.over
+            .iter()
+            .zip(&p.at)
+            .map(|(a, v)| format!("{v:.*}", a.decimals()))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mark = if governs {
+        " <"
+    } else if !p.monotone {
+        " ?"
+    } else {
+        "  "
+    };
+    let value = p.value.map_or("none".into(), |v| format!("{v:.dv$}{mark}"));
+    let binds = if p.binding.is_empty() {
+        "none (the better end holds)".into()
+    } else {
+        p.binding.join(", ")
+    };
+    let bracket = p.bracket.map_or("-".into(), |[f, h]| {
+        format!("{f:.dv$} fails, {h:.dv$} holds")
+    });
+    (label, vec![value, binds, bracket, p.runs.to_string()])
 }

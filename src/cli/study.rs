@@ -161,12 +161,24 @@ pub fn converge(a: &ConvergeArgs) -> Result<(), Failure> {
         outln!("{}", serde_json::to_string_pretty(&doc).expect("json"));
         return Ok(());
     }
-    for st in &studies {
+    converge_table(&title, a.refine, &case, &studies)?;
+    Ok(())
+}
+
+/// The refinement studies as text tables: a column per level, a row per figure with its
+/// finest change, order, limit and behaviour, then line sail.
+fn converge_table(
+    title: &str,
+    refine: study::Refine,
+    case: &Case,
+    studies: &[LevelStudy],
+) -> Result<(), Failure> {
+    for st in studies {
         outln!(
             "{}: refinement study ({}: {}), {}",
             title,
-            a.refine.name(),
-            a.refine.describe(),
+            refine.name(),
+            refine.describe(),
             st.label
         );
         out!("  {:<40}", "level");
@@ -259,18 +271,7 @@ pub fn fit(a: &FitArgs) -> Result<(), Failure> {
     })?;
     let target = study::parse_target(spec)
         .map_err(|e| Failure::input(anyhow::anyhow!("--target {key}={spec}: {e}")))?;
-    if !(3..=1000).contains(&a.grid) {
-        return Err(Failure::input(anyhow::anyhow!(
-            "--grid must be from 3 to 1000, got {}",
-            a.grid
-        )));
-    }
-    if a.rounds > 30 {
-        return Err(Failure::input(anyhow::anyhow!(
-            "--rounds must be from 0 to 30, got {}",
-            a.rounds
-        )));
-    }
+    check_search(a)?;
     // Both ends must make a valid case before any run is spent.
     for v in [lo, hi] {
         linesail::case::with_overrides(&case, [(path.as_str(), v.to_string().as_str())])
@@ -342,11 +343,32 @@ pub fn fit(a: &FitArgs) -> Result<(), Failure> {
         );
         return Ok(());
     }
+    fit_lines(
+        &loaded.title(&[path.as_str()]),
+        path,
+        (lo, hi),
+        figure,
+        &target,
+        &result,
+    )?;
+    Ok(())
+}
+
+/// The fit's result as text: the bands of the input that land the figure in the target's
+/// band, the jumps across it, and the best point.
+fn fit_lines(
+    title: &str,
+    path: &str,
+    (lo, hi): (f64, f64),
+    figure: Figure,
+    target: &study::Target,
+    result: &study::FitResult,
+) -> Result<(), Failure> {
     // The input to the bisection's resolution, the figure to six significant digits.
     let d = linesail::study::decimals_for(result.resolution);
     outln!(
         "{}: {} in {} +- {} {} by {path} in {lo}..{hi} ({} runs, resolution {})",
-        loaded.title(&[path.as_str()]),
+        title,
         figure.label,
         target.value,
         target.band,
@@ -370,6 +392,23 @@ pub fn fit(a: &FitArgs) -> Result<(), Failure> {
             linesail::num::short(format!("{f:.5e}").parse().unwrap_or(f))
         ),
         None => outln!("  no run reached {}", figure.key),
+    }
+    Ok(())
+}
+
+/// The fit's search settings, within their ranges.
+fn check_search(a: &FitArgs) -> Result<(), Failure> {
+    if !(3..=1000).contains(&a.grid) {
+        return Err(Failure::input(anyhow::anyhow!(
+            "--grid must be from 3 to 1000, got {}",
+            a.grid
+        )));
+    }
+    if a.rounds > 30 {
+        return Err(Failure::input(anyhow::anyhow!(
+            "--rounds must be from 0 to 30, got {}",
+            a.rounds
+        )));
     }
     Ok(())
 }

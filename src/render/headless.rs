@@ -256,6 +256,12 @@ impl Headless {
         }
         textures.clear();
 
+        self.read_back(size)
+    }
+
+    /// The picture just rendered, read back from the target's buffer.
+    fn read_back(&self, size: [u32; 2]) -> Result<RgbaImage, RenderError> {
+        let target = self.target.as_ref().expect("rendered into");
         let slice = target.readback.slice(..);
         let (tx, rx) = std::sync::mpsc::channel();
         slice.map_async(wgpu::MapMode::Read, move |r| {

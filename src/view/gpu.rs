@@ -113,6 +113,99 @@ fn attrs<const N: usize>(formats: [wgpu::VertexFormat; N]) -> Vec<wgpu::VertexAt
         .collect()
 }
 
+/// A pipeline drawing one instance per segment or marker with entry points `vs` and `fs`,
+/// premultiplied alpha blended over the target.
+fn instanced_pipeline(
+    device: &wgpu::Device,
+    (module, layout, format): (
+        &wgpu::ShaderModule,
+        &wgpu::PipelineLayout,
+        wgpu::TextureFormat,
+    ),
+    (vs, fs): (&str, &str),
+    stride: usize,
+    attributes: &[wgpu::VertexAttribute],
+) -> wgpu::RenderPipeline {
+    pipeline(
+        device,
+        PipelineParts {
+            label: vs,
+            module,
+            layout: Some(layout),
+            entries: (vs, fs),
+            buffers: &[Some(wgpu::VertexBufferLayout {
+                array_stride: stride as u64,
+                step_mode: wgpu::VertexStepMode::Instance,
+                attributes,
+            })],
+            target: wgpu::ColorTargetState {
+                format,
+                blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+                write_mask: wgpu::ColorWrites::ALL,
+            },
+        },
+    )
+}
+
+/// The pipeline filling the view's rectangle with the white page, unblended.
+fn fill_pipeline(
+    device: &wgpu::Device,
+    module: &wgpu::ShaderModule,
+    format: wgpu::TextureFormat,
+) -> wgpu::RenderPipeline {
+    pipeline(
+        device,
+        PipelineParts {
+            label: "linesail background",
+            module,
+            layout: None,
+            entries: ("vs_fill", "fs_fill"),
+            buffers: &[],
+            target: wgpu::ColorTargetState {
+                format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            },
+        },
+    )
+}
+
+/// What the view's pipelines differ in.
+struct PipelineParts<'a> {
+    label: &'a str,
+    module: &'a wgpu::ShaderModule,
+    layout: Option<&'a wgpu::PipelineLayout>,
+    /// The vertex and fragment entry points.
+    entries: (&'a str, &'a str),
+    buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
+    target: wgpu::ColorTargetState,
+}
+
+/// A pipeline of the view's shader, triangles without depth or multisampling.
+fn pipeline(device: &wgpu::Device, p: PipelineParts<'_>) -> wgpu::RenderPipeline {
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(p.label),
+        layout: p.layout,
+        vertex: wgpu::VertexState {
+            module: p.module,
+            entry_point: Some(p.entries.0),
+            compilation_options: Default::default(),
+            buffers: p.buffers,
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: p.module,
+            entry_point: Some(p.entries.1),
+            compilation_options: Default::default(),
+            targets: &[Some(p.target)],
+        }),
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: None,
+        multisample: wgpu::MultisampleState::default(),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
 impl DeploymentPipeline {
     /// Builds the pipelines for a target of `format`.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
@@ -155,61 +248,15 @@ impl DeploymentPipeline {
             F::Float32x4,
         ]);
         let make = |vs: &str, fs: &str, stride: usize, attributes: &[wgpu::VertexAttribute]| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(vs),
-                layout: Some(&pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some(vs),
-                    compilation_options: Default::default(),
-                    buffers: &[Some(wgpu::VertexBufferLayout {
-                        array_stride: stride as u64,
-                        step_mode: wgpu::VertexStepMode::Instance,
-                        attributes,
-                    })],
-                },
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some(fs),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format,
-                        blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                primitive: wgpu::PrimitiveState::default(),
-                depth_stencil: None,
-                multisample: wgpu::MultisampleState::default(),
-                multiview_mask: None,
-                cache: None,
-            })
+            instanced_pipeline(
+                device,
+                (&module, &pipeline_layout, format),
+                (vs, fs),
+                stride,
+                attributes,
+            )
         };
-        let fill = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("linesail background"),
-            layout: None,
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_fill"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_fill"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            multiview_mask: None,
-            cache: None,
-        });
+        let fill = fill_pipeline(device, &module, format);
         Self {
             fill,
             segments: make(

@@ -142,30 +142,14 @@ pub fn instances(
     colour: ChainColour,
     out: &mut Instances,
 ) {
-    let rel = |p: DVec2| {
-        let d = p - mapping.center;
-        [d.x as f32, d.y as f32]
-    };
-    let seg = |a: DVec2, b: DVec2, width: f32, dash: f32, color: [f32; 4]| SegmentInstance {
-        a: rel(a),
-        b: rel(b),
-        width,
-        width_in_ft: 0.0,
-        dash_pt: dash,
-        color,
-    };
-    let mark = |p: DVec2, size: f32, kind: MarkerKind, fill: f32, color: [f32; 4]| MarkerInstance {
-        pos: rel(p),
-        size_pt: size,
-        kind: kind as u32,
-        fill,
-        color,
+    let pen = Pen {
+        center: mapping.center,
     };
     // The forebody: a capsule of its diameter in ft, from the attach point to the nose.
     out.segments.push(SegmentInstance {
         width: scene.forebody_diameter_ft as f32,
         width_in_ft: 1.0,
-        ..seg(
+        ..pen.seg(
             DVec2::ZERO,
             scene.forebody_nose(),
             0.0,
@@ -176,68 +160,128 @@ pub fn instances(
     let n = scene.instants.len();
     for (i, inst) in scene.instants.iter().enumerate() {
         let c = faded(instant_color(i, n), alpha);
-        out.segments
-            .push(seg(DVec2::ZERO, inst.bag, 1.0, 6.0, faded(c, 0.45)));
-        let chain: Vec<DVec2> = inst.chain().collect();
-        for (k, w) in chain.windows(2).enumerate() {
-            match colour.fraction(scene, inst, k) {
-                None => out.segments.push(seg(w[0], w[1], 1.0, 0.0, faded(c, 0.8))),
-                Some(f) => {
-                    let v = crate::charts::colormap::viridis(f);
-                    let rgb = v.to_array().map(|x| f32::from(x) / 255.0);
-                    let col = faded([rgb[0], rgb[1], rgb[2], 1.0], alpha);
-                    out.segments.push(seg(w[0], w[1], 3.0, 0.0, col));
-                }
-            }
-        }
-        if let Some(b) = &inst.bag_body {
-            // A body bag: a capsule of its diameter, darker the more is packed, its mouth
-            // marked, and the bridle from its back to the pilot.
-            out.segments.push(SegmentInstance {
-                width: b.diameter_ft as f32,
-                width_in_ft: 1.0,
-                ..seg(
-                    b.mouth,
-                    b.back,
-                    0.0,
-                    0.0,
-                    faded(c, 0.35 + 0.5 * inst.packed_fraction as f32),
-                )
-            });
-            out.segments
-                .push(seg(b.back, inst.pilot, 0.8, 0.0, faded(c, 0.7)));
-        } else {
-            out.segments
-                .push(seg(inst.bag, inst.pilot, 0.8, 0.0, faded(c, 0.7)));
-        }
-        for &p in &inst.line_nodes {
-            out.markers.push(mark(p, NODE_PT, MarkerKind::Plus, 0.0, c));
-        }
-        for &p in &inst.canopy_nodes {
-            out.markers.push(mark(p, NODE_PT, MarkerKind::Ring, 0.0, c));
-        }
-        match &inst.bag_body {
-            Some(b) => out
-                .markers
-                .push(mark(b.mouth, MOUTH_PT, MarkerKind::Disc, 0.0, c)),
-            None => out.markers.push(mark(
-                inst.bag,
-                BAG_PT,
-                MarkerKind::Bag,
-                inst.packed_fraction as f32,
-                c,
-            )),
-        }
-        out.markers
-            .push(mark(inst.pilot, PILOT_PT, MarkerKind::Ring, 0.0, c));
+        instant_instances(&pen, scene, inst, c, (colour, alpha), out);
     }
-    out.markers.push(mark(
+    out.markers.push(pen.mark(
         DVec2::ZERO,
         5.0,
         MarkerKind::Disc,
         0.0,
         faded([0.1, 0.1, 0.1, 1.0], alpha),
     ));
+}
+
+/// Makes instances at positions relative to the mapping's centre (f32 keeps the
+/// resolution there, ft).
+struct Pen {
+    center: DVec2,
+}
+
+impl Pen {
+    fn rel(&self, p: DVec2) -> [f32; 2] {
+        let d = p - self.center;
+        [d.x as f32, d.y as f32]
+    }
+
+    /// A segment from `a` to `b`, `width` points wide, dashed every `dash` points (0: solid).
+    fn seg(&self, a: DVec2, b: DVec2, width: f32, dash: f32, color: [f32; 4]) -> SegmentInstance {
+        SegmentInstance {
+            a: self.rel(a),
+            b: self.rel(b),
+            width,
+            width_in_ft: 0.0,
+            dash_pt: dash,
+            color,
+        }
+    }
+
+    /// A marker at `p`, `size` points.
+    fn mark(
+        &self,
+        p: DVec2,
+        size: f32,
+        kind: MarkerKind,
+        fill: f32,
+        color: [f32; 4],
+    ) -> MarkerInstance {
+        MarkerInstance {
+            pos: self.rel(p),
+            size_pt: size,
+            kind: kind as u32,
+            fill,
+            color,
+        }
+    }
+}
+
+/// One instant's instances in its colour `c`: the chord to the bag, the chain's segments
+/// (coloured by `colour`, faded by `alpha`), the bag and the bridle, and the markers.
+fn instant_instances(
+    pen: &Pen,
+    scene: &Scene,
+    inst: &super::scene::Instant,
+    c: [f32; 4],
+    (colour, alpha): (ChainColour, f32),
+    out: &mut Instances,
+) {
+    out.segments
+        .push(pen.seg(DVec2::ZERO, inst.bag, 1.0, 6.0, faded(c, 0.45)));
+    let chain: Vec<DVec2> = inst.chain().collect();
+    for (k, w) in chain.windows(2).enumerate() {
+        match colour.fraction(scene, inst, k) {
+            None => out
+                .segments
+                .push(pen.seg(w[0], w[1], 1.0, 0.0, faded(c, 0.8))),
+            Some(f) => {
+                let v = crate::charts::colormap::viridis(f);
+                let rgb = v.to_array().map(|x| f32::from(x) / 255.0);
+                let col = faded([rgb[0], rgb[1], rgb[2], 1.0], alpha);
+                out.segments.push(pen.seg(w[0], w[1], 3.0, 0.0, col));
+            }
+        }
+    }
+    if let Some(b) = &inst.bag_body {
+        // A body bag: a capsule of its diameter, darker the more is packed, its mouth
+        // marked, and the bridle from its back to the pilot.
+        out.segments.push(SegmentInstance {
+            width: b.diameter_ft as f32,
+            width_in_ft: 1.0,
+            ..pen.seg(
+                b.mouth,
+                b.back,
+                0.0,
+                0.0,
+                faded(c, 0.35 + 0.5 * inst.packed_fraction as f32),
+            )
+        });
+        out.segments
+            .push(pen.seg(b.back, inst.pilot, 0.8, 0.0, faded(c, 0.7)));
+    } else {
+        out.segments
+            .push(pen.seg(inst.bag, inst.pilot, 0.8, 0.0, faded(c, 0.7)));
+    }
+    for &p in &inst.line_nodes {
+        out.markers
+            .push(pen.mark(p, NODE_PT, MarkerKind::Plus, 0.0, c));
+    }
+    for &p in &inst.canopy_nodes {
+        out.markers
+            .push(pen.mark(p, NODE_PT, MarkerKind::Ring, 0.0, c));
+    }
+    match &inst.bag_body {
+        Some(b) => out
+            .markers
+            .push(pen.mark(b.mouth, MOUTH_PT, MarkerKind::Disc, 0.0, c)),
+        None => out.markers.push(pen.mark(
+            inst.bag,
+            BAG_PT,
+            MarkerKind::Bag,
+            inst.packed_fraction as f32,
+            c,
+        )),
+    }
+    out.markers
+        .push(pen.mark(inst.pilot, PILOT_PT, MarkerKind::Ring, 0.0, c));
 }
 
 /// The screen box of an instant's bag as the view draws it: a body bag's capsule, its
@@ -270,6 +314,82 @@ pub fn mapping(rect: Rect, scene: &Scene, control: &ViewControl) -> Mapping {
     Mapping::new(shown, plot_rect(rect))
 }
 
+/// The view's gestures, all of which end up as an explicit view box: a double click frames
+/// the chain, a drag pans, the wheel zooms about the pointer. Panning stops a follow, and
+/// so does zooming a followed chain (whose box is the chain's); a followed bag keeps the
+/// zoomed size. `map` follows, for drawing this frame.
+fn interact(
+    ui: &Ui,
+    response: &egui::Response,
+    (rect, scene): (Rect, &Scene),
+    control: &mut ViewControl,
+    map: &mut Mapping,
+) {
+    if response.double_clicked() {
+        control.follow = Follow::Off;
+        control.view_box = Some(scene.chain_box());
+        *map = mapping(rect, scene, control);
+    } else {
+        let mut changed = false;
+        if response.dragged() {
+            let d = response.drag_delta();
+            map.center -= DVec2::new(f64::from(d.x), -f64::from(d.y)) / map.scale;
+            control.follow = Follow::Off;
+            changed = true;
+        }
+        if let Some(hover) = response.hover_pos() {
+            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+            if scroll != 0.0 {
+                *map = map.zoomed((f64::from(scroll) / 200.0).exp(), map.to_frame(hover));
+                if control.follow == Follow::Chain {
+                    control.follow = Follow::Off;
+                }
+                changed = true;
+            }
+        }
+        if changed || control.follow != Follow::Off {
+            control.view_box = Some(map.visible());
+        }
+    }
+}
+
+/// Each instant's time beside its own bag, on white, clear of every bag and of the times
+/// placed before it: the label is in its bag's colour, so over a bag it vanishes.
+fn time_labels(clipped: &egui::Painter, map: &Mapping, scene: &Scene, small: &FontId) {
+    let n = scene.instants.len();
+    let bags: Vec<Rect> = scene.instants.iter().map(|s| bag_rect(map, s)).collect();
+    let mut placed: Vec<Rect> = Vec::new();
+    for (i, s) in scene.instants.iter().enumerate() {
+        let galley = clipped.layout_no_wrap(
+            format!("{:.3}", s.t_s),
+            small.clone(),
+            color32(instant_color(i, n)),
+        );
+        let size = galley.size();
+        let bag = bags[i];
+        let gap = 3.0;
+        let candidates = [
+            pos2(bag.center().x - 0.5 * size.x, bag.bottom() + gap),
+            pos2(bag.center().x - 0.5 * size.x, bag.top() - gap - size.y),
+            pos2(bag.right() + gap, bag.center().y - 0.5 * size.y),
+            pos2(bag.left() - gap - size.x, bag.center().y - 0.5 * size.y),
+        ];
+        let clear = |at: &Pos2| {
+            let r = Rect::from_min_size(*at, size);
+            !bags.iter().chain(&placed).any(|b| b.intersects(r))
+        };
+        let at = candidates
+            .iter()
+            .copied()
+            .find(clear)
+            .unwrap_or(candidates[0]);
+        let r = Rect::from_min_size(at, size);
+        placed.push(r);
+        clipped.rect_filled(r.expand(1.5), 2.0, Color32::from_white_alpha(210));
+        clipped.galley(at, galley, Color32::PLACEHOLDER);
+    }
+}
+
 /// Draws the deployment view of `scene` in all of `ui`'s available space, with `baseline`
 /// (if any) faded beneath it. Drag pans, scroll zooms, double-click fits the chain at the
 /// time shown (docs/guide/app.md, "Framing"). `key` tells this view's GPU buffers apart
@@ -286,35 +406,7 @@ pub fn show(
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, VIEW_LABEL));
     let mut map = mapping(rect, scene, control);
 
-    // Interaction: all of it ends up as an explicit view box. Panning stops a follow, and
-    // so does zooming a followed chain (whose box is the chain's); a followed bag keeps
-    // the zoomed size.
-    if response.double_clicked() {
-        control.follow = Follow::Off;
-        control.view_box = Some(scene.chain_box());
-        map = mapping(rect, scene, control);
-    } else {
-        let mut changed = false;
-        if response.dragged() {
-            let d = response.drag_delta();
-            map.center -= DVec2::new(f64::from(d.x), -f64::from(d.y)) / map.scale;
-            control.follow = Follow::Off;
-            changed = true;
-        }
-        if let Some(hover) = response.hover_pos() {
-            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-            if scroll != 0.0 {
-                map = map.zoomed((f64::from(scroll) / 200.0).exp(), map.to_frame(hover));
-                if control.follow == Follow::Chain {
-                    control.follow = Follow::Off;
-                }
-                changed = true;
-            }
-        }
-        if changed || control.follow != Follow::Off {
-            control.view_box = Some(map.visible());
-        }
-    }
+    interact(ui, &response, (rect, scene), control, &mut map);
 
     let painter = ui.painter_at(rect);
     let plot = map.rect;
@@ -345,39 +437,7 @@ pub fn show(
     let clipped = painter.with_clip_rect(plot);
     let n = scene.instants.len();
     if n > 1 {
-        // Each time beside its own bag, on white, clear of every bag and of the times
-        // placed before it: the label is in its bag's colour, so over a bag it vanishes.
-        let bags: Vec<Rect> = scene.instants.iter().map(|s| bag_rect(&map, s)).collect();
-        let mut placed: Vec<Rect> = Vec::new();
-        for (i, s) in scene.instants.iter().enumerate() {
-            let galley = clipped.layout_no_wrap(
-                format!("{:.3}", s.t_s),
-                small.clone(),
-                color32(instant_color(i, n)),
-            );
-            let size = galley.size();
-            let bag = bags[i];
-            let gap = 3.0;
-            let candidates = [
-                pos2(bag.center().x - 0.5 * size.x, bag.bottom() + gap),
-                pos2(bag.center().x - 0.5 * size.x, bag.top() - gap - size.y),
-                pos2(bag.right() + gap, bag.center().y - 0.5 * size.y),
-                pos2(bag.left() - gap - size.x, bag.center().y - 0.5 * size.y),
-            ];
-            let clear = |at: &Pos2| {
-                let r = Rect::from_min_size(*at, size);
-                !bags.iter().chain(&placed).any(|b| b.intersects(r))
-            };
-            let at = candidates
-                .iter()
-                .copied()
-                .find(clear)
-                .unwrap_or(candidates[0]);
-            let r = Rect::from_min_size(at, size);
-            placed.push(r);
-            clipped.rect_filled(r.expand(1.5), 2.0, Color32::from_white_alpha(210));
-            clipped.galley(at, galley, Color32::PLACEHOLDER);
-        }
+        time_labels(&clipped, &map, scene, &small);
     }
     for film in &scene.film {
         draw_film(&clipped, &map, film);

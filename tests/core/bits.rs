@@ -109,6 +109,37 @@ fn the_guard_runs_every_named_option_of_the_case_and_of_the_options_page() {
     }
 }
 
+/// Every term of the chain's force (the declared list, `sim::terms::TERMS`) applies in some
+/// run of the guard: a term added with a switch the guard does not turn fails here.
+#[test]
+fn every_force_term_applies_in_some_run_of_the_guard() {
+    use linesail::sim::terms::TERMS;
+    let models: Vec<linesail::model::Model> = BUILTIN
+        .iter()
+        .flat_map(|b| {
+            let base = case::builtin(b.name).unwrap();
+            let mut cases = vec![base.clone()];
+            cases.extend(
+                options(&base)
+                    .iter()
+                    .map(|(f, v)| runs::with_option(&base, f, v)),
+            );
+            cases
+        })
+        .filter_map(|c| linesail::model::Model::new(&c).ok())
+        .collect();
+    let missing: Vec<&str> = TERMS
+        .iter()
+        .filter(|t| !models.iter().any(|m| (t.applies)(m)))
+        .map(|t| t.name)
+        .collect();
+    assert!(
+        missing.is_empty(),
+        "no run of the guard has these terms (add their switch to NUMERIC in tests/guard/bits.rs): {}",
+        missing.join("; ")
+    );
+}
+
 #[test]
 fn the_digest_sees_a_one_ulp_change() {
     // A record that differs from another in one bit of one figure has another digest.

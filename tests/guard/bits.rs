@@ -8,11 +8,14 @@
 use super::{case, run};
 use serde_json::{Map, Value};
 
-/// The named options whose value is a number (off at 0 or `None` by default), each with a
-/// value to run it at. Every other named option, one of a few names or a switch, is read from
-/// the case itself by [`options`], so that a new one is in the guard without being listed
-/// here; `tests/core/bits.rs` holds this list against the table of docs/model/options.md.
-pub const NUMERIC: [(&str, &str); 10] = [
+/// The named options whose value is a number (off at 0 or `None` by default), or a table,
+/// each with a value to run it at. Every other named option, one of a few names or a
+/// switch, is read from the case itself by [`options`], so that a new one is in the guard
+/// without being listed here; `tests/core/bits.rs` holds this list against the table of
+/// docs/model/options.md, and the guard's runs against every force term of the declared
+/// list (a one-point crossflow table has no lookup index: the step reads it a segment at a
+/// time).
+pub const NUMERIC: [(&str, &str); 11] = [
     ("lines.bending_stiffness_lb_ft2", "5"),
     ("lines.hourglass_damping", "0.2"),
     ("lines.zigzag_damping", "0.2"),
@@ -23,6 +26,7 @@ pub const NUMERIC: [(&str, &str); 10] = [
     ("loads.filter_hz", "200"),
     ("loads.snatch_window_s", "0.03"),
     ("solver.dt_s", "1e-5"),
+    ("aero.cylinder_cd_vs_mach", "[(0.0, 1.2)]"),
 ];
 
 /// The names a named option at `path` takes, from the refusal of a name it does not know

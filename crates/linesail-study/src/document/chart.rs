@@ -99,6 +99,26 @@ fn ticks(lo: f64, hi: f64) -> (f64, f64, Vec<f64>, usize) {
     (a, b, t, tick_decimals(step))
 }
 
+/// Where the chart's plot area is and what it spans: data to page units.
+struct Frame {
+    /// The axes' ends after rounding to ticks, data units.
+    x: (f64, f64),
+    y: (f64, f64),
+    /// The plot area's width and height, px.
+    pw: f64,
+    ph: f64,
+}
+
+impl Frame {
+    fn sx(&self, x: f64) -> f64 {
+        LEFT + (x - self.x.0) / (self.x.1 - self.x.0) * self.pw
+    }
+
+    fn sy(&self, y: f64) -> f64 {
+        TOP + self.ph - (y - self.y.0) / (self.y.1 - self.y.0) * self.ph
+    }
+}
+
 impl Chart {
     /// The chart as an `<svg>` element sized to the page's width.
     pub fn svg(&self) -> String {
@@ -121,9 +141,12 @@ impl Chart {
         }
         let (xa, xb, xt, xd) = ticks(x0, x1);
         let (ya, yb, yt, yd) = ticks(y0, y1);
-        let (pw, ph) = (w - LEFT - RIGHT, h - TOP - BOTTOM);
-        let sx = |x: f64| LEFT + (x - xa) / (xb - xa) * pw;
-        let sy = |y: f64| TOP + ph - (y - ya) / (yb - ya) * ph;
+        let f = Frame {
+            x: (xa, xb),
+            y: (ya, yb),
+            pw: w - LEFT - RIGHT,
+            ph: h - TOP - BOTTOM,
+        };
         let mut o = String::new();
         let _ = writeln!(
             o,
@@ -135,9 +158,26 @@ impl Chart {
             "<text x=\"{LEFT}\" y=\"16\" font-size=\"14\" font-weight=\"bold\">{}</text>",
             escape(&self.title)
         );
-        // Grid and ticks.
-        for &x in &xt {
-            let px = sx(x);
+        self.axes(&mut o, &f, (&xt, xd), (&yt, yd));
+        self.event_marks(&mut o, &f);
+        self.lines(&mut o, &f);
+        self.key(&mut o, &f);
+        o.push_str("</svg>\n");
+        o
+    }
+
+    /// The grid and its ticks (`xd`, `yd` decimals), the frame, and the axes' labels.
+    fn axes(
+        &self,
+        o: &mut String,
+        f: &Frame,
+        (xt, xd): (&[f64], usize),
+        (yt, yd): (&[f64], usize),
+    ) {
+        let [_, h] = SIZE;
+        let (pw, ph) = (f.pw, f.ph);
+        for &x in xt {
+            let px = f.sx(x);
             let _ = writeln!(
                 o,
                 "<line x1=\"{px:.2}\" y1=\"{TOP}\" x2=\"{px:.2}\" y2=\"{:.2}\" stroke=\"#e3e3e3\" stroke-width=\"1\"/><text x=\"{px:.2}\" y=\"{:.2}\" text-anchor=\"middle\">{x:.xd$}</text>",
@@ -145,8 +185,8 @@ impl Chart {
                 TOP + ph + 16.0
             );
         }
-        for &y in &yt {
-            let py = sy(y);
+        for &y in yt {
+            let py = f.sy(y);
             let _ = writeln!(
                 o,
                 "<line x1=\"{LEFT}\" y1=\"{py:.2}\" x2=\"{:.2}\" y2=\"{py:.2}\" stroke=\"#e3e3e3\" stroke-width=\"1\"/><text x=\"{:.2}\" y=\"{:.2}\" text-anchor=\"end\">{y:.yd$}</text>",
@@ -172,14 +212,17 @@ impl Chart {
             TOP + ph / 2.0,
             escape(&self.y_label)
         );
-        // Event marks, labelled along the top edge inside the frame: right of the mark,
-        // or left of it in the frame's last quarter.
+    }
+
+    /// Event marks, labelled along the top edge inside the frame: right of the mark, or
+    /// left of it in the frame's last quarter.
+    fn event_marks(&self, o: &mut String, f: &Frame) {
         for (i, (x, label)) in self.marks.iter().enumerate() {
-            if !(xa..=xb).contains(x) {
+            if !(f.x.0..=f.x.1).contains(x) {
                 continue;
             }
-            let px = sx(*x);
-            let (tx, anchor) = if px > LEFT + 0.75 * pw {
+            let px = f.sx(*x);
+            let (tx, anchor) = if px > LEFT + 0.75 * f.pw {
                 (px - 3.0, "end")
             } else {
                 (px + 3.0, "start")
@@ -187,12 +230,15 @@ impl Chart {
             let _ = writeln!(
                 o,
                 "<line x1=\"{px:.2}\" y1=\"{TOP}\" x2=\"{px:.2}\" y2=\"{:.2}\" stroke=\"#999\" stroke-dasharray=\"2 3\"/><text x=\"{tx:.2}\" y=\"{:.2}\" font-size=\"10\" fill=\"#555\" text-anchor=\"{anchor}\">{}</text>",
-                TOP + ph,
+                TOP + f.ph,
                 TOP + 12.0 + 12.0 * (i % 2) as f64,
                 escape(label)
             );
         }
-        // The lines.
+    }
+
+    /// The series' lines, a polyline per unbroken run of points.
+    fn lines(&self, o: &mut String, f: &Frame) {
         for (i, s) in self.series.iter().enumerate() {
             let colour = COLOURS[i % COLOURS.len()];
             let dash = if s.dashed {
@@ -208,9 +254,9 @@ impl Chart {
                 let mut d = String::new();
                 for (j, &(x, y)) in run.iter().enumerate() {
                     if s.steps && j > 0 {
-                        let _ = write!(d, "{:.2},{:.2} ", sx(x), sy(run[j - 1].1));
+                        let _ = write!(d, "{:.2},{:.2} ", f.sx(x), f.sy(run[j - 1].1));
                     }
-                    let _ = write!(d, "{:.2},{:.2} ", sx(x), sy(y));
+                    let _ = write!(d, "{:.2},{:.2} ", f.sx(x), f.sy(y));
                 }
                 let _ = writeln!(
                     o,
@@ -219,8 +265,11 @@ impl Chart {
                 );
             }
         }
-        // The key, above the frame on the title's line, right-aligned, one entry per line.
-        let mut kx = LEFT + pw;
+    }
+
+    /// The key, above the frame on the title's line, right-aligned, one entry per line.
+    fn key(&self, o: &mut String, f: &Frame) {
+        let mut kx = LEFT + f.pw;
         for (i, s) in self.series.iter().enumerate().rev() {
             let colour = COLOURS[i % COLOURS.len()];
             kx -= s.name.chars().count() as f64 * 6.6 + 34.0;
@@ -237,8 +286,6 @@ impl Chart {
                 escape(&s.name)
             );
         }
-        o.push_str("</svg>\n");
-        o
     }
 }
 

@@ -288,6 +288,52 @@ fn peak_rows(
 
 fn summary_section(o: &mut String, s: &Summary) {
     let _ = writeln!(o, "<h2 id=\"summary\">Events and loads</h2>");
+    let mut rows = event_rows(s);
+    peak_rows(&mut rows, "raw", "raw", &s.loads.raw, s.line_nodes);
+    if let Some(f) = &s.loads.filtered {
+        let name = format!(
+            "filtered at {} Hz",
+            s.loads
+                .filter_hz
+                .map_or_else(String::new, |h| format!("{h}"))
+        );
+        peak_rows(&mut rows, &name, "filtered", f, s.line_nodes);
+    }
+    if let Some(b) = s.peak_bridle_tension {
+        rows.push(vec![
+            th("peak bridle tension"),
+            figure_cell("/run/peak_bridle_tension/lb", Some(b.lb), "lb", "-"),
+            figure_cell("/run/peak_bridle_tension/t_s", Some(b.t_s), "s", ""),
+        ]);
+    }
+    rows.push(vec![
+        th("tie breaks"),
+        html::data_cell(
+            "num",
+            "/run/tie_breaks",
+            &s.tie_breaks.to_string(),
+            &s.tie_breaks.to_string(),
+        ),
+        td(""),
+    ]);
+    html::table(o, "summary", "", &["figure", "value", "when, where"], &rows);
+    if !s.loads.raw.lone_peaks.is_empty() {
+        let _ = writeln!(
+            o,
+            "<p class=\"small\">Lone peaks (one segment's load that its neighbours do not carry, a snap of the lumped chain rather than a load of the line; docs/model/loads.md): segments {}.</p>",
+            s.loads
+                .raw
+                .lone_peaks
+                .iter()
+                .map(|k| k.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
+}
+
+/// The summary table's rows of events and of the lines' shape and speeds.
+fn event_rows(s: &Summary) -> Vec<Vec<String>> {
     let t = |label: &str, key: &str, v: Option<f64>| {
         vec![
             th(label),
@@ -295,7 +341,7 @@ fn summary_section(o: &mut String, s: &Summary) {
             td(""),
         ]
     };
-    let mut rows = vec![
+    vec![
         t("line stretch", "line_stretch_s", s.line_stretch_s),
         t("lines taut", "lines_taut_s", s.lines_taut_s),
         t("canopy stretch", "canopy_stretch_s", s.canopy_stretch_s),
@@ -348,48 +394,7 @@ fn summary_section(o: &mut String, s: &Summary) {
             ),
             td(""),
         ],
-    ];
-    peak_rows(&mut rows, "raw", "raw", &s.loads.raw, s.line_nodes);
-    if let Some(f) = &s.loads.filtered {
-        let name = format!(
-            "filtered at {} Hz",
-            s.loads
-                .filter_hz
-                .map_or_else(String::new, |h| format!("{h}"))
-        );
-        peak_rows(&mut rows, &name, "filtered", f, s.line_nodes);
-    }
-    if let Some(b) = s.peak_bridle_tension {
-        rows.push(vec![
-            th("peak bridle tension"),
-            figure_cell("/run/peak_bridle_tension/lb", Some(b.lb), "lb", "-"),
-            figure_cell("/run/peak_bridle_tension/t_s", Some(b.t_s), "s", ""),
-        ]);
-    }
-    rows.push(vec![
-        th("tie breaks"),
-        html::data_cell(
-            "num",
-            "/run/tie_breaks",
-            &s.tie_breaks.to_string(),
-            &s.tie_breaks.to_string(),
-        ),
-        td(""),
-    ]);
-    html::table(o, "summary", "", &["figure", "value", "when, where"], &rows);
-    if !s.loads.raw.lone_peaks.is_empty() {
-        let _ = writeln!(
-            o,
-            "<p class=\"small\">Lone peaks (one segment's load that its neighbours do not carry, a snap of the lumped chain rather than a load of the line; docs/model/loads.md): segments {}.</p>",
-            s.loads
-                .raw
-                .lone_peaks
-                .iter()
-                .map(|k| k.to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
-    }
+    ]
 }
 
 fn trust_section(o: &mut String, doc: &RunDoc<'_>) {
@@ -558,6 +563,12 @@ fn histories(o: &mut String, out: &Outcome) {
             s.line_sail_threshold_ft
         ),
     );
+    envelope(o, out);
+}
+
+/// The tension envelope along the chain, raw and filtered, against the strength.
+fn envelope(o: &mut String, out: &Outcome) {
+    let s = &out.summary;
     let seg = |v: &[f64]| -> Vec<Option<(f64, f64)>> {
         let mut p: Vec<Option<(f64, f64)>> = v
             .iter()

@@ -127,99 +127,115 @@ fn converge(o: &mut String, d: &Doc) {
         let name = v.get("variant").and_then(Value::as_str).unwrap_or("");
         let _ = writeln!(o, "<h2>{}</h2>", escape(name));
         let levels = v.get("levels").and_then(Value::as_array).unwrap_or(&empty);
-        let shown = [
-            "line_stretch_s",
-            "canopy_stretch_s",
-            "max_overshoot_ft",
-            "canopy_stretch_snatch_lb",
-            "smallest_margin",
-        ];
-        let mut head = vec!["factor".to_string(), "nodes".into(), "dt, s".into()];
-        head.extend(
-            shown
-                .iter()
-                .map(|k| format!("{} ({})", label_of(k), unit_of(k))),
-        );
-        let rows: Vec<Vec<String>> = levels
+        levels_table(o, d, vi, levels);
+        analysis_table(o, d, vi, v);
+        level_charts(o, name, levels);
+    }
+}
+
+/// A variant's levels: each one's factor, nodes and step, and the headline figures.
+fn levels_table(o: &mut String, d: &Doc, vi: usize, levels: &[Value]) {
+    let shown = [
+        "line_stretch_s",
+        "canopy_stretch_s",
+        "max_overshoot_ft",
+        "canopy_stretch_snatch_lb",
+        "smallest_margin",
+    ];
+    let mut head = vec!["factor".to_string(), "nodes".into(), "dt, s".into()];
+    head.extend(
+        shown
             .iter()
-            .enumerate()
-            .map(|(li, l)| {
-                let p = |f: &str| format!("/variants/{vi}/levels/{li}/{f}");
-                let n = |f: &str| l.get(f).and_then(Value::as_u64).unwrap_or(0);
-                let mut r = vec![
-                    td_class("num", &format!("{}", n("factor"))),
-                    td_class(
-                        "num",
-                        &format!("{} + {}", n("line_nodes"), n("canopy_nodes")),
-                    ),
-                    {
-                        let dt = l.get("dt_s").and_then(Value::as_f64);
-                        html::data_cell(
-                            "num",
-                            &d.at(&p("dt_s")),
-                            &dt.map_or("null".into(), html::exact),
-                            &dt.map_or("-".into(), |x| format!("{x:.3e}")),
-                        )
-                    },
-                ];
-                r.extend(shown.iter().map(|k| d.cell(&p(k), unit_of(k))));
-                r
-            })
-            .collect();
-        let heads: Vec<&str> = head.iter().map(String::as_str).collect();
-        html::table(o, "levels", "levels", &heads, &rows);
-        let rows: Vec<Vec<String>> = FIGURES
-            .iter()
-            .filter_map(|f| {
-                let a = v.get("analysis")?.get(f.key)?;
-                let p = |x: &str| format!("/variants/{vi}/analysis/{}/{x}", f.key);
-                let change = a.get("finest_change").and_then(Value::as_f64);
-                let flagged = change.is_some_and(|c| c.abs() > crate::study::rounding::FLAG_CHANGE);
-                Some(vec![
-                    th(&format!("{} ({})", f.label, f.unit)),
+            .map(|k| format!("{} ({})", label_of(k), unit_of(k))),
+    );
+    let rows: Vec<Vec<String>> = levels
+        .iter()
+        .enumerate()
+        .map(|(li, l)| {
+            let p = |f: &str| format!("/variants/{vi}/levels/{li}/{f}");
+            let n = |f: &str| l.get(f).and_then(Value::as_u64).unwrap_or(0);
+            let mut r = vec![
+                td_class("num", &format!("{}", n("factor"))),
+                td_class(
+                    "num",
+                    &format!("{} + {}", n("line_nodes"), n("canopy_nodes")),
+                ),
+                {
+                    let dt = l.get("dt_s").and_then(Value::as_f64);
                     html::data_cell(
-                        if flagged { "num warn" } else { "num" },
-                        &d.at(&p("finest_change")),
-                        &change.map_or("null".into(), html::exact),
-                        &change.map_or("-".into(), |c| format!("{:.2} %", c * 100.0)),
-                    ),
-                    d.cell(&p("order"), ""),
-                    d.cell(&p("limit"), f.unit),
-                    td(a.get("behaviour").and_then(Value::as_str).unwrap_or("")),
-                ])
-            })
+                        "num",
+                        &d.at(&p("dt_s")),
+                        &dt.map_or("null".into(), html::exact),
+                        &dt.map_or("-".into(), |x| format!("{x:.3e}")),
+                    )
+                },
+            ];
+            r.extend(shown.iter().map(|k| d.cell(&p(k), unit_of(k))));
+            r
+        })
+        .collect();
+    let heads: Vec<&str> = head.iter().map(String::as_str).collect();
+    html::table(o, "levels", "levels", &heads, &rows);
+}
+
+/// A variant's analysis: each figure's change between the two finest levels (flagged past
+/// the rounding floor's flag), its observed order, its limit and its behaviour.
+fn analysis_table(o: &mut String, d: &Doc, vi: usize, v: &Value) {
+    let rows: Vec<Vec<String>> = FIGURES
+        .iter()
+        .filter_map(|f| {
+            let a = v.get("analysis")?.get(f.key)?;
+            let p = |x: &str| format!("/variants/{vi}/analysis/{}/{x}", f.key);
+            let change = a.get("finest_change").and_then(Value::as_f64);
+            let flagged = change.is_some_and(|c| c.abs() > crate::study::rounding::FLAG_CHANGE);
+            Some(vec![
+                th(&format!("{} ({})", f.label, f.unit)),
+                html::data_cell(
+                    if flagged { "num warn" } else { "num" },
+                    &d.at(&p("finest_change")),
+                    &change.map_or("null".into(), html::exact),
+                    &change.map_or("-".into(), |c| format!("{:.2} %", c * 100.0)),
+                ),
+                d.cell(&p("order"), ""),
+                d.cell(&p("limit"), f.unit),
+                td(a.get("behaviour").and_then(Value::as_str).unwrap_or("")),
+            ])
+        })
+        .collect();
+    html::table(
+        o,
+        "analysis",
+        "analysis",
+        &["figure", "finest change", "order", "limit", "behaviour"],
+        &rows,
+    );
+}
+
+/// The line stretch and the overshoot by level, a chart each.
+fn level_charts(o: &mut String, name: &str, levels: &[Value]) {
+    for key in ["line_stretch_s", "max_overshoot_ft"] {
+        let pts: Vec<Option<(f64, f64)>> = levels
+            .iter()
+            .map(|l| Some((l.get("factor")?.as_f64()?, l.get(key)?.as_f64()?)))
             .collect();
-        html::table(
+        let c = Chart {
+            title: format!("{} by level", label_of(key)),
+            x_label: "refinement factor".into(),
+            y_label: format!("{}, {}", label_of(key), unit_of(key)),
+            series: vec![Series {
+                name: name.into(),
+                points: pts,
+                dashed: false,
+                steps: false,
+            }],
+            marks: vec![],
+            from_zero: false,
+        };
+        super::page::figure(
             o,
-            "analysis",
-            "analysis",
-            &["figure", "finest change", "order", "limit", "behaviour"],
-            &rows,
+            &c,
+            &format!("{} at each level of the refinement.", label_of(key)),
         );
-        for key in ["line_stretch_s", "max_overshoot_ft"] {
-            let pts: Vec<Option<(f64, f64)>> = levels
-                .iter()
-                .map(|l| Some((l.get("factor")?.as_f64()?, l.get(key)?.as_f64()?)))
-                .collect();
-            let c = Chart {
-                title: format!("{} by level", label_of(key)),
-                x_label: "refinement factor".into(),
-                y_label: format!("{}, {}", label_of(key), unit_of(key)),
-                series: vec![Series {
-                    name: name.into(),
-                    points: pts,
-                    dashed: false,
-                    steps: false,
-                }],
-                marks: vec![],
-                from_zero: false,
-            };
-            super::page::figure(
-                o,
-                &c,
-                &format!("{} at each level of the refinement.", label_of(key)),
-            );
-        }
     }
 }
 

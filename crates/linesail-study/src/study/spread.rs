@@ -239,14 +239,35 @@ fn resolve(input: &Input, case: &Case) -> Result<Resolved, String> {
     } else {
         String::new()
     };
-    let finite = |name: &str, v: f64| {
-        if v.is_finite() {
-            Ok(v)
-        } else {
-            Err(format!("{name} must be finite, got {v}"))
-        }
-    };
-    let (dist, support) = match input.dist {
+    let (dist, support) = scaled(&input.dist, base, k)?;
+    if !drawable(&dist) {
+        return Err(format!(
+            "the distribution{unit} cannot be drawn from: scaled to the case its numbers or \
+             its width are not finite; narrow it"
+        ));
+    }
+    let (lo, hi) = truncated(input, &dist, support, k, &unit)?;
+    check_ends(input, case, &dist, (lo, hi))?;
+    Ok(Resolved {
+        path: input.path.clone(),
+        dist,
+        lo: lo.is_finite().then_some(lo),
+        hi: hi.is_finite().then_some(hi),
+    })
+}
+
+fn finite(name: &str, v: f64) -> Result<f64, String> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("{name} must be finite, got {v}"))
+    }
+}
+
+/// The distribution scaled by `k` (the case's value `base` for a relative input, else 1),
+/// its mean defaulting to `base`; and its support.
+fn scaled(dist: &Dist, base: f64, k: f64) -> Result<(Dist, (f64, f64)), String> {
+    Ok(match *dist {
         Dist::Normal { mean, sd } => {
             let mean = finite("mean", mean.map_or(base, |m| m * k))?;
             if !(sd.is_finite() && sd >= 0.0) {
@@ -288,13 +309,17 @@ fn resolve(input: &Input, case: &Case) -> Result<Resolved, String> {
                 (a, b),
             )
         }
-    };
-    if !drawable(&dist) {
-        return Err(format!(
-            "the distribution{unit} cannot be drawn from: scaled to the case its numbers or \
-             its width are not finite; narrow it"
-        ));
-    }
+    })
+}
+
+/// The support cut to the input's truncation (scaled by `k`), or why nothing is left.
+fn truncated(
+    input: &Input,
+    dist: &Dist,
+    support: (f64, f64),
+    k: f64,
+    unit: &str,
+) -> Result<(f64, f64), String> {
     let (mut lo, mut hi) = support;
     if let Some(t) = input.truncate {
         let tl = t.lo.map(|v| v * k);
@@ -320,7 +345,7 @@ fn resolve(input: &Input, case: &Case) -> Result<Resolved, String> {
                 fmt_bound(th)
             ));
         }
-        if let Dist::Normal { mean: Some(m), sd } = dist {
+        if let Dist::Normal { mean: Some(m), sd } = *dist {
             let reach = NORMAL_REACH_SD * sd;
             if hi < m - reach || lo > m + reach {
                 return Err(format!(
@@ -331,12 +356,17 @@ fn resolve(input: &Input, case: &Case) -> Result<Resolved, String> {
             }
         }
     }
-    // Both ends of what can be drawn must make a valid case. A normal's open end is probed
+    Ok((lo, hi))
+}
+
+/// Both ends of what can be drawn must make a valid case.
+fn check_ends(input: &Input, case: &Case, dist: &Dist, (lo, hi): (f64, f64)) -> Result<(), String> {
+    // A normal's open end is probed
     // NORMAL_PROBE_SD out from its mean: a draw goes further once in 1e18, and then fails
     // its sample by the field's own check; every field's range is bounded (its limit), so
     // probing further out would refuse every untruncated normal.
     for (end, v) in [("lower", lo), ("upper", hi)] {
-        let probe = match dist {
+        let probe = match *dist {
             _ if v.is_finite() => v,
             Dist::Normal {
                 mean: Some(m), sd, ..
@@ -351,12 +381,7 @@ fn resolve(input: &Input, case: &Case) -> Result<Resolved, String> {
             });
         }
     }
-    Ok(Resolved {
-        path: input.path.clone(),
-        dist,
-        lo: lo.is_finite().then_some(lo),
-        hi: hi.is_finite().then_some(hi),
-    })
+    Ok(())
 }
 
 /// Checks inputs already resolved (a part file's, read back for a merge) as [`parse`]

@@ -214,14 +214,54 @@ pub(super) unsafe fn pass<L: Lanes>(
         (to - from) / w
     };
     work.resize(w * lanes);
-    let get = |v: &Vec<f64>, l: usize| L::load(v.as_ptr().add(w * l));
-    let put = |v: &mut Vec<f64>, l: usize, x: L| x.store(v.as_mut_ptr().add(w * l));
-    let splat = |x: f64| L::splat(x);
-    let zero = splat(0.0);
-    let k = p.factors;
-    let t = p.table;
+    strips::<L>(p, n, work, from, lanes);
+    if p.factors.normal {
+        normal_coefficients::<L>(p, work, lanes);
+    }
+    step_lanes::<L>(classes, n, work, (split, from, lanes), verdict);
+    for i in from + w * lanes..to {
+        node(
+            classes[usize::from(i >= split)],
+            n.dir[i - 1],
+            n.dir[i],
+            n.pull[i - 1],
+            n.pull[i],
+            n.mass[i],
+            &mut n.pos[i],
+            &mut n.vel[i],
+            verdict,
+        );
+    }
+}
 
-    // Each strip's direction, velocities and the Mach number its table is read at.
+/// A lane vector of `v` at lane group `l`.
+///
+/// # Safety
+/// `v` must hold `L::N` numbers from `L::N * l` on, and the CPU must have `L`'s
+/// instruction set.
+#[inline(always)]
+unsafe fn get<L: Lanes>(v: &[f64], l: usize) -> L {
+    L::load(v.as_ptr().add(L::N * l))
+}
+
+/// Stores a lane vector in `v` at lane group `l`.
+///
+/// # Safety
+/// As [`get`].
+#[inline(always)]
+unsafe fn put<L: Lanes>(v: &mut [f64], l: usize, x: L) {
+    x.store(v.as_mut_ptr().add(L::N * l))
+}
+
+/// The first pass: each strip's direction, velocities and the Mach number its table is
+/// read at, for the `lanes` lane groups from node `from`.
+///
+/// # Safety
+/// As [`pass`], whose bounds it relies on.
+#[inline(always)]
+unsafe fn strips<L: Lanes>(p: &Pass, n: &Nodes, work: &mut Work, from: usize, lanes: usize) {
+    let w = L::N;
+    let splat = |x: f64| L::splat(x);
     for l in 0..lanes {
         let i = from + w * l;
         let (vx, vy) = L::load_xy(n.vel.as_ptr().add(i));
@@ -247,24 +287,47 @@ pub(super) unsafe fn pass<L: Lanes>(
         } else {
             mag / splat(p.a_ft_s)
         };
-        put(&mut work.tx, l, tx);
-        put(&mut work.ty, l, ty);
-        put(&mut work.along, l, along);
-        put(&mut work.nx, l, nx);
-        put(&mut work.ny, l, ny);
-        put(&mut work.mag, l, mag);
-        put(&mut work.cn, l, mach);
+        put::<L>(&mut work.tx, l, tx);
+        put::<L>(&mut work.ty, l, ty);
+        put::<L>(&mut work.along, l, along);
+        put::<L>(&mut work.nx, l, nx);
+        put::<L>(&mut work.ny, l, ny);
+        put::<L>(&mut work.mag, l, mag);
+        put::<L>(&mut work.cn, l, mach);
     }
+}
 
-    // C_N at each Mach number.
-    if k.normal {
-        for l in 0..lanes {
-            let cn = table(t, get(&work.cn, l));
-            put(&mut work.cn, l, cn * splat(p.scale));
-        }
+/// The second pass: C_N at each strip's Mach number, scaled.
+///
+/// # Safety
+/// As [`pass`].
+#[inline(always)]
+unsafe fn normal_coefficients<L: Lanes>(p: &Pass, work: &mut Work, lanes: usize) {
+    for l in 0..lanes {
+        let cn = table(p.table, get::<L>(&work.cn, l));
+        put(&mut work.cn, l, cn * L::splat(p.scale));
     }
+}
 
-    // Forces, accelerations, the step and the state check.
+/// The third pass: forces, accelerations, the step and the state check of the lane groups
+/// (`split`, `from` and `lanes` as in [`pass`]), into `verdict`.
+///
+/// # Safety
+/// As [`pass`], whose bounds it relies on.
+#[inline(always)]
+unsafe fn step_lanes<L: Lanes>(
+    classes: [&Pass; 2],
+    n: &mut Nodes,
+    work: &Work,
+    (split, from, lanes): (usize, usize, usize),
+    verdict: &mut Verdict,
+) {
+    let p = classes[0];
+    let (line, canopy) = (&classes[0].factors, &classes[1].factors);
+    let w = L::N;
+    let splat = |x: f64| L::splat(x);
+    let zero = splat(0.0);
+    let k = p.factors;
     let inf = splat(f64::INFINITY);
     let finite = |x: L| x.abs().lt(inf);
     let mut lane_ok = zero.eq(zero);
@@ -286,18 +349,22 @@ pub(super) unsafe fn pass<L: Lanes>(
         );
         let (vx, vy) = L::load_xy(n.vel.as_ptr().add(i));
         let (px, py) = L::load_xy(n.pos.as_ptr().add(i));
-        let (nx, ny, mag) = (get(&work.nx, l), get(&work.ny, l), get(&work.mag, l));
+        let (nx, ny, mag) = (
+            get::<L>(&work.nx, l),
+            get::<L>(&work.ny, l),
+            get::<L>(&work.mag, l),
+        );
         let (mut fx, mut fy) = (zero, zero);
         if k.normal {
-            let s = normal_factor * get(&work.cn, l) * mag;
+            let s = normal_factor * get::<L>(&work.cn, l) * mag;
             fx = fx - s * nx;
             fy = fy - s * ny;
         }
         if k.friction {
-            let along = get(&work.along, l);
+            let along = get::<L>(&work.along, l);
             let c = half_rho * along * along.abs() * count * splat(2.0) * area * c_a;
-            fx = fx - c * get(&work.tx, l);
-            fy = fy - c * get(&work.ty, l);
+            fx = fx - c * get::<L>(&work.tx, l);
+            fy = fy - c * get::<L>(&work.ty, l);
         }
         let rest = (vx * vx + vy * vy).eq(zero);
         let (fx, fy) = (L::select(rest, zero, fx), L::select(rest, zero, fy));
@@ -328,19 +395,6 @@ pub(super) unsafe fn pass<L: Lanes>(
     verdict.ok &= lane_ok.all();
     for r in &fast[..w] {
         verdict.fastest = faster(*r, verdict.fastest);
-    }
-    for i in from + w * lanes..to {
-        node(
-            classes[usize::from(i >= split)],
-            n.dir[i - 1],
-            n.dir[i],
-            n.pull[i - 1],
-            n.pull[i],
-            n.mass[i],
-            &mut n.pos[i],
-            &mut n.vel[i],
-            verdict,
-        );
     }
 }
 

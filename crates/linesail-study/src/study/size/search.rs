@@ -297,8 +297,52 @@ pub fn search_point(
         notes: Vec::new(),
         runs: 0,
     };
-    // 1. A bracket: from the seed by doubling steps, or the two ends of the range.
-    let bracket: Option<(Option<usize>, usize)> = match seed {
+    let bracket = first_bracket(&mut s, seed)?;
+    let found = settle(&mut s, bracket)?;
+    // The fourth stage, a look below the answer, at 2, 4, 8, ... steps towards the better end, until one
+    // meets every requirement: bisection alone never sees a window that holds below the
+    // boundary it found.
+    if let Some((_, hi)) = found {
+        let mut k = 1;
+        while let Some(c) = hi.checked_sub(1 << k) {
+            if s.holds(c)? {
+                break;
+            }
+            k += 1;
+        }
+    }
+    let monotone = monotone(&mut s);
+    let (value, position, binding, bracket) = match found {
+        Some((lo, hi)) => (
+            Some(spec.design.value_at(hi)),
+            Some(hi),
+            lo.map_or(Vec::new(), |l| failing_at(&s, l)),
+            lo.map(|l| [spec.design.value_at(l), spec.design.value_at(hi)]),
+        ),
+        None => (None, None, failing_at(&s, m), None),
+    };
+    Some(PointAnswer {
+        at: spec.at(p),
+        value,
+        position,
+        binding,
+        bracket,
+        monotone,
+        notes: s.notes,
+        runs: s.runs,
+        evaluations: s.evaluations,
+    })
+}
+
+/// The search's first stage, a bracket: from the seed by doubling steps, or the two ends
+/// of the range (`None` inside: even the worse end fails). The outer `None`: the runner
+/// stopped.
+fn first_bracket(
+    s: &mut PointSearch<'_>,
+    seed: Option<usize>,
+) -> Option<Option<(Option<usize>, usize)>> {
+    let m = s.spec.design.steps;
+    Some(match seed {
         None => {
             if s.holds(m)? {
                 Some((None, m))
@@ -323,41 +367,38 @@ pub fn search_point(
                 }
                 Some((lo, hi))
             } else {
-                step_up(&mut s, t0, PointSearch::holds)?.map(|(lo, hi)| (Some(lo), hi))
+                step_up(s, t0, PointSearch::holds)?.map(|(lo, hi)| (Some(lo), hi))
             }
         }
-    };
-    // 2. Bisection to adjacent positions, then 3. the probe's confirmation of the holding
-    // side, searching on with confirmed verdicts if it fails.
-    let found = match bracket {
+    })
+}
+
+/// The search's second and third stages: bisection of the bracket to adjacent positions,
+/// then the probe's confirmation of the holding side, searching on with confirmed verdicts
+/// if it fails. The outer `None`: the runner stopped.
+fn settle(
+    s: &mut PointSearch<'_>,
+    bracket: Option<(Option<usize>, usize)>,
+) -> Option<Option<(Option<usize>, usize)>> {
+    Some(match bracket {
         None => None,
         Some((lo, hi)) => {
-            let (lo, hi) = bisect(&mut s, lo, hi, PointSearch::holds)?;
+            let (lo, hi) = bisect(s, lo, hi, PointSearch::holds)?;
             if s.holds_confirmed(hi)? {
                 Some((lo, hi))
             } else {
-                match step_up(&mut s, hi, PointSearch::holds_confirmed)? {
+                match step_up(s, hi, PointSearch::holds_confirmed)? {
                     None => None,
-                    Some((lo, hi)) => {
-                        Some(bisect(&mut s, Some(lo), hi, PointSearch::holds_confirmed)?)
-                    }
+                    Some((lo, hi)) => Some(bisect(s, Some(lo), hi, PointSearch::holds_confirmed)?),
                 }
             }
         }
-    };
-    // 4. A look below the answer, at 2, 4, 8, ... steps towards the better end, until one
-    // meets every requirement: bisection alone never sees a window that holds below the
-    // boundary it found.
-    if let Some((_, hi)) = found {
-        let mut k = 1;
-        while let Some(c) = hi.checked_sub(1 << k) {
-            if s.holds(c)? {
-                break;
-            }
-            k += 1;
-        }
-    }
-    // A value that met every requirement while a worse one failed.
+    })
+}
+
+/// Whether the verdicts are monotone: no value met every requirement while a worse one
+/// failed (which it notes), and no note came before.
+fn monotone(s: &mut PointSearch<'_>) -> bool {
     let mut by_t: Vec<(usize, bool)> = s.plain.iter().map(|(&t, &h)| (t, h)).collect();
     by_t.sort_unstable();
     let mut monotone = s.notes.is_empty();
@@ -366,43 +407,26 @@ pub fn search_point(
             monotone = false;
             s.notes.push(format!(
                 "not monotone: {} meets every requirement but {} fails",
-                spec.design.value_at(good),
-                spec.design.value_at(bad)
+                s.spec.design.value_at(good),
+                s.spec.design.value_at(bad)
             ));
         }
     }
-    let failing_at = |s: &PointSearch, t: usize| -> Vec<String> {
-        let v = spec.design.value_at(t);
-        let mut out: Vec<String> = Vec::new();
-        for e in s.evaluations.iter().filter(|e| e.value == v && !e.holds) {
-            for f in &e.failing {
-                if !out.contains(f) {
-                    out.push(f.clone());
-                }
+    monotone
+}
+
+/// The requirements that failed at position `t`, each once, in the order first seen.
+fn failing_at(s: &PointSearch, t: usize) -> Vec<String> {
+    let v = s.spec.design.value_at(t);
+    let mut out: Vec<String> = Vec::new();
+    for e in s.evaluations.iter().filter(|e| e.value == v && !e.holds) {
+        for f in &e.failing {
+            if !out.contains(f) {
+                out.push(f.clone());
             }
         }
-        out
-    };
-    let (value, position, binding, bracket) = match found {
-        Some((lo, hi)) => (
-            Some(spec.design.value_at(hi)),
-            Some(hi),
-            lo.map_or(Vec::new(), |l| failing_at(&s, l)),
-            lo.map(|l| [spec.design.value_at(l), spec.design.value_at(hi)]),
-        ),
-        None => (None, None, failing_at(&s, m), None),
-    };
-    Some(PointAnswer {
-        at: spec.at(p),
-        value,
-        position,
-        binding,
-        bracket,
-        monotone,
-        notes: s.notes,
-        runs: s.runs,
-        evaluations: s.evaluations,
-    })
+    }
+    out
 }
 
 /// The answers along line `l`, each point seeded by the one before. `None`: stopped.
