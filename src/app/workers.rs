@@ -296,7 +296,10 @@ fn summary_of(reply: Reply) -> Result<Summary, String> {
     match reply {
         Reply::Summary(s) => flat::decode(&s).map_err(|e| e.to_string()),
         Reply::Failed(e) => Err(e),
-        other => Err(format!("a summary job replied {other:?}")),
+        // Not a summary job's reply: a worker that answered another job.
+        Reply::Progress { .. } | Reply::Done { .. } => {
+            Err("a summary job replied with a run's records".into())
+        }
     }
 }
 

@@ -2,14 +2,21 @@
 
 use super::*;
 
+/// Opens the Compare menu: its label is "Compare", or "Compare: ..." while comparing (the
+/// menu takes a second frame to open).
+fn open_menu(h: &mut Harness<'static, LinesailApp>) {
+    h.get_by_label_contains(linesail::app::compare::MENU)
+        .click();
+    h.step();
+    h.step();
+}
+
 #[test]
 fn compare_runs_a_second_case_beside_the_live_one_and_its_summary_is_the_library_s() {
-    use linesail::app::compare::{With, MENU};
+    use linesail::app::compare::With;
     use linesail::view::paint::VIEW_LABEL;
     let mut h = harness();
-    h.get_by_label(MENU).click();
-    h.step();
-    h.step();
+    open_menu(&mut h);
     h.get_by_label("f111_paper").click();
     h.step();
     settle_compare(&mut h);
@@ -39,9 +46,7 @@ fn compare_runs_a_second_case_beside_the_live_one_and_its_summary_is_the_library
     let scene = h.state().compare_scene().unwrap();
     assert_eq!(scene.instants[0].t_s, want.timeline.nearest(t).unwrap().t_s);
     // Stop comparing: one view again.
-    h.get_by_label_contains(MENU).click();
-    h.step();
-    h.step();
+    open_menu(&mut h);
     h.get_by_label("Stop comparing").click();
     h.step();
     h.step();
@@ -51,11 +56,9 @@ fn compare_runs_a_second_case_beside_the_live_one_and_its_summary_is_the_library
 
 #[test]
 fn compare_with_one_field_changed_follows_the_live_case() {
-    use linesail::app::compare::{With, CHANGED_LABEL, MENU};
+    use linesail::app::compare::{With, CHANGED_LABEL};
     let mut h = harness();
-    h.get_by_label(MENU).click();
-    h.step();
-    h.step();
+    open_menu(&mut h);
     h.get_by_label(CHANGED_LABEL).click();
     h.step();
     h.get_by_role_and_label(egui::accesskit::Role::TextInput, CHANGED_LABEL)
@@ -82,15 +85,11 @@ fn compare_with_one_field_changed_follows_the_live_case() {
     let want = linesail::run(&changed(h.state().case())).unwrap();
     assert_eq!(r.live.outcome.as_ref().unwrap().summary, want.summary);
     // A field that does not exist is refused with its reason, and nothing is compared.
-    h.get_by_label_contains(MENU).click();
-    h.step();
-    h.step();
+    open_menu(&mut h);
     h.get_by_label("Stop comparing").click();
     h.step();
     h.step();
-    h.get_by_label(MENU).click();
-    h.step();
-    h.step();
+    open_menu(&mut h);
     let field = h.get_by_role_and_label(egui::accesskit::Role::TextInput, CHANGED_LABEL);
     field.click();
     h.step();
@@ -106,11 +105,9 @@ fn compare_with_one_field_changed_follows_the_live_case() {
 
 #[test]
 fn compare_takes_a_case_file_through_the_file_browser() {
-    use linesail::app::compare::{FILE_LABEL, MENU};
+    use linesail::app::compare::FILE_LABEL;
     let mut h = harness();
-    h.get_by_label(MENU).click();
-    h.step();
-    h.step();
+    open_menu(&mut h);
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/f111_paper.ron");
     h.get_by_label(FILE_LABEL).click();
     for _ in 0..3 {
